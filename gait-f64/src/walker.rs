@@ -1,0 +1,488 @@
+//! The walker: start, command, stop, and a sample at every control tick.
+//!
+//! Between ticks nothing runs. [`Walker::tick`] returns the sample at the
+//! walker's clock, then advances the clock by one tick; at the first tick of
+//! the start step and of every walking cycle it also plans the next cycle.
+
+use crate::command::{Axis, Command};
+use crate::config::Gait;
+use crate::pendulum::{propagate, ComState};
+use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
+use crate::swing;
+use crate::vec2::Vec2;
+use crate::yaw;
+
+/// What the walker is doing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Both feet down, COM at rest between them.
+    Standing,
+    /// The start step (sec. 2.5).
+    Starting,
+    /// Walking cycles.
+    Walking,
+    /// A stop was asked for: walking to a standstill, then the stop cycle.
+    Stopping,
+}
+
+impl Phase {
+    /// Lower-case name, as in `samples.csv`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Phase::Standing => "standing",
+            Phase::Starting => "starting",
+            Phase::Walking => "walking",
+            Phase::Stopping => "stopping",
+        }
+    }
+}
+
+/// Which feet carry the robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Support {
+    /// Left foot only.
+    Left,
+    /// Right foot only.
+    Right,
+    /// Both feet.
+    Double,
+}
+
+impl Support {
+    /// Lower-case name, as in `samples.csv`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Support::Left => "left",
+            Support::Right => "right",
+            Support::Double => "double",
+        }
+    }
+}
+
+/// One foot at a tick.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Foot {
+    /// Ground-plane position of the foot centre (m).
+    pub position: Vec2,
+    /// Height above the ground (m).
+    pub z: f64,
+    /// Yaw (rad).
+    pub yaw: f64,
+}
+
+/// Everything the robot needs at one control tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Ticks since the walker was made.
+    pub tick: u32,
+    /// What the walker is doing.
+    pub phase: Phase,
+    /// Which feet carry the robot.
+    pub support: Support,
+    /// COM position and velocity.
+    pub com: ComState,
+    /// COM yaw (2.3.15), wrapped (rad).
+    pub yaw: f64,
+    /// ZMP of the model (1.3.4).
+    pub zmp: Vec2,
+    /// ZMP with the point-mass sqrt(g/H), without the omega factor.
+    pub zmp_point_mass: Vec2,
+    /// Left foot.
+    pub left: Foot,
+    /// Right foot.
+    pub right: Foot,
+}
+
+impl Sample {
+    /// A foot seen from the hip (Fig. 10): its position minus the COM, in the
+    /// body frame (x forward, y left), and its height.
+    pub fn from_hip(&self, foot: &Foot) -> (Vec2, f64) {
+        (
+            (foot.position - self.com.position).rotated(-self.yaw),
+            foot.z,
+        )
+    }
+}
+
+/// The output of one tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tick {
+    /// The sample at the tick.
+    pub sample: Sample,
+    /// The plan made at this tick, if one was.
+    pub plan: Option<Plan>,
+}
+
+/// Why the walker refused a request. The walker's state is unchanged.
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WalkError {
+    /// `start` while already moving (and no stop to cancel).
+    AlreadyMoving,
+    /// `start` after the stop cycle was planned: it cannot be undone.
+    StopCommitted,
+    /// `stop` while standing.
+    NotMoving,
+    /// `stop` while already stopping.
+    AlreadyStopping,
+    /// A command component is NaN or infinite.
+    NotFinite(Axis),
+}
+
+impl core::fmt::Display for WalkError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            WalkError::AlreadyMoving => f.write_str("start refused: the robot is already walking"),
+            WalkError::StopCommitted => f.write_str("start refused: the stop cycle is planned"),
+            WalkError::NotMoving => f.write_str("stop refused: the robot is standing"),
+            WalkError::AlreadyStopping => f.write_str("stop refused: already stopping"),
+            WalkError::NotFinite(a) => write!(f, "command refused: {} is not finite", a.name()),
+        }
+    }
+}
+
+/// Both feet down, COM at rest midway.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Stance {
+    left: Pose,
+    right: Pose,
+    com: Vec2,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Mode {
+    Standing,
+    Starting,
+    Cycling,
+}
+
+/// The gait generator of one robot.
+///
+/// ```
+/// use gait_f64::{Command, Config, Walker};
+/// let gait = Config::drake().validate().unwrap();
+/// let mut walker = Walker::new(&gait);
+/// walker.command(Command::new(0.1, 0.0, 0.0)).unwrap();
+/// walker.start().unwrap();
+/// for _ in 0..200 {
+///     walker.tick();
+/// }
+/// assert!(walker.tick().sample.com.position.x > 0.2);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Walker<'g> {
+    gait: &'g Gait,
+    tick: u32,
+    step: u16,
+    mode: Mode,
+    stopping: bool,
+    stance: Stance,
+    current: Plan,
+    next: Plan,
+    previous_right: Pose,
+    target: Command,
+}
+
+impl<'g> Walker<'g> {
+    /// A walker standing at the origin, heading along +x.
+    pub fn new(gait: &'g Gait) -> Self {
+        Walker::standing_at(gait, Vec2::ZERO, 0.0)
+    }
+
+    /// A walker standing with its COM above `position`, heading `heading`.
+    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: f64) -> Self {
+        let heading = yaw::wrap(heading);
+        let across = Vec2::left_of(heading) * (gait.config().foot_separation / 2.0);
+        let left = Pose {
+            position: position + across,
+            yaw: heading,
+        };
+        let right = Pose {
+            position: position - across,
+            yaw: heading,
+        };
+        let idle = Plan {
+            cycle: 0,
+            command: Command::ZERO,
+            start: ComState::new(position, Vec2::ZERO),
+            yaw_start: heading,
+            turn: 0.0,
+            waypoint: position,
+            end_velocity: Vec2::ZERO,
+            left,
+            right,
+            mid: ComState::new(position, Vec2::ZERO),
+            end: ComState::new(position, Vec2::ZERO),
+            final_left: None,
+            limits: crate::Limits::NONE,
+        };
+        Walker {
+            gait,
+            tick: 0,
+            step: 0,
+            mode: Mode::Standing,
+            stopping: false,
+            stance: Stance {
+                left,
+                right,
+                com: position,
+            },
+            current: idle,
+            next: idle,
+            previous_right: right,
+            target: Command::ZERO,
+        }
+    }
+
+    /// The validated configuration.
+    pub fn gait(&self) -> &'g Gait {
+        self.gait
+    }
+
+    /// What the walker is doing.
+    pub fn phase(&self) -> Phase {
+        match (self.mode, self.stopping) {
+            (Mode::Standing, _) => Phase::Standing,
+            (_, true) => Phase::Stopping,
+            (Mode::Starting, false) => Phase::Starting,
+            (Mode::Cycling, false) => Phase::Walking,
+        }
+    }
+
+    /// The command the walker heads for (before limits).
+    pub fn target(&self) -> Command {
+        self.target
+    }
+
+    /// The plan of the cycle under way, if walking.
+    pub fn current_plan(&self) -> Option<&Plan> {
+        (self.mode == Mode::Cycling).then_some(&self.current)
+    }
+
+    /// Ticks since the walker was made (wraps after 2^32 ticks).
+    pub fn clock(&self) -> u32 {
+        self.tick
+    }
+
+    /// Sets the command to head for. Limits apply when it is planned, one
+    /// cycle ahead. While stopping it is kept but not used; a stop that
+    /// completes resets it to zero.
+    pub fn command(&mut self, command: Command) -> Result<(), WalkError> {
+        if let Some(axis) = command.non_finite() {
+            return Err(WalkError::NotFinite(axis));
+        }
+        self.target = command;
+        Ok(())
+    }
+
+    /// Starts walking from standing, or cancels a stop that is not yet
+    /// committed to its stop cycle.
+    pub fn start(&mut self) -> Result<(), WalkError> {
+        match self.mode {
+            Mode::Standing => {
+                self.mode = Mode::Starting;
+                self.step = 0;
+                Ok(())
+            }
+            _ if !self.stopping => Err(WalkError::AlreadyMoving),
+            _ if self.stop_committed() => Err(WalkError::StopCommitted),
+            _ => {
+                self.stopping = false;
+                Ok(())
+            }
+        }
+    }
+
+    /// Asks for a stop: the command ramps to zero, then a stop cycle brings
+    /// the COM to rest and both feet down.
+    pub fn stop(&mut self) -> Result<(), WalkError> {
+        match (self.mode, self.stopping) {
+            (Mode::Standing, _) => Err(WalkError::NotMoving),
+            (_, true) => Err(WalkError::AlreadyStopping),
+            _ => {
+                self.stopping = true;
+                Ok(())
+            }
+        }
+    }
+
+    /// Whether the stop cycle is under way or planned.
+    fn stop_committed(&self) -> bool {
+        let next_fresh = self.step > 0;
+        match self.mode {
+            Mode::Standing => false,
+            Mode::Starting => next_fresh && self.next.final_left.is_some(),
+            Mode::Cycling => {
+                self.current.final_left.is_some() || (next_fresh && self.next.final_left.is_some())
+            }
+        }
+    }
+
+    /// The state the first cycle starts from: midway, with the steady
+    /// lateral speed towards the left foot.
+    fn start_successor(&self) -> CycleStart {
+        let heading = self.stance.right.yaw;
+        let speed = self.gait.start().end_speed();
+        CycleStart {
+            cycle: 1,
+            state: ComState::new(self.stance.com, Vec2::left_of(heading) * speed),
+            yaw: heading,
+            command: Command::ZERO,
+            right: self.stance.right,
+        }
+    }
+
+    /// The sample at the clock, then one tick on.
+    pub fn tick(&mut self) -> Tick {
+        let from = match self.mode {
+            Mode::Starting if self.step == 0 => Some(self.start_successor()),
+            Mode::Cycling if self.step == 0 && self.current.final_left.is_none() => {
+                Some(self.current.successor())
+            }
+            _ => None,
+        };
+        let plan = from.map(|from| {
+            self.next = plan_cycle(self.gait, &from, self.target, self.stopping);
+            self.next
+        });
+        let sample = self.sample();
+        self.advance();
+        Tick { sample, plan }
+    }
+
+    fn advance(&mut self) {
+        self.tick = self.tick.wrapping_add(1);
+        if self.mode == Mode::Standing {
+            return;
+        }
+        self.step += 1;
+        if self.step < self.gait.ticks_per_cycle() {
+            return;
+        }
+        self.step = 0;
+        match (self.mode, self.current.final_left) {
+            (Mode::Starting, _) => {
+                self.previous_right = self.stance.right;
+                self.current = self.next;
+                self.mode = Mode::Cycling;
+            }
+            (_, Some(left)) => {
+                self.stance = Stance {
+                    left,
+                    right: self.current.right,
+                    com: self.current.end.position,
+                };
+                self.mode = Mode::Standing;
+                self.stopping = false;
+                self.target = Command::ZERO;
+            }
+            _ => {
+                self.previous_right = self.current.right;
+                self.current = self.next;
+            }
+        }
+    }
+
+    fn sample(&self) -> Sample {
+        match self.mode {
+            Mode::Standing => self.standing_sample(),
+            Mode::Starting => self.start_sample(),
+            Mode::Cycling => self.cycle_sample(),
+        }
+    }
+
+    fn standing_sample(&self) -> Sample {
+        let s = &self.stance;
+        let foot = |p: &Pose| Foot {
+            position: p.position,
+            z: 0.0,
+            yaw: p.yaw,
+        };
+        Sample {
+            tick: self.tick,
+            phase: self.phase(),
+            support: Support::Double,
+            com: ComState::new(s.com, Vec2::ZERO),
+            yaw: s.right.yaw,
+            zmp: s.com,
+            zmp_point_mass: s.com,
+            left: foot(&s.left),
+            right: foot(&s.right),
+        }
+    }
+
+    fn start_sample(&self) -> Sample {
+        let g = self.gait;
+        let t = f64::from(self.step) * g.tick();
+        let (y, v, acc) = g.start().lateral(t);
+        let across = Vec2::left_of(self.stance.right.yaw);
+        let com = ComState::new(self.stance.com + across * y, across * v);
+        let accel = across * acc;
+        let mut sample = self.standing_sample();
+        sample.phase = self.phase();
+        sample.com = com;
+        sample.zmp = crate::zmp::zmp(com.position, accel, g.omega());
+        sample.zmp_point_mass = crate::zmp::zmp(com.position, accel, g.omega_point_mass());
+        if let Some(s) = g.start().swing_phase(t) {
+            sample.left = swing_foot(
+                &self.stance.left,
+                &self.next.left,
+                s,
+                g.config().step_height,
+            );
+            sample.support = Support::Right;
+        }
+        sample
+    }
+
+    fn cycle_sample(&self) -> Sample {
+        let g = self.gait;
+        let n = g.ticks_per_step();
+        let p = &self.current;
+        let first_half = self.step < n;
+        let i = if first_half { self.step } else { self.step - n };
+        let s = f64::from(i) / f64::from(n);
+        let t = f64::from(i) * g.tick();
+        let h = g.config().step_height;
+        let (stance, base, left, right, support) = if first_half {
+            let swing = swing_foot(&self.previous_right, &p.right, s, h);
+            (p.left, p.start, ground(&p.left), swing, Support::Left)
+        } else {
+            let landing = p.final_left.unwrap_or(self.next.left);
+            let swing = swing_foot(&p.left, &landing, s, h);
+            (p.right, p.mid, swing, ground(&p.right), Support::Right)
+        };
+        let com = propagate(base, stance.position, g.omega(), t);
+        let f = g.config().omega_factor;
+        let fraction = f64::from(self.step) / f64::from(g.ticks_per_cycle());
+        Sample {
+            tick: self.tick,
+            phase: self.phase(),
+            support,
+            com,
+            yaw: yaw::com(p.yaw_start, p.turn, fraction),
+            zmp: stance.position,
+            zmp_point_mass: stance.position + (com.position - stance.position) * (1.0 - f * f),
+            left,
+            right,
+        }
+    }
+}
+
+fn ground(p: &Pose) -> Foot {
+    Foot {
+        position: p.position,
+        z: 0.0,
+        yaw: p.yaw,
+    }
+}
+
+/// A swing foot between two poses at phase `s` (sec. 2.4).
+fn swing_foot(from: &Pose, to: &Pose, s: f64, height: f64) -> Foot {
+    let b = swing::blend(s);
+    Foot {
+        position: from.position + (to.position - from.position) * b,
+        z: swing::height(s, height),
+        yaw: yaw::wrap(from.yaw + yaw::difference(from.yaw, to.yaw) * b),
+    }
+}
