@@ -37,7 +37,7 @@ pub enum CycleKind {
 /// What the planner needs to know about the cycle before the one it plans.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CycleStart {
-    /// Index of the cycle to plan (the first after the start step is 1).
+    /// Index of the cycle to plan (the first walk's first cycle is 1).
     pub cycle: u32,
     /// The COM state at the start of the cycle to plan.
     pub state: ComState,

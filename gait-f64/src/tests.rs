@@ -473,3 +473,33 @@ proptest! {
         }
     }
 }
+
+/// Fig. 10: seen from the hip, the swing foot moves back just before it
+/// lands, because the hip keeps moving forward while the foot slows to rest;
+/// and the hip frame is the body frame (rotating the world by the yaw).
+#[test]
+fn swing_foot_seen_from_the_hip_moves_back_before_landing() {
+    let gait = Config::drake().validate().unwrap();
+    let per = u32::from(gait.ticks_per_cycle());
+    let run = drive(
+        &gait,
+        &[(per * 10, Command::new(0.2, 0.0, 0.0), Some(true))],
+    );
+    let n = usize::from(gait.ticks_per_step());
+    // A steady second half: the left foot swings; the samples just before
+    // landing at the next cycle's first tick.
+    let land = run.samples.len() - 1 - (run.samples.len() - 1) % (2 * n);
+    let (a, b) = (&run.samples[land - 2], &run.samples[land - 1]);
+    assert!(b.left.z > 0.0);
+    let (ha, _) = a.from_hip(&a.left);
+    let (hb, zb) = b.from_hip(&b.left);
+    assert!(hb.x < ha.x, "{} {}", ha.x, hb.x);
+    assert_eq!(zb, b.left.z);
+    // Rotating the walker's frame: the same sample with the world turned.
+    let turned = drive(&gait, &[(per * 6, Command::new(0.1, 0.0, 0.5), Some(true))]);
+    let s = turned.samples.last().unwrap();
+    let (h, _) = s.from_hip(&s.right);
+    let d = s.right.position - s.com.position;
+    assert!((h.norm() - d.norm()).abs() < 1e-12);
+    assert!((h.x - d.dot(Vec2::heading(s.yaw))).abs() < 1e-12);
+}

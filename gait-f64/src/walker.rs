@@ -319,12 +319,13 @@ impl<'g> Walker<'g> {
     }
 
     /// The state the first cycle starts from: midway, with the steady
-    /// lateral speed towards the left foot.
+    /// lateral speed towards the left foot. Cycles are numbered on from the
+    /// last walk.
     fn start_successor(&self) -> CycleStart {
         let heading = self.stance.right.yaw;
         let speed = self.gait.start().end_speed();
         CycleStart {
-            cycle: 1,
+            cycle: self.current.cycle.wrapping_add(1),
             state: ComState::new(self.stance.com, Vec2::left_of(heading) * speed),
             yaw: heading,
             command: Command::ZERO,

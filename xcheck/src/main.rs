@@ -1,1 +1,49 @@
-fn main() {}
+//! `cargo xcheck <command>`: the project's tools.
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use xcheck::walk::EngineKind;
+
+#[derive(Parser)]
+#[command(name = "xcheck", about = "Tools and checks of the gait engines")]
+struct Cli {
+    #[command(subcommand)]
+    command: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Walk a scenario and write footsteps, trajectories and plots.
+    Walk {
+        /// Scenario file (TOML); the built-in demo when absent.
+        scenario: Option<PathBuf>,
+        /// Which engine walks.
+        #[arg(long, value_enum, default_value = "f64")]
+        engine: EngineKind,
+        /// Output folder.
+        #[arg(long, default_value = "target/walk")]
+        out: PathBuf,
+    },
+    /// Run every check CI runs: format, lints, tests.
+    Ci,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Cmd::Walk {
+            scenario,
+            engine,
+            out,
+        } => xcheck::walk::walk(scenario, engine, &out).map(|_| ()),
+        Cmd::Ci => xcheck::ci::run(),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

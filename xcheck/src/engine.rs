@@ -1,0 +1,42 @@
+//! One interface to both gait engines, in the reference's units and types,
+//! so that every tool and check drives them alike.
+
+use gait_f64::{Command, Phase, Plan, Sample};
+
+/// A walker of either engine, seen in f64.
+pub trait Engine {
+    /// `f64` or `fixed`.
+    fn name(&self) -> &'static str;
+    /// Sets the command; the engine's refusal, as text.
+    fn command(&mut self, command: Command) -> Result<(), String>;
+    /// Starts walking (or cancels a stop).
+    fn start(&mut self) -> Result<(), String>;
+    /// Asks for a stop.
+    fn stop(&mut self) -> Result<(), String>;
+    /// One tick: the sample, and the plan made at it if any.
+    fn tick(&mut self) -> (Sample, Option<Plan>);
+    /// What the walker is doing.
+    fn phase(&self) -> Phase;
+}
+
+impl Engine for gait_f64::Walker<'_> {
+    fn name(&self) -> &'static str {
+        "f64"
+    }
+    fn command(&mut self, command: Command) -> Result<(), String> {
+        gait_f64::Walker::command(self, command).map_err(|e| e.to_string())
+    }
+    fn start(&mut self) -> Result<(), String> {
+        gait_f64::Walker::start(self).map_err(|e| e.to_string())
+    }
+    fn stop(&mut self) -> Result<(), String> {
+        gait_f64::Walker::stop(self).map_err(|e| e.to_string())
+    }
+    fn tick(&mut self) -> (Sample, Option<Plan>) {
+        let t = gait_f64::Walker::tick(self);
+        (t.sample, t.plan)
+    }
+    fn phase(&self) -> Phase {
+        gait_f64::Walker::phase(self)
+    }
+}

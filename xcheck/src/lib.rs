@@ -1,0 +1,19 @@
+//! Cross-checks and tools for the gait engines: scenario files, the `walk`
+//! tool's outputs, and the CI runner.
+//!
+//! The binary `xcheck` (run as `cargo xcheck <command>`) has the commands
+//! `walk` and `ci`.
+
+pub mod ci;
+pub mod engine;
+pub mod output;
+pub mod plot;
+pub mod record;
+pub mod scenario;
+pub mod summary;
+pub mod walk;
+
+/// The README's examples, run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct ReadmeDoctests;

@@ -1,0 +1,124 @@
+//! The CSV files of `walk`, with the headers other tools rely on.
+
+use crate::record::Record;
+use gait_f64::CycleKind;
+use std::io;
+use std::path::Path;
+
+/// Header of `samples.csv`.
+pub const SAMPLES_HEADER: &str = "t,phase,support,com_x,com_y,com_vx,com_vy,yaw,zmp_x,zmp_y,left_x,left_y,left_z,left_yaw,right_x,right_y,right_z,right_yaw";
+/// Header of `footsteps.csv`.
+pub const FOOTSTEPS_HEADER: &str = "cycle,foot,t_land,x,y,yaw";
+/// Header of `cycles.csv`.
+pub const CYCLES_HEADER: &str = "cycle,kind,t_start,forward,side,turn,start_x,start_y,start_vx,start_vy,yaw_start,yaw_end,end_x,end_y,end_vx,end_vy,left_x,left_y,left_yaw,right_x,right_y,right_yaw,limited";
+
+fn writer(dir: &Path, name: &str, header: &str) -> io::Result<csv::Writer<std::fs::File>> {
+    let mut w = csv::Writer::from_path(dir.join(name))?;
+    w.write_record(header.split(','))?;
+    Ok(w)
+}
+
+fn num(v: f64) -> String {
+    format!("{v:.9}")
+}
+
+/// Writes `samples.csv`, `footsteps.csv` and `cycles.csv` into `dir`.
+pub fn write_csv(rec: &Record, dir: &Path) -> io::Result<()> {
+    let mut w = writer(dir, "samples.csv", SAMPLES_HEADER)?;
+    for s in &rec.samples {
+        let mut row = vec![
+            num(rec.time(s.tick)),
+            s.phase.name().into(),
+            s.support.name().into(),
+        ];
+        for v in [
+            s.com.position.x,
+            s.com.position.y,
+            s.com.velocity.x,
+            s.com.velocity.y,
+            s.yaw,
+            s.zmp.x,
+            s.zmp.y,
+            s.left.position.x,
+            s.left.position.y,
+            s.left.z,
+            s.left.yaw,
+            s.right.position.x,
+            s.right.position.y,
+            s.right.z,
+            s.right.yaw,
+        ] {
+            row.push(num(v));
+        }
+        w.write_record(&row)?;
+    }
+    w.flush()?;
+
+    let mut w = writer(dir, "footsteps.csv", FOOTSTEPS_HEADER)?;
+    if let Some(first) = rec.samples.first() {
+        for (foot, f) in [("left", first.left), ("right", first.right)] {
+            w.write_record([
+                "0".into(),
+                foot.into(),
+                num(rec.time(first.tick)),
+                num(f.position.x),
+                num(f.position.y),
+                num(f.yaw),
+            ])?;
+        }
+    }
+    let t = rec.cycle_time;
+    for (tick, p) in &rec.plans {
+        let t0 = rec.time(*tick) + t;
+        let mut stances = vec![("left", t0, p.left), ("right", t0 + t / 2.0, p.right)];
+        if let Some(fl) = p.final_left {
+            stances.push(("left", t0 + t, fl));
+        }
+        for (foot, when, pose) in stances {
+            w.write_record([
+                p.cycle.to_string(),
+                foot.into(),
+                num(when),
+                num(pose.position.x),
+                num(pose.position.y),
+                num(pose.yaw),
+            ])?;
+        }
+    }
+    w.flush()?;
+
+    let mut w = writer(dir, "cycles.csv", CYCLES_HEADER)?;
+    for (tick, p) in &rec.plans {
+        let kind = match p.kind() {
+            CycleKind::Walk => "walk",
+            CycleKind::Stop => "stop",
+        };
+        let mut row = vec![p.cycle.to_string(), kind.into(), num(rec.time(*tick) + t)];
+        for v in [
+            p.command.forward,
+            p.command.side,
+            p.command.turn,
+            p.start.position.x,
+            p.start.position.y,
+            p.start.velocity.x,
+            p.start.velocity.y,
+            p.yaw_start,
+            p.yaw_end(),
+            p.end.position.x,
+            p.end.position.y,
+            p.end.velocity.x,
+            p.end.velocity.y,
+            p.left.position.x,
+            p.left.position.y,
+            p.left.yaw,
+            p.right.position.x,
+            p.right.position.y,
+            p.right.yaw,
+        ] {
+            row.push(num(v));
+        }
+        row.push(p.limits.to_string());
+        w.write_record(&row)?;
+    }
+    w.flush()
+}

@@ -1,0 +1,234 @@
+//! `walk.svg` (top view, like Fig. 11) and `timeline.svg` (Figs. 7-9).
+
+use crate::record::Record;
+use gait_f64::{zmp::foot_corners, Config, Vec2};
+use plotters::prelude::*;
+use std::path::Path;
+
+type Err = Box<dyn std::error::Error>;
+
+const LEFT: RGBColor = RGBColor(31, 119, 180);
+const RIGHT: RGBColor = RGBColor(214, 39, 40);
+const COM: RGBColor = RGBColor(30, 30, 30);
+const VELOCITY: RGBColor = RGBColor(44, 160, 44);
+
+fn bounds(points: impl Iterator<Item = Vec2>) -> (f64, f64, f64, f64) {
+    let mut b = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for p in points {
+        b = (b.0.min(p.x), b.1.max(p.x), b.2.min(p.y), b.3.max(p.y));
+    }
+    b
+}
+
+/// The top view: COM path, footprints, end-velocity arrows.
+pub fn top_view(rec: &Record, config: &Config, path: &Path, title: &str) -> Result<(), Err> {
+    let (w, h) = (1200u32, 900u32);
+    let root = SVGBackend::new(path, (w, h)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let feet: Vec<_> = rec
+        .plans
+        .iter()
+        .flat_map(|(_, p)| {
+            [(true, p.left), (false, p.right)]
+                .into_iter()
+                .chain(p.final_left.map(|f| (true, f)))
+        })
+        .chain(rec.samples.first().map(|s| {
+            (
+                true,
+                gait_f64::Pose {
+                    position: s.left.position,
+                    yaw: s.left.yaw,
+                },
+            )
+        }))
+        .chain(rec.samples.first().map(|s| {
+            (
+                false,
+                gait_f64::Pose {
+                    position: s.right.position,
+                    yaw: s.right.yaw,
+                },
+            )
+        }))
+        .collect();
+    let pad = config.foot_length;
+    let (x0, x1, y0, y1) = bounds(
+        rec.samples
+            .iter()
+            .map(|s| s.com.position)
+            .chain(feet.iter().map(|f| f.1.position)),
+    );
+    let (x0, x1, y0, y1) = (x0 - pad, x1 + pad, y0 - pad, y1 + pad);
+    // Equal scales on both axes: widen the narrower range.
+    let (pw, ph) = (f64::from(w - 90), f64::from(h - 110));
+    let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
+    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let (hx, hy) = (scale * pw / 2.0, scale * ph / 2.0);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d((cx - hx)..(cx + hx), (cy - hy)..(cy + hy))?;
+    chart
+        .configure_mesh()
+        .x_desc("x (m)")
+        .y_desc("y (m)")
+        .light_line_style(WHITE.mix(0.0))
+        .draw()?;
+    for (is_left, pose) in &feet {
+        let colour = if *is_left { LEFT } else { RIGHT };
+        let mut c: Vec<(f64, f64)> = foot_corners(
+            pose.position,
+            pose.yaw,
+            config.foot_length,
+            config.foot_width,
+        )
+        .iter()
+        .map(|p| (p.x, p.y))
+        .collect();
+        c.push(c[0]);
+        chart.draw_series(std::iter::once(PathElement::new(c, colour.stroke_width(1))))?;
+    }
+    chart
+        .draw_series(LineSeries::new(
+            rec.samples
+                .iter()
+                .map(|s| (s.com.position.x, s.com.position.y)),
+            COM.stroke_width(2),
+        ))?
+        .label("COM")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], COM.stroke_width(2)));
+    chart
+        .draw_series(std::iter::once(PathElement::new(vec![], LEFT)))?
+        .label("left foot")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LEFT.stroke_width(2)));
+    chart
+        .draw_series(std::iter::once(PathElement::new(vec![], RIGHT)))?
+        .label("right foot")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RIGHT.stroke_width(2)));
+    // End-velocity arrows, 0.3 s of travel long.
+    let arrows = rec
+        .plans
+        .iter()
+        .filter(|(_, p)| p.end_velocity.norm() > 0.0)
+        .map(|(_, p)| {
+            let a = p.end.position;
+            let b = a + p.end_velocity * 0.3;
+            let d = p.end_velocity * (0.3 * 0.2);
+            let l = b - d.rotated(0.4);
+            let r = b - d.rotated(-0.4);
+            PathElement::new(
+                vec![(a.x, a.y), (b.x, b.y), (l.x, l.y), (b.x, b.y), (r.x, r.y)],
+                VELOCITY.stroke_width(1),
+            )
+        });
+    chart
+        .draw_series(arrows)?
+        .label("end velocity (0.3 s)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], VELOCITY.stroke_width(2)));
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+/// One curve of a panel: its name, colour and what it reads off a sample.
+type Curve<'a> = (&'a str, RGBColor, &'a dyn Fn(&gait_f64::Sample) -> f64);
+
+fn panel(
+    area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
+    rec: &Record,
+    title: &str,
+    unit: &str,
+    series: &[Curve],
+) -> Result<(), Err> {
+    let t1 = rec.samples.len() as f64 * rec.tick;
+    let mut lo = f64::MAX;
+    let mut hi = f64::MIN;
+    for s in &rec.samples {
+        for (_, _, f) in series {
+            lo = lo.min(f(s));
+            hi = hi.max(f(s));
+        }
+    }
+    let m = ((hi - lo) * 0.08).max(1e-3);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t1, (lo - m)..(hi + m))?;
+    chart
+        .configure_mesh()
+        .x_desc("t (s)")
+        .y_desc(unit)
+        .light_line_style(WHITE.mix(0.0))
+        .draw()?;
+    for (name, colour, f) in series {
+        let c = *colour;
+        chart
+            .draw_series(LineSeries::new(
+                rec.samples.iter().map(|s| (rec.time(s.tick), f(s))),
+                c.stroke_width(2),
+            ))?
+            .label(*name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
+/// Lateral (world y) and forward (world x) COM and feet against time
+/// (Figs. 7-8), and the foot heights (Fig. 9).
+pub fn timeline(rec: &Record, path: &Path, title: &str) -> Result<(), Err> {
+    let root = SVGBackend::new(path, (1400, 1200)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (head, body) = root.split_vertically(40);
+    head.titled(title, ("sans-serif", 22))?;
+    let areas = body.split_evenly((3, 1));
+    panel(
+        &areas[0],
+        rec,
+        "lateral (Fig. 7)",
+        "y (m)",
+        &[
+            ("COM", COM, &|s| s.com.position.y),
+            ("left foot", LEFT, &|s| s.left.position.y),
+            ("right foot", RIGHT, &|s| s.right.position.y),
+        ],
+    )?;
+    panel(
+        &areas[1],
+        rec,
+        "forward (Fig. 8)",
+        "x (m)",
+        &[
+            ("COM", COM, &|s| s.com.position.x),
+            ("left foot", LEFT, &|s| s.left.position.x),
+            ("right foot", RIGHT, &|s| s.right.position.x),
+        ],
+    )?;
+    panel(
+        &areas[2],
+        rec,
+        "foot height (Fig. 9)",
+        "z (m)",
+        &[
+            ("left foot", LEFT, &|s| s.left.z),
+            ("right foot", RIGHT, &|s| s.right.z),
+        ],
+    )?;
+    root.present()?;
+    Ok(())
+}
