@@ -489,12 +489,12 @@ fn swing_foot_seen_from_the_hip_moves_back_before_landing() {
     // A steady second half: the left foot swings; the samples just before
     // landing at the next cycle's first tick.
     let land = run.samples.len() - 1 - (run.samples.len() - 1) % (2 * n);
-    let (a, b) = (&run.samples[land - 2], &run.samples[land - 1]);
-    assert!(b.left.z > 0.0);
-    let (ha, _) = a.from_hip(&a.left);
-    let (hb, zb) = b.from_hip(&b.left);
+    let (a, b) = (&run.samples[land - 1], &run.samples[land]);
+    assert!(a.left.z > 0.0 && b.left.z == 0.0);
+    let (ha, za) = a.from_hip(&a.left);
+    let (hb, _) = b.from_hip(&b.left);
     assert!(hb.x < ha.x, "{} {}", ha.x, hb.x);
-    assert_eq!(zb, b.left.z);
+    assert_eq!(za, a.left.z);
     // Rotating the walker's frame: the same sample with the world turned.
     let turned = drive(&gait, &[(per * 6, Command::new(0.1, 0.0, 0.5), Some(true))]);
     let s = turned.samples.last().unwrap();
