@@ -94,6 +94,11 @@ impl Limits {
         self.0
     }
 
+    /// The set with these raw bits (unknown bits are dropped).
+    pub const fn from_bits(bits: u16) -> Limits {
+        Limits(bits & 0xFF)
+    }
+
     /// The names of the limits that acted.
     pub fn names(self) -> impl Iterator<Item = &'static str> {
         Limits::ALL

@@ -151,8 +151,8 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     // left foot, D to the left of it.
     let offset = Vec2::left_of(yaw_right) * (c.foot_separation / 2.0);
     let (waypoint, end_velocity, mut left) = if stop {
-        let (l, r) = gait.feet().solve_stop(start, offset);
-        (r + offset, Vec2::ZERO, l)
+        let (l, _) = gait.feet().solve_stop(start, offset);
+        (Vec2::ZERO, Vec2::ZERO, l)
     } else {
         let target = waypoint(start.position, from.yaw, command, c.cycle_time);
         let velocity = end_velocity::world(gait, command, from.yaw + turn);
@@ -191,6 +191,8 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     if !(left_ok && right_ok) {
         acted.insert(Limits::ZMP);
     }
+    // A stop's target is where its COM comes to rest, beside the right stance.
+    let waypoint = if stop { right + offset } else { waypoint };
     let final_left = stop.then(|| Pose {
         position: right + across_right * c.foot_separation,
         yaw: yaw_right,

@@ -120,10 +120,13 @@ impl StartCurve {
         self.end_speed
     }
 
-    /// The swing phase s in [0, 1] of the left foot at `t`, or `None`
-    /// before lift-off.
-    pub fn swing_phase(&self, t: f64) -> Option<f64> {
-        (t >= self.lift()).then(|| ((t - self.lift()) / (0.25 * self.cycle_time)).min(1.0))
+    /// The swing phase s in [0, 1] of the left foot at tick `step` of the
+    /// start (n ticks a step), or `None` before lift-off at 3T/4:
+    /// s = (t - 3T/4) / (T/4) = (2 step - 3n) / n, from the tick counts so
+    /// that lift-off falls on the same tick whatever the rounding of t.
+    pub fn swing_phase(&self, step: u16, ticks_per_step: u16) -> Option<f64> {
+        let (j, n) = (i32::from(step), i32::from(ticks_per_step));
+        (2 * j >= 3 * n).then(|| (f64::from(2 * j - 3 * n) / f64::from(n)).min(1.0))
     }
 
     /// The largest lateral ZMP (1.3.4) in double support: the ellipse's ZMP

@@ -333,15 +333,26 @@ impl<'g> Walker<'g> {
         }
     }
 
-    /// The sample at the clock, then one tick on.
-    pub fn tick(&mut self) -> Tick {
-        let from = match self.mode {
+    /// What the next [`Walker::tick`] will plan from, if it plans: the
+    /// planner's input, for tools that replay or check a plan.
+    pub fn planning_input(&self) -> Option<CycleStart> {
+        match self.mode {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
             Mode::Cycling if self.step == 0 && self.current.final_left.is_none() => {
                 Some(self.current.successor())
             }
             _ => None,
-        };
+        }
+    }
+
+    /// Whether a stop was asked for and is under way.
+    pub fn is_stopping(&self) -> bool {
+        self.stopping && self.mode != Mode::Standing
+    }
+
+    /// The sample at the clock, then one tick on.
+    pub fn tick(&mut self) -> Tick {
+        let from = self.planning_input();
         let plan = from.map(|from| {
             self.next = plan_cycle(self.gait, &from, self.target, self.stopping);
             self.next
@@ -424,7 +435,7 @@ impl<'g> Walker<'g> {
         sample.com = com;
         sample.zmp = crate::zmp::zmp(com.position, accel, g.omega());
         sample.zmp_point_mass = crate::zmp::zmp(com.position, accel, g.omega_point_mass());
-        if let Some(s) = g.start().swing_phase(t) {
+        if let Some(s) = g.start().swing_phase(self.step, g.ticks_per_step()) {
             sample.left = swing_foot(
                 &self.stance.left,
                 &self.next.left,

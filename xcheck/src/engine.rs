@@ -40,3 +40,27 @@ impl Engine for gait_f64::Walker<'_> {
         gait_f64::Walker::phase(self)
     }
 }
+
+impl Engine for gait_fixed::Walker<'_> {
+    fn name(&self) -> &'static str {
+        "fixed"
+    }
+    fn command(&mut self, command: Command) -> Result<(), String> {
+        let c = crate::convert::command_q(command)
+            .map_err(|a| format!("command refused: {} is not finite", a.name()))?;
+        gait_fixed::Walker::command(self, c).map_err(|e| e.to_string())
+    }
+    fn start(&mut self) -> Result<(), String> {
+        gait_fixed::Walker::start(self).map_err(|e| e.to_string())
+    }
+    fn stop(&mut self) -> Result<(), String> {
+        gait_fixed::Walker::stop(self).map_err(|e| e.to_string())
+    }
+    fn tick(&mut self) -> (Sample, Option<Plan>) {
+        let t = gait_fixed::Walker::tick(self);
+        (crate::convert::sample(t.sample), t.plan.map(crate::convert::plan))
+    }
+    fn phase(&self) -> Phase {
+        crate::convert::phase(gait_fixed::Walker::phase(self))
+    }
+}

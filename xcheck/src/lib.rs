@@ -5,6 +5,8 @@
 //! `walk` and `ci`.
 
 pub mod ci;
+pub mod compare;
+pub mod convert;
 pub mod engine;
 pub mod output;
 pub mod plot;

@@ -11,6 +11,8 @@ use std::path::{Path, PathBuf};
 pub enum EngineKind {
     /// The f64 reference.
     F64,
+    /// The Q16.16 engine, with the configuration rounded to Q16.16.
+    Fixed,
 }
 
 /// Reads a scenario file, or the built-in demo when `path` is `None`.
@@ -27,14 +29,24 @@ pub fn load(path: Option<&Path>) -> Result<Scenario, String> {
 
 /// Runs `scenario` on the chosen engine.
 pub fn record(scenario: &Scenario, engine: EngineKind) -> Result<Record, String> {
-    let gait = scenario
-        .config
-        .validate()
-        .map_err(|e| format!("config: {e}"))?;
-    let mut walker: Box<dyn Engine + '_> = match engine {
-        EngineKind::F64 => Box::new(gait_f64::Walker::new(&gait)),
-    };
-    run(scenario, &gait, walker.as_mut()).map_err(|e| e.to_string())
+    let config = |e: &dyn std::fmt::Display| format!("config: {e}");
+    match engine {
+        EngineKind::F64 => {
+            let gait = scenario.config.validate().map_err(|e| config(&e))?;
+            let mut walker = gait_f64::Walker::new(&gait);
+            run(scenario, &gait, &mut walker).map_err(|e| e.to_string())
+        }
+        EngineKind::Fixed => {
+            let fixed = crate::convert::config_q(&scenario.config)
+                .validate()
+                .map_err(|e| config(&e))?;
+            let reference = crate::convert::config(&fixed)
+                .validate()
+                .map_err(|e| config(&e))?;
+            let mut walker = gait_fixed::Walker::new(&fixed);
+            run(scenario, &reference, &mut walker as &mut dyn Engine).map_err(|e| e.to_string())
+        }
+    }
 }
 
 /// The whole `walk` command; returns the summary it printed.

@@ -1,0 +1,62 @@
+//! Walking commands: forward, side and turn speed (sec. 2.1).
+
+use fixed::types::I16F16;
+
+/// One walking command, in the robot's frame. Q16.16 values are always
+/// finite; magnitudes beyond the configured limits are clamped and the
+/// plan says so.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Command {
+    /// Forward speed FS along the heading (m/s).
+    pub forward: I16F16,
+    /// Side speed SS, + = left (m/s).
+    pub side: I16F16,
+    /// Turn speed TS, + = counter-clockwise (rad/s).
+    pub turn: I16F16,
+}
+
+/// One of the three command components.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Axis {
+    /// Forward speed.
+    Forward,
+    /// Side speed.
+    Side,
+    /// Turn speed.
+    Turn,
+}
+
+impl Axis {
+    /// Lower-case name of the component.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Axis::Forward => "forward",
+            Axis::Side => "side",
+            Axis::Turn => "turn",
+        }
+    }
+}
+
+impl Command {
+    /// Standing still.
+    pub const ZERO: Command = Command::new(I16F16::ZERO, I16F16::ZERO, I16F16::ZERO);
+
+    /// A command from its components.
+    pub const fn new(forward: I16F16, side: I16F16, turn: I16F16) -> Self {
+        Command {
+            forward,
+            side,
+            turn,
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl Command {
+    /// A command from f64 components, rounded to nearest and saturated
+    /// (host tools only); `None` if any is not finite.
+    pub fn from_f64(forward: f64, side: f64, turn: f64) -> Option<Command> {
+        let c = |v: f64| v.is_finite().then(|| I16F16::saturating_from_num(v));
+        Some(Command::new(c(forward)?, c(side)?, c(turn)?))
+    }
+}

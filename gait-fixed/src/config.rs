@@ -1,0 +1,384 @@
+//! The robot's configuration in Q16.16, and its validation into a [`Gait`]
+//! that cannot be invalid.
+//!
+//! Every constant the planner and the tick use is derived here once, in the
+//! 60-fractional-bit arithmetic of [`crate::wide`], and rounded to Q16.16:
+//! each is within 1/2 LSB of its exact value for these inputs (the tests of
+//! `xcheck` check them against the f64 reference). The plan and the tick then
+//! need no division, no square root and no hyperbolic function.
+
+use crate::math::q;
+use crate::wide::W;
+use fixed::types::I16F16;
+
+/// The most ticks in one step (T/2): bounds the tables.
+pub const MAX_TICKS_PER_STEP: u16 = 32;
+/// Table length: ticks in a cycle, plus one.
+pub const TABLE: usize = 2 * MAX_TICKS_PER_STEP as usize + 1;
+
+/// How the stance-foot yaws split the turn of a cycle (2.3.16)-(2.3.17).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
+pub enum YawSplit {
+    /// The paper's formulation: left = 1/4 a1 + 3/4 a2, right = 3/4 a1 + 1/4 a2.
+    #[default]
+    Quarter,
+    /// Both feet at the mean yaw.
+    Half,
+}
+
+/// Plain configuration values, Q16.16 in SI units. Same fields and
+/// defaults as `gait_f64::Config`, rounded to Q16.16.
+///
+/// ```
+/// let gait = gait_fixed::Config::drake().validate().unwrap();
+/// assert_eq!(gait.ticks_per_step(), 10);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[allow(missing_docs)]
+pub struct Config {
+    pub com_height: I16F16,
+    pub gravity: I16F16,
+    pub omega_factor: I16F16,
+    pub cycle_time: I16F16,
+    pub tick: I16F16,
+    pub foot_separation: I16F16,
+    pub step_height: I16F16,
+    pub yaw_split: YawSplit,
+    pub foot_length: I16F16,
+    pub foot_width: I16F16,
+    pub min_foot_gap: I16F16,
+    pub max_forward: I16F16,
+    pub max_side: I16F16,
+    pub max_turn: I16F16,
+    pub max_forward_change: I16F16,
+    pub max_side_change: I16F16,
+    pub max_turn_change: I16F16,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config::drake()
+    }
+}
+
+impl Config {
+    /// The Drake robot of the paper, with a 25 ms tick (see `gait-f64`).
+    pub const fn drake() -> Self {
+        Config {
+            com_height: I16F16::lit("0.225"),
+            gravity: I16F16::lit("9.81"),
+            omega_factor: I16F16::lit("0.7"),
+            cycle_time: I16F16::lit("0.5"),
+            tick: I16F16::lit("0.025"),
+            foot_separation: I16F16::lit("0.09"),
+            step_height: I16F16::lit("0.03"),
+            yaw_split: YawSplit::Quarter,
+            foot_length: I16F16::lit("0.10"),
+            foot_width: I16F16::lit("0.06"),
+            min_foot_gap: I16F16::lit("0.01"),
+            max_forward: I16F16::lit("0.3"),
+            max_side: I16F16::lit("0.1"),
+            max_turn: I16F16::lit("1.0"),
+            max_forward_change: I16F16::lit("0.05"),
+            max_side_change: I16F16::lit("0.05"),
+            max_turn_change: I16F16::lit("0.25"),
+        }
+    }
+
+    /// Checks every value and derives the constants and tables of the gait.
+    pub fn validate(self) -> Result<Gait, ConfigError> {
+        use Field::*;
+        let fields = [
+            (ComHeight, self.com_height),
+            (Gravity, self.gravity),
+            (OmegaFactor, self.omega_factor),
+            (CycleTime, self.cycle_time),
+            (Tick, self.tick),
+            (FootSeparation, self.foot_separation),
+            (StepHeight, self.step_height),
+            (FootLength, self.foot_length),
+            (FootWidth, self.foot_width),
+            (MinFootGap, self.min_foot_gap),
+            (MaxForward, self.max_forward),
+            (MaxSide, self.max_side),
+            (MaxTurn, self.max_turn),
+            (MaxForwardChange, self.max_forward_change),
+            (MaxSideChange, self.max_side_change),
+            (MaxTurnChange, self.max_turn_change),
+        ];
+        for (field, value) in fields {
+            let (lo, hi) = field.range();
+            if value < lo || value > hi {
+                return Err(ConfigError::new(field, Reason::OutOfRange));
+            }
+        }
+        crate::derive::derive(self)
+    }
+}
+
+/// The range of omega T/2 the engines accept.
+pub const PHASE_RANGE: (I16F16, I16F16) = (I16F16::lit("0.1"), I16F16::lit("3"));
+
+/// A configuration value.
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Field {
+    ComHeight,
+    Gravity,
+    OmegaFactor,
+    CycleTime,
+    Tick,
+    FootSeparation,
+    StepHeight,
+    FootLength,
+    FootWidth,
+    MinFootGap,
+    MaxForward,
+    MaxSide,
+    MaxTurn,
+    MaxForwardChange,
+    MaxSideChange,
+    MaxTurnChange,
+}
+
+impl Field {
+    /// The accepted range, inclusive: the same numbers as `gait-f64`.
+    pub const fn range(self) -> (I16F16, I16F16) {
+        match self {
+            Field::ComHeight => (I16F16::lit("0.05"), I16F16::lit("2")),
+            Field::Gravity => (I16F16::lit("1"), I16F16::lit("30")),
+            Field::OmegaFactor => (I16F16::lit("0.1"), I16F16::lit("1.5")),
+            Field::CycleTime => (I16F16::lit("0.1"), I16F16::lit("4")),
+            Field::Tick => (I16F16::lit("0.001"), I16F16::lit("1")),
+            Field::FootSeparation => (I16F16::lit("0.02"), I16F16::lit("0.5")),
+            Field::StepHeight => (I16F16::lit("0"), I16F16::lit("0.2")),
+            Field::FootLength => (I16F16::lit("0.01"), I16F16::lit("0.5")),
+            Field::FootWidth => (I16F16::lit("0.01"), I16F16::lit("0.3")),
+            Field::MinFootGap => (I16F16::lit("0"), I16F16::lit("0.2")),
+            Field::MaxForward => (I16F16::lit("0"), I16F16::lit("2")),
+            Field::MaxSide => (I16F16::lit("0"), I16F16::lit("1")),
+            Field::MaxTurn => (I16F16::lit("0"), I16F16::lit("4")),
+            Field::MaxForwardChange => (I16F16::lit("0.001"), I16F16::lit("2")),
+            Field::MaxSideChange => (I16F16::lit("0.001"), I16F16::lit("1")),
+            Field::MaxTurnChange => (I16F16::lit("0.001"), I16F16::lit("4")),
+        }
+    }
+
+    /// The name of the field as written in configuration files.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Field::ComHeight => "com_height",
+            Field::Gravity => "gravity",
+            Field::OmegaFactor => "omega_factor",
+            Field::CycleTime => "cycle_time",
+            Field::Tick => "tick",
+            Field::FootSeparation => "foot_separation",
+            Field::StepHeight => "step_height",
+            Field::FootLength => "foot_length",
+            Field::FootWidth => "foot_width",
+            Field::MinFootGap => "min_foot_gap",
+            Field::MaxForward => "max_forward",
+            Field::MaxSide => "max_side",
+            Field::MaxTurn => "max_turn",
+            Field::MaxForwardChange => "max_forward_change",
+            Field::MaxSideChange => "max_side_change",
+            Field::MaxTurnChange => "max_turn_change",
+        }
+    }
+}
+
+/// Why a configuration value was rejected (as in `gait-f64`; Q16.16 values
+/// are always finite, so there is no `NotFinite`).
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reason {
+    /// Outside [`Field::range`].
+    OutOfRange,
+    /// omega T/2 outside [`PHASE_RANGE`].
+    PendulumPhase,
+    /// T/2 / tick is not between 2 and [`MAX_TICKS_PER_STEP`].
+    TickCount,
+    /// The tick does not divide T/2 (to one LSB per tick).
+    TickDoesNotDivideStep,
+    /// foot_width + min_foot_gap exceeds foot_separation.
+    FeetTooClose,
+    /// max_turn * T exceeds pi/2 rad per cycle.
+    TurnPerCycle,
+    /// No elliptic start curve joins the pendulum before 3T/4.
+    StartCurveInfeasible,
+    /// The start curve's ZMP leaves the feet.
+    StartZmpOutside,
+}
+
+impl Reason {
+    /// A short explanation.
+    pub const fn describe(self) -> &'static str {
+        match self {
+            Reason::OutOfRange => "is outside its accepted range",
+            Reason::PendulumPhase => "gives omega*T/2 outside [0.1, 3]",
+            Reason::TickCount => "gives fewer than 2 or more than 32 ticks per step",
+            Reason::TickDoesNotDivideStep => "does not divide half the cycle time",
+            Reason::FeetTooClose => "plus foot_width exceeds foot_separation",
+            Reason::TurnPerCycle => "times cycle_time exceeds pi/2 rad per cycle",
+            Reason::StartCurveInfeasible => "admits no start curve",
+            Reason::StartZmpOutside => "is too small for the start step's ZMP",
+        }
+    }
+}
+
+/// A rejected configuration: which field, and why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ConfigError {
+    /// The value at fault.
+    pub field: Field,
+    /// What is wrong with it.
+    pub reason: Reason,
+}
+
+impl ConfigError {
+    pub(crate) const fn new(field: Field, reason: Reason) -> Self {
+        ConfigError { field, reason }
+    }
+}
+
+impl core::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{} {}", self.field.name(), self.reason.describe())?;
+        if self.reason == Reason::OutOfRange {
+            let (lo, hi) = self.field.range();
+            write!(f, " [{lo}, {hi}]")?;
+        }
+        Ok(())
+    }
+}
+
+/// The constants of the foot solve (2.3.5)-(2.3.14) in the cycle's local
+/// frame (positions relative to the COM at the cycle start), see
+/// [`crate::foot_solve`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FootConstants {
+    /// L = walk_l[0] xe + walk_l[1] ve + walk_l[2] v0 (row 1 of A^-1 B).
+    pub walk_l: [I16F16; 3],
+    /// R = walk_r[0] xe + walk_r[1] ve + walk_r[2] L + walk_r[3] v0.
+    pub walk_r: [I16F16; 4],
+    /// Stop: L = stop_l[0] delta + stop_l[1] v0.
+    pub stop_l: [I16F16; 2],
+    /// Stop: R = stop_r[0] L + stop_r[1] v0 + stop_r[2] delta.
+    pub stop_r: [I16F16; 3],
+}
+
+/// Per-tick tables on the control grid, index j = 0..=2n over one cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tables {
+    /// cosh(w t_j).
+    pub cosh: [I16F16; TABLE],
+    /// sinh(w t_j) / w.
+    pub sinh_over_omega: [I16F16; TABLE],
+    /// w sinh(w t_j).
+    pub omega_sinh: [I16F16; TABLE],
+    /// Swing cubic 3 s^2 - 2 s^3 at s = i/n, i = 0..=n.
+    pub blend: [I16F16; TABLE],
+    /// Swing height 16 h s^2 (1-s)^2 at s = i/n.
+    pub height: [I16F16; TABLE],
+    /// Start step: lateral COM offset from the midpoint (+ left).
+    pub start_y: [I16F16; TABLE],
+    /// Start step: lateral COM velocity.
+    pub start_v: [I16F16; TABLE],
+    /// Start step: lateral model ZMP (1.3.4).
+    pub start_zmp: [I16F16; TABLE],
+    /// Start step: lateral point-mass ZMP.
+    pub start_zmp_point_mass: [I16F16; TABLE],
+    /// Start step: the left foot's swing cubic (0 before lift-off).
+    pub start_blend: [I16F16; TABLE],
+    /// Start step: the left foot's height.
+    pub start_height: [I16F16; TABLE],
+}
+
+/// A validated configuration and everything derived from it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Gait {
+    pub(crate) config: Config,
+    pub(crate) omega: I16F16,
+    pub(crate) cosh: I16F16,
+    pub(crate) sinh: I16F16,
+    pub(crate) ticks_per_step: u16,
+    pub(crate) tick: I16F16,
+    /// 2^32 / (2n): angle-unit fraction of a tick in a cycle, Q0.32.
+    pub(crate) tick_fraction: u32,
+    /// T * 2^32 / (2 pi), Q16.16 bits: angle units per rad/s of turn.
+    pub(crate) turn_units_per_rate: i64,
+    /// w T (1 + c) / (4 s): v_f per m/s of FS (2.2.2.3).
+    pub(crate) forward_gain: I16F16,
+    /// w D (c - 1) / (2 s): v_y at SS = 0 (2.2.1.3).
+    pub(crate) lateral_speed: I16F16,
+    /// 1 - f^2: the point-mass ZMP's share of the COM offset.
+    pub(crate) point_mass_share: I16F16,
+    /// foot_width + min_foot_gap.
+    pub(crate) spacing: I16F16,
+    /// Tick index at which the start step's left foot lifts.
+    pub(crate) start_lift: u16,
+    /// The start's merge time T_m (s).
+    pub(crate) start_merge: I16F16,
+    pub(crate) feet: FootConstants,
+    pub(crate) tables: Tables,
+}
+
+impl Gait {
+    /// The configuration values.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+    /// omega = sqrt(g/H) * factor (1/s).
+    pub fn omega(&self) -> I16F16 {
+        self.omega
+    }
+    /// cosh(omega T/2).
+    pub fn cosh(&self) -> I16F16 {
+        self.cosh
+    }
+    /// sinh(omega T/2).
+    pub fn sinh(&self) -> I16F16 {
+        self.sinh
+    }
+    /// Ticks in one step (T/2).
+    pub fn ticks_per_step(&self) -> u16 {
+        self.ticks_per_step
+    }
+    /// Ticks in one cycle.
+    pub fn ticks_per_cycle(&self) -> u16 {
+        2 * self.ticks_per_step
+    }
+    /// The tick the tables use, T/(2n), rounded (s).
+    pub fn tick(&self) -> I16F16 {
+        self.tick
+    }
+    /// The start step's merge time T_m (s).
+    pub fn start_merge(&self) -> I16F16 {
+        self.start_merge
+    }
+    /// v_y of (2.2.1.3) at SS = 0: the lateral speed at each cycle start.
+    pub fn lateral_speed(&self) -> I16F16 {
+        self.lateral_speed
+    }
+    /// The foot-solve constants.
+    pub fn feet(&self) -> &FootConstants {
+        &self.feet
+    }
+    /// The per-tick tables.
+    pub fn tables(&self) -> &Tables {
+        &self.tables
+    }
+    /// Centre-to-centre lateral distance the feet keep: width + gap.
+    pub fn min_foot_spacing(&self) -> I16F16 {
+        self.spacing
+    }
+}
+
+/// A Q16.16 constant from a `W`, or the error.
+pub(crate) fn narrow(w: Option<W>, field: Field, reason: Reason) -> Result<I16F16, ConfigError> {
+    w.and_then(W::to_q16).ok_or(ConfigError::new(field, reason))
+}
+
+/// Zero tables.
+pub(crate) const ZERO_TABLE: [I16F16; TABLE] = [q(0); TABLE];

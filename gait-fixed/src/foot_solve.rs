@@ -1,0 +1,56 @@
+//! Stance positions from the 2x2 system (2.3.5)-(2.3.14), in the cycle's
+//! local frame.
+//!
+//! With positions taken relative to the COM at the cycle start (x0 = 0), the
+//! x0 terms of B (2.3.12)-(2.3.13) vanish and row 1 of A^-1 B is
+//! L = m11 xe + m12 ve - (m11 k2 + m12 k1) v0, k1 = c^2 + s^2, k2 = 2cs/w.
+//! The right stance follows from the divergent component xi = x + v/w (see
+//! `gait-f64`'s `foot_solve`): R = xi_e/(1 - e) - e L - e^2 v0 / (w(1 - e)),
+//! e = c + s, for the L actually placed; for the stop,
+//! R = (1 - e) L + e v0 / w - delta / e.
+//! Local coordinates keep every product small (the bound of
+//! [`crate::math`]) and make the result independent of how far the robot
+//! is from the origin. Method: constants from validation, one exact sum of
+//! products per component, one rounding. Error: 1/2 LSB of rounding and
+//! 1/2 LSB of each constant times the local inputs (below 1 m): under 1 LSB.
+
+use crate::config::FootConstants;
+use crate::math::Acc;
+use crate::vec2::Vec2;
+use fixed::types::I16F16;
+
+fn each(f: impl Fn(fn(&Vec2) -> I16F16) -> I16F16) -> Vec2 {
+    Vec2::new(f(|v| v.x), f(|v| v.y))
+}
+
+/// Local left stance of a walking cycle: end position `xe` (local), end
+/// velocity `ve`, start velocity `v0`.
+pub fn left(k: &FootConstants, xe: Vec2, ve: Vec2, v0: Vec2) -> Vec2 {
+    let [a, b, c] = k.walk_l;
+    each(|p| Acc::ZERO.mul(a, p(&xe)).mul(b, p(&ve)).mul(c, p(&v0)).round())
+}
+
+/// Local right stance of a walking cycle given the local left stance `l`.
+pub fn right(k: &FootConstants, xe: Vec2, ve: Vec2, l: Vec2, v0: Vec2) -> Vec2 {
+    let [a, b, c, d] = k.walk_r;
+    each(|p| {
+        Acc::ZERO
+            .mul(a, p(&xe))
+            .mul(b, p(&ve))
+            .mul(c, p(&l))
+            .mul(d, p(&v0))
+            .round()
+    })
+}
+
+/// Local left stance of a stop cycle ending at rest at R + `delta`.
+pub fn left_stop(k: &FootConstants, delta: Vec2, v0: Vec2) -> Vec2 {
+    let [a, b] = k.stop_l;
+    each(|p| Acc::ZERO.mul(a, p(&delta)).mul(b, p(&v0)).round())
+}
+
+/// Local right stance of a stop cycle given the local left stance `l`.
+pub fn right_stop(k: &FootConstants, delta: Vec2, l: Vec2, v0: Vec2) -> Vec2 {
+    let [a, b, c] = k.stop_r;
+    each(|p| Acc::ZERO.mul(a, p(&l)).mul(b, p(&v0)).mul(c, p(&delta)).round())
+}

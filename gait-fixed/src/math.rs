@@ -1,0 +1,142 @@
+//! The arithmetic every per-cycle and per-tick computation uses.
+//!
+//! Quantities are Q16.16 (`I16F16`): 1 LSB = 2^-16 = 15.3 µm, 15.3 µrad.
+//! Unit vectors and polynomial values are Q2.30 (`I2F30`). A sum of
+//! products is accumulated exactly in Q32.32 ([`Acc`], an `i64` holding
+//! `I32F32` bits) and rounded once, to nearest, so each computed quantity
+//! carries at most 1/2 LSB of rounding, unbiased (the `fixed` crate's own
+//! multiply truncates towards minus infinity, which drifts over long walks).
+//!
+//! Overflow: a Q16.16 × Q16.16 product is below 2^62 and a Q16.16 × Q2.30
+//! product (shifted to Q32.32) below 2^48. Every sum [`Acc`] forms adds at
+//! most six products of *local* quantities (offsets from a stance or from
+//! the cycle start, velocities, configuration constants), all below 2^24
+//! in bits (256 m, 256 m/s) by the bounds [`crate::Config::validate`]
+//! enforces and the speed limits, so the sums stay below 2^51: [`Acc`]
+//! adds with `wrapping_add`, which cannot wrap there, and behaves the same
+//! in debug and release. The one narrowing, [`Acc::round`], saturates.
+//! World positions enter only through additions, which saturate
+//! ([`add`]): the engine works to +-32 km from the origin.
+
+use fixed::types::{I16F16, I2F30};
+
+/// Q16.16 from raw bits.
+pub const fn q(bits: i32) -> I16F16 {
+    I16F16::from_bits(bits)
+}
+
+/// Saturating Q16.16 addition (world positions).
+pub fn add(a: I16F16, b: I16F16) -> I16F16 {
+    a.saturating_add(b)
+}
+
+/// Saturating Q16.16 subtraction.
+pub fn sub(a: I16F16, b: I16F16) -> I16F16 {
+    a.saturating_sub(b)
+}
+
+/// A sum of products, exact in Q32.32.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Acc(i64);
+
+impl Acc {
+    /// Zero.
+    pub const ZERO: Acc = Acc(0);
+
+    /// Starts from a Q16.16 value.
+    pub const fn from(a: I16F16) -> Acc {
+        Acc((a.to_bits() as i64) << 16)
+    }
+
+    /// Adds `a * b` (Q16.16 × Q16.16), exactly.
+    #[must_use]
+    pub const fn mul(self, a: I16F16, b: I16F16) -> Acc {
+        Acc(self.0.wrapping_add(a.to_bits() as i64 * b.to_bits() as i64))
+    }
+
+    /// Adds `a * u` (Q16.16 × Q2.30), rounded to Q32.32 (2^-32: 0.00003 LSB).
+    #[must_use]
+    pub const fn mul30(self, a: I16F16, u: I2F30) -> Acc {
+        let p = a.to_bits() as i64 * u.to_bits() as i64;
+        Acc(self.0.wrapping_add((p + (1 << 13)) >> 14))
+    }
+
+    /// Adds a Q16.16 value.
+    #[must_use]
+    pub const fn add(self, a: I16F16) -> Acc {
+        Acc(self.0.wrapping_add((a.to_bits() as i64) << 16))
+    }
+
+    /// Adds a raw Q32.32 value.
+    #[must_use]
+    pub const fn add_wide(self, wide: i64) -> Acc {
+        Acc(self.0.wrapping_add(wide))
+    }
+
+    /// The raw Q32.32 sum.
+    pub const fn wide(self) -> i64 {
+        self.0
+    }
+
+    /// Rounds to the nearest Q16.16 (ties towards +infinity), saturating.
+    pub fn round(self) -> I16F16 {
+        let r = (self.0 >> 16) + ((self.0 >> 15) & 1);
+        q(az::saturating_cast(r))
+    }
+}
+
+/// `a * b`, rounded to nearest.
+pub fn mul(a: I16F16, b: I16F16) -> I16F16 {
+    Acc::ZERO.mul(a, b).round()
+}
+
+/// `a * u` for a Q2.30 factor, rounded to nearest.
+pub fn mul30(a: I16F16, u: I2F30) -> I16F16 {
+    Acc::ZERO.mul30(a, u).round()
+}
+
+/// `value` clamped to `[lo, hi]`; the flag says whether it acted.
+pub fn clamp(value: I16F16, lo: I16F16, hi: I16F16) -> (I16F16, bool) {
+    if value > hi {
+        (hi, true)
+    } else if value < lo {
+        (lo, true)
+    } else {
+        (value, false)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounding_is_to_nearest_and_unbiased_on_halves_up() {
+        // 1.5 LSB * 1.0 = 1.5 LSB -> 2 LSB; -1.5 LSB -> -1 LSB (ties up).
+        let one = I16F16::ONE;
+        assert_eq!(Acc::ZERO.mul(q(1), one).round(), q(1));
+        let half = Acc::ZERO.add_wide(3 << 15);
+        assert_eq!(half.round(), q(2));
+        assert_eq!(Acc::ZERO.add_wide(-(3 << 15)).round(), q(-1));
+        // 3 * 0.5 LSB exact in the accumulator, one rounding at the end.
+        let h = q(1 << 15); // 0.5
+        let a = Acc::ZERO.mul(q(1), h).mul(q(1), h).mul(q(1), h);
+        assert_eq!(a.round(), q(2));
+    }
+
+    #[test]
+    fn products_match_exact_rationals_to_half_an_lsb() {
+        for (a, b) in [(12345, -67890), (1 << 20, 3), (-7, -7), (65536 * 3, 21845)] {
+            // In units of 2^-32: |got * 2^16 - a b| <= 2^15.
+            let exact = i64::from(a) * i64::from(b);
+            let got = i64::from(mul(q(a), q(b)).to_bits()) << 16;
+            assert!((got - exact).abs() <= 1 << 15, "{a} {b}");
+        }
+    }
+
+    #[test]
+    fn narrowing_saturates() {
+        assert_eq!(Acc::ZERO.mul(I16F16::MAX, I16F16::MAX).round(), I16F16::MAX);
+        assert_eq!(Acc::ZERO.mul(I16F16::MAX, I16F16::MIN).round(), I16F16::MIN);
+    }
+}

@@ -1,0 +1,69 @@
+//! The COM on the stance feet of one cycle, on the tick grid (1.3.2, 1.3.3).
+//!
+//! With the cycle's start state (x0, v0), stances L and R, and the tables
+//! C_j = cosh(w t_j), S_j/w and w S_j at t_j = j T/(2n), the closed form
+//! over the first step (j <= n) is
+//! x = L + (x0 - L) C_j + v0 S_j/w, v = (x0 - L) w S_j + v0 C_j,
+//! and over the second (j = n + i), composing the two steps (2.3.1)-(2.3.4),
+//! x = R + (L - R) C_i + (x0 - L) C_j + v0 S_j/w,
+//! v = (L - R) w S_i + (x0 - L) w S_j + v0 C_j.
+//! Method: three exact products per component, one rounding ([`Acc`]).
+//! Error: 1/2 LSB of rounding plus the tables' 1/2 LSB times the offsets
+//! (below 1 m), so under 1 LSB; the offsets are local (below 2^24 bits),
+//! which is the bound [`crate::math`] relies on.
+
+use crate::config::Gait;
+use crate::math::{add, sub, Acc};
+use crate::vec2::Vec2;
+use fixed::types::I16F16;
+
+/// Position and velocity of the centre of mass in the world frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct ComState {
+    /// Position (m).
+    pub position: Vec2,
+    /// Velocity (m/s).
+    pub velocity: Vec2,
+}
+
+impl ComState {
+    /// A state from position and velocity.
+    pub const fn new(position: Vec2, velocity: Vec2) -> Self {
+        ComState { position, velocity }
+    }
+}
+
+fn axis(g: &Gait, j: usize, x0: I16F16, v0: I16F16, l: I16F16, r: I16F16) -> (I16F16, I16F16) {
+    let t = &g.tables;
+    let n = usize::from(g.ticks_per_step);
+    let off = sub(x0, l);
+    if j <= n {
+        let x = Acc::ZERO.mul(off, t.cosh[j]).mul(v0, t.sinh_over_omega[j]).round();
+        let v = Acc::ZERO.mul(off, t.omega_sinh[j]).mul(v0, t.cosh[j]).round();
+        (add(l, x), v)
+    } else {
+        let i = j - n;
+        let step = sub(l, r);
+        let x = Acc::ZERO
+            .mul(step, t.cosh[i])
+            .mul(off, t.cosh[j])
+            .mul(v0, t.sinh_over_omega[j])
+            .round();
+        let v = Acc::ZERO
+            .mul(step, t.omega_sinh[i])
+            .mul(off, t.omega_sinh[j])
+            .mul(v0, t.cosh[j])
+            .round();
+        (add(r, x), v)
+    }
+}
+
+/// The COM at tick `j` (0..=2n) of a cycle that starts at `start` on the
+/// stances `left` (first step) and `right` (second step). `j` past 2n reads
+/// as 2n.
+pub fn at(g: &Gait, j: u16, start: ComState, left: Vec2, right: Vec2) -> ComState {
+    let j = usize::from(j.min(g.ticks_per_cycle()));
+    let (px, vx) = axis(g, j, start.position.x, start.velocity.x, left.x, right.x);
+    let (py, vy) = axis(g, j, start.position.y, start.velocity.y, left.y, right.y);
+    ComState::new(Vec2::new(px, py), Vec2::new(vx, vy))
+}

@@ -1,0 +1,207 @@
+//! The plan of one gait cycle (sec. 2.1-2.3), as in `gait-f64`'s `plan`:
+//! made at the start of cycle k for cycle k+1 from the command then and the
+//! COM state predicted for the end of cycle k.
+//!
+//! All work is in the cycle's local frame (relative to the COM at its
+//! start), then moved to the world with saturating additions.
+//! Per plan: four sine/cosine pairs, one sinc, about 60 products, no
+//! division.
+
+use crate::command::Command;
+use crate::config::Gait;
+use crate::limits::{self, Limits};
+use crate::pendulum::{self, ComState};
+use crate::trig::{turn_units, Angle};
+use crate::vec2::{Unit, Vec2};
+use crate::{end_velocity, foot_solve, waypoint, yaw, zmp};
+
+/// A foot's place on the ground: position and yaw.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Pose {
+    /// Centre of the foot (m).
+    pub position: Vec2,
+    /// Yaw.
+    pub yaw: Angle,
+}
+
+/// What a cycle does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CycleKind {
+    /// A walking cycle.
+    Walk,
+    /// The last cycle before standing.
+    Stop,
+}
+
+/// What the planner needs to know about the cycle before the one it plans.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct CycleStart {
+    /// Index of the cycle to plan.
+    pub cycle: u32,
+    /// The COM state at the start of the cycle to plan.
+    pub state: ComState,
+    /// COM yaw at that moment.
+    pub yaw: Angle,
+    /// The command of the previous cycle, after limits.
+    pub command: Command,
+    /// The right stance of the previous cycle.
+    pub right: Pose,
+}
+
+/// The plan of one cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Plan {
+    /// Index of the cycle.
+    pub cycle: u32,
+    /// The command used, after limits.
+    pub command: Command,
+    /// COM state at the cycle's start.
+    pub start: ComState,
+    /// COM yaw at the start, a1.
+    pub yaw_start: Angle,
+    /// The turn of the cycle, a2 - a1 = TS T, in angle units (2^32 a turn).
+    pub turn: i32,
+    /// The COM target at the end of the cycle.
+    pub waypoint: Vec2,
+    /// The COM target velocity at the end of the cycle (2.2.3.1).
+    pub end_velocity: Vec2,
+    /// Left stance, on the ground during the first half.
+    pub left: Pose,
+    /// Right stance, on the ground during the second half.
+    pub right: Pose,
+    /// COM state at mid-cycle, given the stances.
+    pub mid: ComState,
+    /// COM state at the end, given the stances.
+    pub end: ComState,
+    /// For a stop cycle, where the left foot lands at the end of the cycle.
+    pub final_left: Option<Pose>,
+    /// The limits that acted.
+    pub limits: Limits,
+}
+
+impl Plan {
+    /// Walk or stop.
+    pub fn kind(&self) -> CycleKind {
+        if self.final_left.is_some() {
+            CycleKind::Stop
+        } else {
+            CycleKind::Walk
+        }
+    }
+
+    /// COM yaw at the end, a2.
+    pub fn yaw_end(&self) -> Angle {
+        self.yaw_start.offset(self.turn)
+    }
+
+    /// What the planner needs for the next cycle, predicted from this plan.
+    pub fn successor(&self) -> CycleStart {
+        CycleStart {
+            cycle: self.cycle.wrapping_add(1),
+            state: self.end,
+            yaw: self.yaw_end(),
+            command: self.command,
+            right: self.right,
+        }
+    }
+}
+
+/// Moves `foot` along `across` so that it is at least `spacing` on the
+/// positive side of `other`; returns whether it moved.
+fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: fixed::types::I16F16) -> bool {
+    let gap = foot.minus(other).along(across);
+    if gap < spacing {
+        *foot = foot.plus(Vec2::of_unit(across, spacing.saturating_sub(gap)));
+        true
+    } else {
+        false
+    }
+}
+
+/// Plans the cycle that starts at `from`, heading for `target` (or for a
+/// stop when `stopping`), as `gait_f64::plan_cycle` does.
+pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: bool) -> Plan {
+    let c = &gait.config;
+    let mut acted = Limits::NONE;
+    let wanted = if stopping { Command::ZERO } else { target };
+    let command = limits::command(gait, wanted, from.command, &mut acted);
+    let stop = stopping && command == Command::ZERO;
+    let start = from.state;
+    let origin = start.position;
+    let v0 = start.velocity;
+    let turn = turn_units(command.turn, gait.turn_units_per_rate);
+    let (yaw_left, yaw_right) = yaw::stance(from.yaw, turn, c.yaw_split);
+    let yaw_end = from.yaw.offset(turn);
+    let across_left = Unit::of(yaw_left).left();
+    let across_right = Unit::of(yaw_right).left();
+    let offset = Vec2::of_unit(across_right, c.foot_separation / 2);
+    let k = &gait.feet;
+    let (chord, end_velocity) = if stop {
+        (Vec2::ZERO, Vec2::ZERO)
+    } else {
+        (
+            waypoint::chord(c.cycle_time, from.yaw, command, turn),
+            end_velocity::world(gait, command, yaw_end),
+        )
+    };
+    let local_left = if stop {
+        foot_solve::left_stop(k, offset, v0)
+    } else {
+        foot_solve::left(k, chord, end_velocity, v0)
+    };
+    let mut left = origin.plus(local_left);
+    let spacing = gait.spacing;
+    acted.flag(
+        Limits::FOOT_GAP,
+        keep_gap(&mut left, from.right.position, across_left, spacing),
+    );
+    let local_left = left.minus(origin);
+    let local_right = if stop {
+        foot_solve::right_stop(k, offset, local_left, v0)
+    } else {
+        foot_solve::right(k, chord, end_velocity, local_left, v0)
+    };
+    let mut mirrored = origin.plus(local_right).neg();
+    acted.flag(
+        Limits::FOOT_GAP,
+        keep_gap(&mut mirrored, left.neg(), across_right, spacing),
+    );
+    let right = mirrored.neg();
+    let n = gait.ticks_per_step;
+    let mid = pendulum::at(gait, n, start, left, right);
+    let end = pendulum::at(gait, 2 * n, start, left, right);
+    let share = gait.point_mass_share;
+    let (len, wid) = (c.foot_length, c.foot_width);
+    let on = |yaw: Angle, stance: Vec2, a: Vec2, b: Vec2| {
+        let h = Unit::of(yaw);
+        zmp::on_foot(share, a.minus(stance), h, len, wid) && zmp::on_foot(share, b.minus(stance), h, len, wid)
+    };
+    let ok = on(yaw_left, left, start.position, mid.position) && on(yaw_right, right, mid.position, end.position);
+    acted.flag(Limits::ZMP, !ok);
+    let waypoint = if stop { right.plus(offset) } else { origin.plus(chord) };
+    let final_left = stop.then(|| Pose {
+        position: right.plus(Vec2::of_unit(across_right, c.foot_separation)),
+        yaw: yaw_right,
+    });
+    Plan {
+        cycle: from.cycle,
+        command,
+        start,
+        yaw_start: from.yaw,
+        turn,
+        waypoint,
+        end_velocity,
+        left: Pose {
+            position: left,
+            yaw: yaw_left,
+        },
+        right: Pose {
+            position: right,
+            yaw: yaw_right,
+        },
+        mid,
+        end,
+        final_left,
+        limits: acted,
+    }
+}

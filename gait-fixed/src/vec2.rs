@@ -1,0 +1,93 @@
+//! A plane vector in the world frame (x forward, y left), Q16.16.
+
+use crate::math::{add, sub, Acc};
+use fixed::types::{I16F16, I2F30};
+
+/// A 2-D vector of Q16.16 components.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Vec2 {
+    /// Forward component (world x).
+    pub x: I16F16,
+    /// Left component (world y).
+    pub y: I16F16,
+}
+
+/// A unit vector (cos, sin) in Q2.30.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Unit {
+    /// cos of the angle.
+    pub cos: I2F30,
+    /// sin of the angle.
+    pub sin: I2F30,
+}
+
+impl Unit {
+    /// The heading of `angle`.
+    pub fn of(angle: crate::trig::Angle) -> Unit {
+        let (sin, cos) = angle.sin_cos();
+        Unit { cos, sin }
+    }
+
+    /// The unit vector 90 degrees to the left.
+    pub fn left(self) -> Unit {
+        Unit {
+            cos: -self.sin,
+            sin: self.cos,
+        }
+    }
+}
+
+impl Vec2 {
+    /// The zero vector.
+    pub const ZERO: Vec2 = Vec2::new(I16F16::ZERO, I16F16::ZERO);
+
+    /// A vector from its components.
+    pub const fn new(x: I16F16, y: I16F16) -> Self {
+        Vec2 { x, y }
+    }
+
+    /// Saturating sum.
+    #[must_use]
+    pub fn plus(self, o: Vec2) -> Vec2 {
+        Vec2::new(add(self.x, o.x), add(self.y, o.y))
+    }
+
+    /// Saturating difference.
+    #[must_use]
+    pub fn minus(self, o: Vec2) -> Vec2 {
+        Vec2::new(sub(self.x, o.x), sub(self.y, o.y))
+    }
+
+    /// Negation (saturating at the most negative value).
+    #[must_use]
+    pub fn neg(self) -> Vec2 {
+        Vec2::new(self.x.saturating_neg(), self.y.saturating_neg())
+    }
+
+    /// Rotated counter-clockwise by the angle of `u`.
+    #[must_use]
+    pub fn rotated(self, u: Unit) -> Vec2 {
+        Vec2::new(
+            Acc::ZERO.mul30(self.x, u.cos).mul30(self.y, -u.sin).round(),
+            Acc::ZERO.mul30(self.x, u.sin).mul30(self.y, u.cos).round(),
+        )
+    }
+
+    /// The component along `u`.
+    pub fn along(self, u: Unit) -> I16F16 {
+        Acc::ZERO.mul30(self.x, u.cos).mul30(self.y, u.sin).round()
+    }
+
+    /// `u` scaled by `k`.
+    pub fn of_unit(u: Unit, k: I16F16) -> Vec2 {
+        Vec2::new(crate::math::mul30(k, u.cos), crate::math::mul30(k, u.sin))
+    }
+}
+
+#[cfg(feature = "std")]
+impl Vec2 {
+    /// The components as f64 (host tools only).
+    pub fn to_f64(self) -> (f64, f64) {
+        (self.x.to_num(), self.y.to_num())
+    }
+}

@@ -1,0 +1,418 @@
+//! The walker: start, command, stop, and a sample at every control tick,
+//! as `gait-f64`'s `walker`. A tick is a handful of table reads and about
+//! twenty products; a plan runs at the first tick of each cycle.
+
+use crate::command::Command;
+use crate::config::Gait;
+use crate::pendulum::{self, ComState};
+use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
+use crate::swing::{self, Foot};
+use crate::trig::Angle;
+use crate::vec2::{Unit, Vec2};
+use crate::{start, yaw, zmp};
+use fixed::types::I16F16;
+
+/// What the walker is doing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Phase {
+    /// Both feet down, COM at rest between them.
+    Standing,
+    /// The start step (sec. 2.5).
+    Starting,
+    /// Walking cycles.
+    Walking,
+    /// A stop was asked for: walking to a standstill, then the stop cycle.
+    Stopping,
+}
+
+/// Which feet carry the robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Support {
+    /// Left foot only.
+    Left,
+    /// Right foot only.
+    Right,
+    /// Both feet.
+    Double,
+}
+
+/// Everything the robot needs at one control tick.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Sample {
+    /// Ticks since the walker was made.
+    pub tick: u32,
+    /// What the walker is doing.
+    pub phase: Phase,
+    /// Which feet carry the robot.
+    pub support: Support,
+    /// COM position and velocity.
+    pub com: ComState,
+    /// COM yaw (2.3.15).
+    pub yaw: Angle,
+    /// ZMP of the model (1.3.4).
+    pub zmp: Vec2,
+    /// ZMP with the point-mass sqrt(g/H), without the omega factor.
+    pub zmp_point_mass: Vec2,
+    /// Left foot.
+    pub left: Foot,
+    /// Right foot.
+    pub right: Foot,
+}
+
+impl Sample {
+    /// A foot seen from the hip (Fig. 10): its position minus the COM, in the
+    /// body frame (x forward, y left), and its height.
+    pub fn from_hip(&self, foot: &Foot) -> (Vec2, I16F16) {
+        let back = Unit::of(Angle(self.yaw.0.wrapping_neg()));
+        (foot.position.minus(self.com.position).rotated(back), foot.z)
+    }
+}
+
+/// The output of one tick.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Tick {
+    /// The sample at the tick.
+    pub sample: Sample,
+    /// The plan made at this tick, if one was.
+    pub plan: Option<Plan>,
+}
+
+/// Why the walker refused a request. The walker's state is unchanged.
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WalkError {
+    /// `start` while already moving (and no stop to cancel).
+    AlreadyMoving,
+    /// `start` after the stop cycle was planned: it cannot be undone.
+    StopCommitted,
+    /// `stop` while standing.
+    NotMoving,
+    /// `stop` while already stopping.
+    AlreadyStopping,
+}
+
+impl core::fmt::Display for WalkError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            WalkError::AlreadyMoving => "start refused: the robot is already walking",
+            WalkError::StopCommitted => "start refused: the stop cycle is planned",
+            WalkError::NotMoving => "stop refused: the robot is standing",
+            WalkError::AlreadyStopping => "stop refused: already stopping",
+        })
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct Stance {
+    left: Pose,
+    right: Pose,
+    com: Vec2,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Mode {
+    Standing,
+    Starting,
+    Cycling,
+}
+
+/// The gait generator of one robot.
+///
+/// ```
+/// use fixed::types::I16F16;
+/// use gait_fixed::{Command, Config, Walker};
+/// let gait = Config::drake().validate().unwrap();
+/// let mut walker = Walker::new(&gait);
+/// walker.command(Command::new(I16F16::lit("0.1"), I16F16::ZERO, I16F16::ZERO)).unwrap();
+/// walker.start().unwrap();
+/// for _ in 0..200 {
+///     walker.tick();
+/// }
+/// assert!(walker.tick().sample.com.position.x > I16F16::lit("0.2"));
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Walker<'g> {
+    gait: &'g Gait,
+    tick: u32,
+    step: u16,
+    mode: Mode,
+    stopping: bool,
+    stance: Stance,
+    current: Plan,
+    next: Plan,
+    previous_right: Pose,
+    target: Command,
+}
+
+impl<'g> Walker<'g> {
+    /// A walker standing at the origin, heading along +x.
+    pub fn new(gait: &'g Gait) -> Self {
+        Walker::standing_at(gait, Vec2::ZERO, Angle::ZERO)
+    }
+
+    /// A walker standing with its COM above `position`, heading `heading`.
+    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: Angle) -> Self {
+        let across = Vec2::of_unit(Unit::of(heading).left(), gait.config.foot_separation / 2);
+        let left = Pose {
+            position: position.plus(across),
+            yaw: heading,
+        };
+        let right = Pose {
+            position: position.minus(across),
+            yaw: heading,
+        };
+        let rest = ComState::new(position, Vec2::ZERO);
+        let idle = Plan {
+            cycle: 0,
+            command: Command::ZERO,
+            start: rest,
+            yaw_start: heading,
+            turn: 0,
+            waypoint: position,
+            end_velocity: Vec2::ZERO,
+            left,
+            right,
+            mid: rest,
+            end: rest,
+            final_left: None,
+            limits: crate::Limits::NONE,
+        };
+        Walker {
+            gait,
+            tick: 0,
+            step: 0,
+            mode: Mode::Standing,
+            stopping: false,
+            stance: Stance {
+                left,
+                right,
+                com: position,
+            },
+            current: idle,
+            next: idle,
+            previous_right: right,
+            target: Command::ZERO,
+        }
+    }
+
+    /// The validated configuration.
+    pub fn gait(&self) -> &'g Gait {
+        self.gait
+    }
+
+    /// What the walker is doing.
+    pub fn phase(&self) -> Phase {
+        match (self.mode, self.stopping) {
+            (Mode::Standing, _) => Phase::Standing,
+            (_, true) => Phase::Stopping,
+            (Mode::Starting, false) => Phase::Starting,
+            (Mode::Cycling, false) => Phase::Walking,
+        }
+    }
+
+    /// The command the walker heads for (before limits).
+    pub fn target(&self) -> Command {
+        self.target
+    }
+
+    /// The plan of the cycle under way, if walking.
+    pub fn current_plan(&self) -> Option<&Plan> {
+        (self.mode == Mode::Cycling).then_some(&self.current)
+    }
+
+    /// Ticks since the walker was made (wraps after 2^32 ticks).
+    pub fn clock(&self) -> u32 {
+        self.tick
+    }
+
+    /// Sets the command to head for (see `gait_f64::Walker::command`).
+    /// Q16.16 commands are always finite, so this never fails; it returns a
+    /// `Result` to keep the two engines' interfaces alike.
+    pub fn command(&mut self, command: Command) -> Result<(), WalkError> {
+        self.target = command;
+        Ok(())
+    }
+
+    /// Starts walking from standing, or cancels a stop that is not yet
+    /// committed to its stop cycle.
+    pub fn start(&mut self) -> Result<(), WalkError> {
+        match self.mode {
+            Mode::Standing => {
+                self.mode = Mode::Starting;
+                self.step = 0;
+                Ok(())
+            }
+            _ if !self.stopping => Err(WalkError::AlreadyMoving),
+            _ if self.stop_committed() => Err(WalkError::StopCommitted),
+            _ => {
+                self.stopping = false;
+                Ok(())
+            }
+        }
+    }
+
+    /// Asks for a stop.
+    pub fn stop(&mut self) -> Result<(), WalkError> {
+        match (self.mode, self.stopping) {
+            (Mode::Standing, _) => Err(WalkError::NotMoving),
+            (_, true) => Err(WalkError::AlreadyStopping),
+            _ => {
+                self.stopping = true;
+                Ok(())
+            }
+        }
+    }
+
+    fn stop_committed(&self) -> bool {
+        let next_fresh = self.step > 0;
+        match self.mode {
+            Mode::Standing => false,
+            Mode::Starting => next_fresh && self.next.final_left.is_some(),
+            Mode::Cycling => {
+                self.current.final_left.is_some() || (next_fresh && self.next.final_left.is_some())
+            }
+        }
+    }
+
+    fn start_successor(&self) -> CycleStart {
+        let heading = self.stance.right.yaw;
+        let across = Unit::of(heading).left();
+        CycleStart {
+            cycle: self.current.cycle.wrapping_add(1),
+            state: ComState::new(self.stance.com, Vec2::of_unit(across, self.gait.lateral_speed)),
+            yaw: heading,
+            command: Command::ZERO,
+            right: self.stance.right,
+        }
+    }
+
+    /// What the next [`Walker::tick`] will plan from, if it plans: the
+    /// planner's input, for tools that replay or check a plan.
+    pub fn planning_input(&self) -> Option<CycleStart> {
+        match self.mode {
+            Mode::Starting if self.step == 0 => Some(self.start_successor()),
+            Mode::Cycling if self.step == 0 && self.current.final_left.is_none() => {
+                Some(self.current.successor())
+            }
+            _ => None,
+        }
+    }
+
+    /// Whether a stop was asked for and is under way.
+    pub fn is_stopping(&self) -> bool {
+        self.stopping && self.mode != Mode::Standing
+    }
+
+    /// The sample at the clock, then one tick on.
+    pub fn tick(&mut self) -> Tick {
+        let from = self.planning_input();
+        let plan = from.map(|from| {
+            self.next = plan_cycle(self.gait, &from, self.target, self.stopping);
+            self.next
+        });
+        let sample = self.sample();
+        self.advance();
+        Tick { sample, plan }
+    }
+
+    fn advance(&mut self) {
+        self.tick = self.tick.wrapping_add(1);
+        if self.mode == Mode::Standing {
+            return;
+        }
+        self.step += 1;
+        if self.step < self.gait.ticks_per_cycle() {
+            return;
+        }
+        self.step = 0;
+        match (self.mode, self.current.final_left) {
+            (Mode::Starting, _) => {
+                self.previous_right = self.stance.right;
+                self.current = self.next;
+                self.mode = Mode::Cycling;
+            }
+            (_, Some(left)) => {
+                self.stance = Stance {
+                    left,
+                    right: self.current.right,
+                    com: self.current.end.position,
+                };
+                self.mode = Mode::Standing;
+                self.stopping = false;
+                self.target = Command::ZERO;
+            }
+            _ => {
+                self.previous_right = self.current.right;
+                self.current = self.next;
+            }
+        }
+    }
+
+    fn sample(&self) -> Sample {
+        match self.mode {
+            Mode::Standing => self.standing_sample(),
+            Mode::Starting => self.start_sample(),
+            Mode::Cycling => self.cycle_sample(),
+        }
+    }
+
+    fn standing_sample(&self) -> Sample {
+        let s = &self.stance;
+        Sample {
+            tick: self.tick,
+            phase: self.phase(),
+            support: Support::Double,
+            com: ComState::new(s.com, Vec2::ZERO),
+            yaw: s.right.yaw,
+            zmp: s.com,
+            zmp_point_mass: s.com,
+            left: Foot::ground(&s.left),
+            right: Foot::ground(&s.right),
+        }
+    }
+
+    fn start_sample(&self) -> Sample {
+        let g = self.gait;
+        let lat = start::lateral(g, self.step);
+        let across = Unit::of(self.stance.right.yaw).left();
+        let at = |d| self.stance.com.plus(Vec2::of_unit(across, d));
+        let mut sample = self.standing_sample();
+        sample.com = ComState::new(at(lat.offset), Vec2::of_unit(across, lat.velocity));
+        sample.zmp = at(lat.zmp);
+        sample.zmp_point_mass = at(lat.zmp_point_mass);
+        if let Some((b, z)) = start::left_swing(g, self.step) {
+            sample.left = swing::foot(&self.stance.left, &self.next.left, b, z);
+            sample.support = Support::Right;
+        }
+        sample
+    }
+
+    fn cycle_sample(&self) -> Sample {
+        let g = self.gait;
+        let n = g.ticks_per_step;
+        let p = &self.current;
+        let first_half = self.step < n;
+        let i = usize::from(if first_half { self.step } else { self.step - n });
+        let (b, z) = (g.tables.blend[i], g.tables.height[i]);
+        let (stance, left, right, support) = if first_half {
+            let swing = swing::foot(&self.previous_right, &p.right, b, z);
+            (p.left, Foot::ground(&p.left), swing, Support::Left)
+        } else {
+            let landing = p.final_left.unwrap_or(self.next.left);
+            let swing = swing::foot(&p.left, &landing, b, z);
+            (p.right, swing, Foot::ground(&p.right), Support::Right)
+        };
+        let com = pendulum::at(g, self.step, p.start, p.left.position, p.right.position);
+        Sample {
+            tick: self.tick,
+            phase: self.phase(),
+            support,
+            com,
+            yaw: yaw::com(p.yaw_start, p.turn, self.step, g.tick_fraction),
+            zmp: stance.position,
+            zmp_point_mass: zmp::point_mass(g.point_mass_share, com.position, stance.position),
+            left,
+            right,
+        }
+    }
+}

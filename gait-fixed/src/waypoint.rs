@@ -1,0 +1,35 @@
+//! The waypoint of the next cycle on the circular arc (sec. 2.1, NOTES.md):
+//! p' = p + T sinc(theta/2) R(a1 + theta/2) [FS, SS], theta = TS T.
+//!
+//! Method: the turn in angle units ([`crate::trig`]); R(.) V summed exactly
+//! in Q32.32 and kept wide; the factor T sinc(theta/2) in Q2.30 * T; one
+//! rounding at the end. Error: below 1 LSB (sin/cos and sinc to 1e-8).
+//! Bound: |V| <= 2.3 m/s (the speed limits) so R V in Q32.32 is below 2^34;
+//! shifted to Q24 it is below 2^26, and T sinc in Q30 below 2^32: the
+//! product stays below 2^58.
+
+use crate::command::Command;
+use crate::math::Acc;
+use crate::trig::{sinc, Angle};
+use crate::vec2::{Unit, Vec2};
+use fixed::types::{I16F16, I2F30};
+
+/// 2 pi in Q4.28, for angle units to radians in Q2.30.
+const TWO_PI_Q28: i64 = 1_686_629_713;
+
+/// The displacement of the COM over one cycle of `period` from heading
+/// `yaw` with `command`, whose turn is `turn` angle units.
+pub fn chord(period: I16F16, yaw: Angle, command: Command, turn: i32) -> Vec2 {
+    let half = turn / 2;
+    let dir = Unit::of(yaw.offset(half));
+    // half turn in radians, Q2.30: units * 2 pi / 2^32 * 2^30.
+    let x = (i64::from(half) * TWO_PI_Q28) >> 30;
+    let s = sinc(I2F30::from_bits(x as i32));
+    // T sinc in Q30 (i64: up to 4 * 2^30).
+    let k = (i64::from(period.to_bits()) * i64::from(s.to_bits())) >> 16;
+    let (f, sd) = (command.forward, command.side);
+    let vx = Acc::ZERO.mul30(f, dir.cos).mul30(sd, -dir.sin).wide();
+    let vy = Acc::ZERO.mul30(f, dir.sin).mul30(sd, dir.cos).wide();
+    let scale = |v: i64| Acc::ZERO.add_wide(((v >> 8) * k) >> 22).round();
+    Vec2::new(scale(vx), scale(vy))
+}

@@ -1,0 +1,244 @@
+//! The golden scenarios of `gait-fixed` and the text format of their
+//! outputs, `no_std` so that the firmware under `xcheck/targets/` replays
+//! exactly what the host test replays.
+//!
+//! A scenario is a configuration and a list of segments (set a command,
+//! optionally start or stop, then tick). Replaying it emits one line per
+//! plan (`P` and 31 words) and one per tick (`S` and 19 words), each word
+//! the raw bits of a Q16.16 value, an angle, a counter or a flag set, in
+//! 8 lower-case hex digits. The committed files `vectors/<name>.txt` hold
+//! these lines; equal text means equal bits.
+#![no_std]
+
+use core::fmt::{self, Write};
+use fixed::types::I16F16;
+use gait_fixed::{Command, Config, Phase, Plan, Sample, Support, Walker};
+
+/// What a segment does before its ticks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// Only set the command.
+    Walk,
+    /// Set the command and start.
+    Start,
+    /// Set the command and ask for a stop.
+    Stop,
+}
+
+/// One segment: a command, an action, and how many ticks to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Segment {
+    /// The action.
+    pub action: Action,
+    /// Forward, side, turn, as Q16.16 bits.
+    pub command: [i32; 3],
+    /// Ticks to run after it.
+    pub ticks: u16,
+}
+
+/// A golden scenario.
+#[derive(Clone, Copy, Debug)]
+pub struct Scenario {
+    /// Its name: the vector file is `vectors/<name>.txt`.
+    pub name: &'static str,
+    /// What it exercises.
+    pub about: &'static str,
+    /// The segments.
+    pub segments: &'static [Segment],
+}
+
+const fn s(action: Action, f: &str, sd: &str, t: &str, ticks: u16) -> Segment {
+    Segment {
+        action,
+        command: [
+            I16F16::lit(f).to_bits(),
+            I16F16::lit(sd).to_bits(),
+            I16F16::lit(t).to_bits(),
+        ],
+        ticks,
+    }
+}
+
+use Action::{Start, Stop, Walk};
+
+/// Cycles of the Drake configuration in ticks (20 ticks a cycle).
+const C: u16 = 20;
+
+/// The scenarios, all on the Drake configuration.
+pub const SCENARIOS: [Scenario; 4] = [
+    Scenario {
+        name: "demo",
+        about: "the walk tool's demo: start, forward, S-curve, side step, stop, backwards, stop",
+        segments: &[
+            s(Start, "0.15", "0", "0", 7 * C),
+            s(Walk, "0.15", "0", "0.6", 8 * C),
+            s(Walk, "0.15", "0", "-0.6", 8 * C),
+            s(Walk, "0", "0.04", "0", 6 * C),
+            s(Stop, "0", "0", "0", 8 * C),
+            s(Start, "-0.1", "0", "0", 9 * C),
+            s(Stop, "0", "0", "0", 8 * C),
+        ],
+    },
+    Scenario {
+        name: "long-turn",
+        about: "a long turning walk: 60 cycles on a circle of 0.375 m radius, past a full turn",
+        segments: &[
+            s(Start, "0.15", "0", "0.4", 60 * C),
+            s(Stop, "0", "0", "0", 8 * C),
+        ],
+    },
+    Scenario {
+        name: "start-stop-reverse",
+        about: "stop during the start, start again, reverse at speed, cancel a stop, turn in place",
+        segments: &[
+            s(Start, "0.2", "0", "0", 5),
+            s(Stop, "0.2", "0", "0", 4 * C),
+            s(Start, "0.2", "0", "0", 8 * C),
+            s(Walk, "-0.2", "0", "0", 10 * C),
+            s(Stop, "-0.2", "0", "0", C),
+            s(Start, "0", "0", "-0.8", 8 * C),
+            s(Stop, "0", "0", "0", 8 * C),
+        ],
+    },
+    Scenario {
+        name: "limits",
+        about: "commands far beyond every limit, abrupt changes, side steps into the stance foot",
+        segments: &[
+            s(Start, "5", "-3", "10", 8 * C),
+            s(Walk, "-5", "3", "-10", 8 * C),
+            s(Walk, "0", "-1", "0", 4 * C),
+            s(Walk, "0", "1", "4", 4 * C),
+            s(Walk, "2", "-1", "-4", 4 * C),
+            s(Stop, "0", "0", "0", 10 * C),
+        ],
+    },
+];
+
+fn phase_code(p: Phase) -> u32 {
+    match p {
+        Phase::Standing => 0,
+        Phase::Starting => 1,
+        Phase::Walking => 2,
+        Phase::Stopping => 3,
+    }
+}
+
+fn support_code(s: Support) -> u32 {
+    match s {
+        Support::Left => 0,
+        Support::Right => 1,
+        Support::Double => 2,
+    }
+}
+
+fn b(x: I16F16) -> u32 {
+    x.to_bits() as u32
+}
+
+/// The words of a sample line.
+pub fn sample_words(s: &Sample) -> [u32; 19] {
+    [
+        s.tick,
+        phase_code(s.phase) | support_code(s.support) << 4,
+        b(s.com.position.x),
+        b(s.com.position.y),
+        b(s.com.velocity.x),
+        b(s.com.velocity.y),
+        s.yaw.0,
+        b(s.zmp.x),
+        b(s.zmp.y),
+        b(s.zmp_point_mass.x),
+        b(s.zmp_point_mass.y),
+        b(s.left.position.x),
+        b(s.left.position.y),
+        b(s.left.z),
+        s.left.yaw.0,
+        b(s.right.position.x),
+        b(s.right.position.y),
+        b(s.right.z),
+        s.right.yaw.0,
+    ]
+}
+
+/// The words of a plan line.
+pub fn plan_words(p: &Plan) -> [u32; 31] {
+    let (fl, flag) = match p.final_left {
+        Some(f) => (f, 1 << 16),
+        None => (Default::default(), 0),
+    };
+    [
+        p.cycle,
+        b(p.command.forward),
+        b(p.command.side),
+        b(p.command.turn),
+        b(p.start.position.x),
+        b(p.start.position.y),
+        b(p.start.velocity.x),
+        b(p.start.velocity.y),
+        p.yaw_start.0,
+        p.turn as u32,
+        b(p.waypoint.x),
+        b(p.waypoint.y),
+        b(p.end_velocity.x),
+        b(p.end_velocity.y),
+        b(p.left.position.x),
+        b(p.left.position.y),
+        p.left.yaw.0,
+        b(p.right.position.x),
+        b(p.right.position.y),
+        p.right.yaw.0,
+        b(p.mid.position.x),
+        b(p.mid.position.y),
+        b(p.mid.velocity.x),
+        b(p.mid.velocity.y),
+        b(p.end.position.x),
+        b(p.end.position.y),
+        b(p.end.velocity.x),
+        b(p.end.velocity.y),
+        b(fl.position.x),
+        b(fl.position.y),
+        fl.yaw.0 ^ u32::from(p.limits.bits()) ^ flag,
+    ]
+}
+
+/// Writes one line: a tag and hex words.
+pub fn write_line(out: &mut impl Write, tag: char, words: &[u32]) -> fmt::Result {
+    out.write_char(tag)?;
+    for w in words {
+        write!(out, " {w:08x}")?;
+    }
+    out.write_char('\n')
+}
+
+/// Replays `scenario` on the Drake configuration, writing every plan and
+/// sample line to `out`. Requests the walker refuses are part of the
+/// scenario (they must change nothing) and are written as `E` lines.
+pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write) -> fmt::Result {
+    let mut w = Walker::new(gait);
+    for seg in scenario.segments {
+        let [f, sd, t] = seg.command;
+        let cmd = Command::new(I16F16::from_bits(f), I16F16::from_bits(sd), I16F16::from_bits(t));
+        let _ = w.command(cmd);
+        let refused = match seg.action {
+            Action::Walk => false,
+            Action::Start => w.start().is_err(),
+            Action::Stop => w.stop().is_err(),
+        };
+        if refused {
+            write_line(out, 'E', &[w.clock()])?;
+        }
+        for _ in 0..seg.ticks {
+            let t = w.tick();
+            if let Some(p) = &t.plan {
+                write_line(out, 'P', &plan_words(p))?;
+            }
+            write_line(out, 'S', &sample_words(&t.sample))?;
+        }
+    }
+    Ok(())
+}
+
+/// The configuration every golden scenario runs.
+pub fn config() -> Config {
+    Config::drake()
+}

@@ -1,0 +1,305 @@
+//! Driving both engines on the same inputs and measuring how far the
+//! Q16.16 engine is from the f64 reference.
+//!
+//! Two kinds of figure:
+//! - per cycle: both engines plan one cycle from the same start (the fixed
+//!   engine's state, converted exactly) and sample its ticks; the error is
+//!   what one plan and its ticks add;
+//! - free-running: both walk the same command sequence from the start; the
+//!   error is the drift a user sees.
+
+use crate::convert;
+use gait_f64 as r;
+use gait_fixed as x;
+use std::collections::BTreeMap;
+
+/// 1 LSB of Q16.16.
+pub const LSB: f64 = 1.0 / 65536.0;
+
+/// The quantities compared, with their report keys.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Quantity {
+    /// Stance positions (m).
+    FootPosition,
+    /// Stance yaws (rad).
+    FootYaw,
+    /// COM position at the ticks (m).
+    ComPosition,
+    /// COM velocity at the ticks (m/s).
+    ComVelocity,
+    /// Swing-foot position and height (m).
+    SwingFoot,
+    /// Model and point-mass ZMP (m).
+    Zmp,
+    /// Waypoint (m).
+    Waypoint,
+    /// End velocity (m/s).
+    EndVelocity,
+    /// COM yaw at the ticks (rad).
+    ComYaw,
+}
+
+impl Quantity {
+    /// Every quantity.
+    pub const ALL: [Quantity; 9] = [
+        Quantity::FootPosition,
+        Quantity::FootYaw,
+        Quantity::ComPosition,
+        Quantity::ComVelocity,
+        Quantity::SwingFoot,
+        Quantity::Zmp,
+        Quantity::Waypoint,
+        Quantity::EndVelocity,
+        Quantity::ComYaw,
+    ];
+
+    /// The key in `report.json` and `budget.toml`.
+    pub const fn key(self) -> &'static str {
+        match self {
+            Quantity::FootPosition => "foot_position",
+            Quantity::FootYaw => "foot_yaw",
+            Quantity::ComPosition => "com_position",
+            Quantity::ComVelocity => "com_velocity",
+            Quantity::SwingFoot => "swing_foot",
+            Quantity::Zmp => "zmp",
+            Quantity::Waypoint => "waypoint",
+            Quantity::EndVelocity => "end_velocity",
+            Quantity::ComYaw => "com_yaw",
+        }
+    }
+
+    /// The SI unit suffix of the report keys.
+    pub const fn unit(self) -> &'static str {
+        match self {
+            Quantity::FootYaw | Quantity::ComYaw => "rad",
+            Quantity::ComVelocity | Quantity::EndVelocity => "mps",
+            _ => "m",
+        }
+    }
+}
+
+/// Error figures of one quantity.
+#[derive(Clone, Debug, Default)]
+pub struct Stat {
+    values: Vec<f64>,
+    max: f64,
+    /// Where the maximum happened.
+    pub worst: String,
+}
+
+impl Stat {
+    /// Adds one error, with a description of where it happened.
+    pub fn add(&mut self, e: f64, at: impl FnOnce() -> String) {
+        if e > self.max || self.values.is_empty() {
+            self.max = e;
+            self.worst = at();
+        }
+        self.values.push(e);
+    }
+
+    /// Largest error.
+    pub fn max(&self) -> f64 {
+        self.max
+    }
+
+    /// Mean error.
+    pub fn mean(&self) -> f64 {
+        if self.values.is_empty() {
+            0.0
+        } else {
+            self.values.iter().sum::<f64>() / self.values.len() as f64
+        }
+    }
+
+    /// 99th percentile.
+    pub fn p99(&self) -> f64 {
+        if self.values.is_empty() {
+            return 0.0;
+        }
+        let mut v = self.values.clone();
+        v.sort_by(f64::total_cmp);
+        v[((v.len() - 1) as f64 * 0.99).round() as usize]
+    }
+
+    /// Number of values.
+    pub fn count(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Merges another stat into this one.
+    pub fn merge(&mut self, o: &Stat) {
+        if o.max > self.max || self.values.is_empty() {
+            self.max = o.max;
+            self.worst = o.worst.clone();
+        }
+        self.values.extend_from_slice(&o.values);
+    }
+}
+
+/// Errors by quantity.
+#[derive(Clone, Debug, Default)]
+pub struct Errors(pub BTreeMap<Quantity, Stat>);
+
+impl Errors {
+    /// Adds an error of `q`.
+    pub fn add(&mut self, q: Quantity, e: f64, at: impl FnOnce() -> String) {
+        self.0.entry(q).or_default().add(e, at);
+    }
+
+    /// The stat of `q` (empty if none was added).
+    pub fn get(&self, q: Quantity) -> Stat {
+        self.0.get(&q).cloned().unwrap_or_default()
+    }
+
+    /// Merges another set.
+    pub fn merge(&mut self, o: &Errors) {
+        for (q, s) in &o.0 {
+            self.0.entry(*q).or_default().merge(s);
+        }
+    }
+}
+
+fn d(a: r::Vec2, b: r::Vec2) -> f64 {
+    (a - b).norm()
+}
+
+fn dyaw(a: f64, b: f64) -> f64 {
+    r::yaw::difference(a, b).abs()
+}
+
+/// The two engines' gaits for one fixed configuration.
+pub struct Pair {
+    /// The fixed engine's.
+    pub fixed: x::Gait,
+    /// The reference, with exactly the same values.
+    pub reference: r::Gait,
+}
+
+impl Pair {
+    /// Both gaits of a fixed configuration.
+    pub fn new(c: x::Config) -> Result<Pair, String> {
+        let fixed = c.validate().map_err(|e| format!("fixed: {e}"))?;
+        let reference = convert::config(&fixed)
+            .validate()
+            .map_err(|e| format!("f64: {e}"))?;
+        Ok(Pair { fixed, reference })
+    }
+}
+
+/// Compares one plan made by both engines from the fixed engine's start
+/// `from`, and every tick of the cycle (the swing of its second half heads
+/// for `next_left`, `previous_right` is where the first half's swing
+/// starts).
+pub fn cycle(
+    pair: &Pair,
+    from: &x::CycleStart,
+    target: x::Command,
+    stopping: bool,
+    next_left: x::Pose,
+    errors: &mut Errors,
+    at: &dyn Fn() -> String,
+) -> x::Plan {
+    let g = &pair.fixed;
+    let px = x::plan_cycle(g, from, target, stopping);
+    let pr = r::plan_cycle(
+        &pair.reference,
+        &convert::cycle_start(from),
+        convert::command(target),
+        stopping,
+    );
+    let cx = convert::plan(px);
+    let e = errors;
+    e.add(Quantity::FootPosition, d(cx.left.position, pr.left.position), at);
+    e.add(Quantity::FootPosition, d(cx.right.position, pr.right.position), at);
+    e.add(Quantity::FootYaw, dyaw(cx.left.yaw, pr.left.yaw), at);
+    e.add(Quantity::FootYaw, dyaw(cx.right.yaw, pr.right.yaw), at);
+    e.add(Quantity::Waypoint, d(cx.waypoint, pr.waypoint), at);
+    e.add(Quantity::EndVelocity, d(cx.end_velocity, pr.end_velocity), at);
+    if let (Some(a), Some(b)) = (cx.final_left, pr.final_left) {
+        e.add(Quantity::FootPosition, d(a.position, b.position), at);
+    }
+    // The ticks of the cycle.
+    let n = g.ticks_per_step();
+    let rg = &pair.reference;
+    let h = rg.config().step_height;
+    let f = rg.config().omega_factor;
+    let landing_x = px.final_left.unwrap_or(next_left);
+    let landing_r = pr.final_left.unwrap_or(convert::pose(next_left));
+    for j in 0..2 * n {
+        let first = j < n;
+        let i = if first { j } else { j - n };
+        let comx = convert::com(x::pendulum::at(g, j, px.start, px.left.position, px.right.position));
+        let t = f64::from(i) * rg.tick();
+        let (base, stance) = if first { (pr.start, pr.left) } else { (pr.mid, pr.right) };
+        let comr = r::pendulum::propagate(base, stance.position, rg.omega(), t);
+        e.add(Quantity::ComPosition, d(comx.position, comr.position), at);
+        e.add(Quantity::ComVelocity, d(comx.velocity, comr.velocity), at);
+        let stance_x = convert::vec2(if first { px.left.position } else { px.right.position });
+        let zx = x::zmp::point_mass(
+            g_share(g),
+            convert::vec2_q(comx.position),
+            convert::vec2_q(stance_x),
+        );
+        let zr = stance.position + (comr.position - stance.position) * (1.0 - f * f);
+        e.add(Quantity::Zmp, d(stance_x, stance.position), at);
+        e.add(Quantity::Zmp, d(convert::vec2(zx), zr), at);
+        let tables = g.tables();
+        let (b, z) = (tables.blend[usize::from(i)], tables.height[usize::from(i)]);
+        let (sx, sr) = if first {
+            (
+                x::swing::foot(&from.right, &px.right, b, z),
+                swing_r(&convert::pose(from.right), &pr.right, f64::from(i) / f64::from(n), h),
+            )
+        } else {
+            (
+                x::swing::foot(&px.left, &landing_x, b, z),
+                swing_r(&pr.left, &landing_r, f64::from(i) / f64::from(n), h),
+            )
+        };
+        let sx = convert::foot(sx);
+        e.add(Quantity::SwingFoot, d(sx.position, sr.position).max((sx.z - sr.z).abs()), at);
+        let yx = convert::angle(x::yaw::com(px.yaw_start, px.turn, j, fraction(g)));
+        let yr = r::yaw::com(pr.yaw_start, pr.turn, f64::from(j) / f64::from(2 * n));
+        e.add(Quantity::ComYaw, dyaw(yx, yr), at);
+    }
+    px
+}
+
+fn g_share(g: &x::Gait) -> fixed::types::I16F16 {
+    let f = g.config().omega_factor;
+    fixed::types::I16F16::ONE - f * f
+}
+
+fn fraction(g: &x::Gait) -> u32 {
+    ((1u64 << 32) / u64::from(g.ticks_per_cycle())) as u32
+}
+
+fn swing_r(from: &r::Pose, to: &r::Pose, s: f64, h: f64) -> r::Foot {
+    let b = r::swing::blend(s);
+    r::Foot {
+        position: from.position + (to.position - from.position) * b,
+        z: r::swing::height(s, h),
+        yaw: r::yaw::wrap(from.yaw + r::yaw::difference(from.yaw, to.yaw) * b),
+    }
+}
+
+/// Compares two runs tick by tick and plan by plan (free-running).
+pub fn runs(a: &[r::Sample], b: &[r::Sample], pa: &[r::Plan], pb: &[r::Plan], errors: &mut Errors, at: &dyn Fn(usize) -> String) {
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
+        let at = || at(k);
+        errors.add(Quantity::ComPosition, d(x.com.position, y.com.position), at);
+        errors.add(Quantity::ComVelocity, d(x.com.velocity, y.com.velocity), at);
+        errors.add(Quantity::ComYaw, dyaw(x.yaw, y.yaw), at);
+        errors.add(Quantity::Zmp, d(x.zmp, y.zmp).max(d(x.zmp_point_mass, y.zmp_point_mass)), at);
+        for (fx, fy) in [(x.left, y.left), (x.right, y.right)] {
+            errors.add(Quantity::SwingFoot, d(fx.position, fy.position).max((fx.z - fy.z).abs()), at);
+        }
+    }
+    for (k, (x, y)) in pa.iter().zip(pb).enumerate() {
+        let at = || at(k);
+        errors.add(Quantity::FootPosition, d(x.left.position, y.left.position).max(d(x.right.position, y.right.position)), at);
+        errors.add(Quantity::FootYaw, dyaw(x.left.yaw, y.left.yaw).max(dyaw(x.right.yaw, y.right.yaw)), at);
+        errors.add(Quantity::Waypoint, d(x.waypoint, y.waypoint), at);
+        errors.add(Quantity::EndVelocity, d(x.end_velocity, y.end_velocity), at);
+    }
+}

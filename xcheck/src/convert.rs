@@ -1,0 +1,191 @@
+//! Exact conversions between the engines' types: fixed-point values become
+//! the f64 numbers they are (every Q16.16 value is a dyadic rational that f64
+//! holds exactly), and f64 configurations and commands round to Q16.16.
+
+use fixed::types::I16F16;
+use gait_f64 as r;
+use gait_fixed as x;
+use std::f64::consts::TAU;
+
+/// A Q16.16 value as f64, exactly.
+pub fn f(v: I16F16) -> f64 {
+    v.to_num()
+}
+
+/// f64 to Q16.16, to nearest, saturating.
+pub fn q(v: f64) -> I16F16 {
+    I16F16::saturating_from_num(v)
+}
+
+/// An angle as radians in (-pi, pi].
+pub fn angle(a: x::Angle) -> f64 {
+    let rad = f64::from(a.0 as i32) * (TAU / 4_294_967_296.0);
+    if rad <= -std::f64::consts::PI {
+        rad + TAU
+    } else {
+        rad
+    }
+}
+
+/// Angle units (2^32 a turn) as radians.
+pub fn units(u: i32) -> f64 {
+    f64::from(u) * (TAU / 4_294_967_296.0)
+}
+
+/// Vector.
+pub fn vec2(v: x::Vec2) -> r::Vec2 {
+    r::Vec2::new(f(v.x), f(v.y))
+}
+
+/// Vector to Q16.16.
+pub fn vec2_q(v: r::Vec2) -> x::Vec2 {
+    x::Vec2::new(q(v.x), q(v.y))
+}
+
+/// COM state.
+pub fn com(s: x::ComState) -> r::ComState {
+    r::ComState::new(vec2(s.position), vec2(s.velocity))
+}
+
+/// Pose.
+pub fn pose(p: x::Pose) -> r::Pose {
+    r::Pose {
+        position: vec2(p.position),
+        yaw: angle(p.yaw),
+    }
+}
+
+/// Command.
+pub fn command(c: x::Command) -> r::Command {
+    r::Command::new(f(c.forward), f(c.side), f(c.turn))
+}
+
+/// Command to Q16.16; `Err` names a non-finite component.
+pub fn command_q(c: r::Command) -> Result<x::Command, r::Axis> {
+    match c.non_finite() {
+        Some(a) => Err(a),
+        None => Ok(x::Command::new(q(c.forward), q(c.side), q(c.turn))),
+    }
+}
+
+/// Foot.
+pub fn foot(ft: x::Foot) -> r::Foot {
+    r::Foot {
+        position: vec2(ft.position),
+        z: f(ft.z),
+        yaw: angle(ft.yaw),
+    }
+}
+
+/// Phase.
+pub fn phase(p: x::Phase) -> r::Phase {
+    match p {
+        x::Phase::Standing => r::Phase::Standing,
+        x::Phase::Starting => r::Phase::Starting,
+        x::Phase::Walking => r::Phase::Walking,
+        x::Phase::Stopping => r::Phase::Stopping,
+    }
+}
+
+/// Sample.
+pub fn sample(s: x::Sample) -> r::Sample {
+    r::Sample {
+        tick: s.tick,
+        phase: phase(s.phase),
+        support: match s.support {
+            x::Support::Left => r::Support::Left,
+            x::Support::Right => r::Support::Right,
+            x::Support::Double => r::Support::Double,
+        },
+        com: com(s.com),
+        yaw: angle(s.yaw),
+        zmp: vec2(s.zmp),
+        zmp_point_mass: vec2(s.zmp_point_mass),
+        left: foot(s.left),
+        right: foot(s.right),
+    }
+}
+
+/// Plan.
+pub fn plan(p: x::Plan) -> r::Plan {
+    r::Plan {
+        cycle: p.cycle,
+        command: command(p.command),
+        start: com(p.start),
+        yaw_start: angle(p.yaw_start),
+        turn: units(p.turn),
+        waypoint: vec2(p.waypoint),
+        end_velocity: vec2(p.end_velocity),
+        left: pose(p.left),
+        right: pose(p.right),
+        mid: com(p.mid),
+        end: com(p.end),
+        final_left: p.final_left.map(pose),
+        limits: r::Limits::from_bits(p.limits.bits()),
+    }
+}
+
+/// The planner's input.
+pub fn cycle_start(c: &x::CycleStart) -> r::CycleStart {
+    r::CycleStart {
+        cycle: c.cycle,
+        state: com(c.state),
+        yaw: angle(c.yaw),
+        command: command(c.command),
+        right: pose(c.right),
+    }
+}
+
+/// An f64 configuration rounded to Q16.16.
+pub fn config_q(c: &r::Config) -> x::Config {
+    x::Config {
+        com_height: q(c.com_height),
+        gravity: q(c.gravity),
+        omega_factor: q(c.omega_factor),
+        cycle_time: q(c.cycle_time),
+        tick: q(c.tick),
+        foot_separation: q(c.foot_separation),
+        step_height: q(c.step_height),
+        yaw_split: match c.yaw_split {
+            r::YawSplit::Quarter => x::YawSplit::Quarter,
+            r::YawSplit::Half => x::YawSplit::Half,
+        },
+        foot_length: q(c.foot_length),
+        foot_width: q(c.foot_width),
+        min_foot_gap: q(c.min_foot_gap),
+        max_forward: q(c.max_forward),
+        max_side: q(c.max_side),
+        max_turn: q(c.max_turn),
+        max_forward_change: q(c.max_forward_change),
+        max_side_change: q(c.max_side_change),
+        max_turn_change: q(c.max_turn_change),
+    }
+}
+
+/// The f64 configuration with exactly the values of a validated fixed
+/// one; the tick is the one the fixed tables use, T / (2n).
+pub fn config(g: &x::Gait) -> r::Config {
+    let c = g.config();
+    r::Config {
+        com_height: f(c.com_height),
+        gravity: f(c.gravity),
+        omega_factor: f(c.omega_factor),
+        cycle_time: f(c.cycle_time),
+        tick: f(c.cycle_time) / f64::from(g.ticks_per_cycle()),
+        foot_separation: f(c.foot_separation),
+        step_height: f(c.step_height),
+        yaw_split: match c.yaw_split {
+            x::YawSplit::Quarter => r::YawSplit::Quarter,
+            x::YawSplit::Half => r::YawSplit::Half,
+        },
+        foot_length: f(c.foot_length),
+        foot_width: f(c.foot_width),
+        min_foot_gap: f(c.min_foot_gap),
+        max_forward: f(c.max_forward),
+        max_side: f(c.max_side),
+        max_turn: f(c.max_turn),
+        max_forward_change: f(c.max_forward_change),
+        max_side_change: f(c.max_side_change),
+        max_turn_change: f(c.max_turn_change),
+    }
+}
