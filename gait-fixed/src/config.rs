@@ -8,13 +8,14 @@
 //! need no division, no square root and no hyperbolic function.
 
 use crate::math::q;
-use crate::wide::W;
 use fixed::types::I16F16;
 
 /// The most ticks in one step (T/2): bounds the tables.
 pub const MAX_TICKS_PER_STEP: u16 = 32;
-/// Table length: ticks in a cycle, plus one.
+/// Table length over a cycle: ticks in a cycle, plus one.
 pub const TABLE: usize = 2 * MAX_TICKS_PER_STEP as usize + 1;
+/// Table length over a step: ticks in a step, plus one.
+pub const STEP_TABLE: usize = MAX_TICKS_PER_STEP as usize + 1;
 
 /// How the stance-foot yaws split the turn of a cycle (2.3.16)-(2.3.17).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
@@ -65,28 +66,40 @@ impl Config {
     /// The Drake robot of the paper, with a 25 ms tick (see `gait-f64`).
     pub const fn drake() -> Self {
         Config {
-            com_height: I16F16::lit("0.225"),
-            gravity: I16F16::lit("9.81"),
-            omega_factor: I16F16::lit("0.7"),
-            cycle_time: I16F16::lit("0.5"),
-            tick: I16F16::lit("0.025"),
-            foot_separation: I16F16::lit("0.09"),
-            step_height: I16F16::lit("0.03"),
+            com_height: const { I16F16::lit("0.225") },
+            gravity: const { I16F16::lit("9.81") },
+            omega_factor: const { I16F16::lit("0.7") },
+            cycle_time: const { I16F16::lit("0.5") },
+            tick: const { I16F16::lit("0.025") },
+            foot_separation: const { I16F16::lit("0.09") },
+            step_height: const { I16F16::lit("0.03") },
             yaw_split: YawSplit::Quarter,
-            foot_length: I16F16::lit("0.10"),
-            foot_width: I16F16::lit("0.06"),
-            min_foot_gap: I16F16::lit("0.01"),
-            max_forward: I16F16::lit("0.3"),
-            max_side: I16F16::lit("0.1"),
-            max_turn: I16F16::lit("1.0"),
-            max_forward_change: I16F16::lit("0.05"),
-            max_side_change: I16F16::lit("0.05"),
-            max_turn_change: I16F16::lit("0.25"),
+            foot_length: const { I16F16::lit("0.10") },
+            foot_width: const { I16F16::lit("0.06") },
+            min_foot_gap: const { I16F16::lit("0.01") },
+            max_forward: const { I16F16::lit("0.3") },
+            max_side: const { I16F16::lit("0.1") },
+            max_turn: const { I16F16::lit("1.0") },
+            max_forward_change: const { I16F16::lit("0.05") },
+            max_side_change: const { I16F16::lit("0.05") },
+            max_turn_change: const { I16F16::lit("0.25") },
         }
     }
 
     /// Checks every value and derives the constants and tables of the gait.
-    pub fn validate(self) -> Result<Gait, ConfigError> {
+    ///
+    /// A `const fn`: a firmware can validate when it is compiled, and carry
+    /// neither the validation code nor its stack in the chip:
+    ///
+    /// ```
+    /// use gait_fixed::{Config, Gait};
+    /// const GAIT: Gait = match Config::drake().validate() {
+    ///     Ok(g) => g,
+    ///     Err(_) => panic!("invalid gait configuration"),
+    /// };
+    /// assert_eq!(GAIT.ticks_per_cycle(), 20);
+    /// ```
+    pub const fn validate(self) -> Result<Gait, ConfigError> {
         use Field::*;
         let fields = [
             (ComHeight, self.com_height),
@@ -106,18 +119,22 @@ impl Config {
             (MaxSideChange, self.max_side_change),
             (MaxTurnChange, self.max_turn_change),
         ];
-        for (field, value) in fields {
+        let mut i = 0;
+        while i < fields.len() {
+            let (field, value) = fields[i];
             let (lo, hi) = field.range();
-            if value < lo || value > hi {
+            if value.to_bits() < lo.to_bits() || value.to_bits() > hi.to_bits() {
                 return Err(ConfigError::new(field, Reason::OutOfRange));
             }
+            i += 1;
         }
         crate::derive::derive(self)
     }
 }
 
 /// The range of omega T/2 the engines accept.
-pub const PHASE_RANGE: (I16F16, I16F16) = (I16F16::lit("0.1"), I16F16::lit("3"));
+pub const PHASE_RANGE: (I16F16, I16F16) =
+    (const { I16F16::lit("0.1") }, const { I16F16::lit("3") });
 
 /// A configuration value.
 #[non_exhaustive]
@@ -146,22 +163,22 @@ impl Field {
     /// The accepted range, inclusive: the same numbers as `gait-f64`.
     pub const fn range(self) -> (I16F16, I16F16) {
         match self {
-            Field::ComHeight => (I16F16::lit("0.05"), I16F16::lit("2")),
-            Field::Gravity => (I16F16::lit("1"), I16F16::lit("30")),
-            Field::OmegaFactor => (I16F16::lit("0.1"), I16F16::lit("1.5")),
-            Field::CycleTime => (I16F16::lit("0.1"), I16F16::lit("4")),
-            Field::Tick => (I16F16::lit("0.001"), I16F16::lit("1")),
-            Field::FootSeparation => (I16F16::lit("0.02"), I16F16::lit("0.5")),
-            Field::StepHeight => (I16F16::lit("0"), I16F16::lit("0.2")),
-            Field::FootLength => (I16F16::lit("0.01"), I16F16::lit("0.5")),
-            Field::FootWidth => (I16F16::lit("0.01"), I16F16::lit("0.3")),
-            Field::MinFootGap => (I16F16::lit("0"), I16F16::lit("0.2")),
-            Field::MaxForward => (I16F16::lit("0"), I16F16::lit("2")),
-            Field::MaxSide => (I16F16::lit("0"), I16F16::lit("1")),
-            Field::MaxTurn => (I16F16::lit("0"), I16F16::lit("4")),
-            Field::MaxForwardChange => (I16F16::lit("0.001"), I16F16::lit("2")),
-            Field::MaxSideChange => (I16F16::lit("0.001"), I16F16::lit("1")),
-            Field::MaxTurnChange => (I16F16::lit("0.001"), I16F16::lit("4")),
+            Field::ComHeight => (const { I16F16::lit("0.05") }, const { I16F16::lit("2") }),
+            Field::Gravity => (const { I16F16::lit("1") }, const { I16F16::lit("30") }),
+            Field::OmegaFactor => (const { I16F16::lit("0.1") }, const { I16F16::lit("1.5") }),
+            Field::CycleTime => (const { I16F16::lit("0.1") }, const { I16F16::lit("4") }),
+            Field::Tick => (const { I16F16::lit("0.001") }, const { I16F16::lit("1") }),
+            Field::FootSeparation => (const { I16F16::lit("0.02") }, const { I16F16::lit("0.5") }),
+            Field::StepHeight => (const { I16F16::lit("0") }, const { I16F16::lit("0.2") }),
+            Field::FootLength => (const { I16F16::lit("0.01") }, const { I16F16::lit("0.5") }),
+            Field::FootWidth => (const { I16F16::lit("0.01") }, const { I16F16::lit("0.3") }),
+            Field::MinFootGap => (const { I16F16::lit("0") }, const { I16F16::lit("0.2") }),
+            Field::MaxForward => (const { I16F16::lit("0") }, const { I16F16::lit("2") }),
+            Field::MaxSide => (const { I16F16::lit("0") }, const { I16F16::lit("1") }),
+            Field::MaxTurn => (const { I16F16::lit("0") }, const { I16F16::lit("4") }),
+            Field::MaxForwardChange => (const { I16F16::lit("0.001") }, const { I16F16::lit("2") }),
+            Field::MaxSideChange => (const { I16F16::lit("0.001") }, const { I16F16::lit("1") }),
+            Field::MaxTurnChange => (const { I16F16::lit("0.001") }, const { I16F16::lit("4") }),
         }
     }
 
@@ -278,21 +295,17 @@ pub struct Tables {
     /// w sinh(w t_j).
     pub omega_sinh: [I16F16; TABLE],
     /// Swing cubic 3 s^2 - 2 s^3 at s = i/n, i = 0..=n.
-    pub blend: [I16F16; TABLE],
+    pub blend: [I16F16; STEP_TABLE],
     /// Swing height 16 h s^2 (1-s)^2 at s = i/n.
-    pub height: [I16F16; TABLE],
+    pub height: [I16F16; STEP_TABLE],
     /// Start step: lateral COM offset from the midpoint (+ left).
     pub start_y: [I16F16; TABLE],
     /// Start step: lateral COM velocity.
     pub start_v: [I16F16; TABLE],
-    /// Start step: lateral model ZMP (1.3.4).
+    /// Start step: lateral model ZMP (1.3.4). The point-mass ZMP is
+    /// y + f^2 (zmp - y); the left foot's swing phase (2j - 3n)/n after
+    /// lift-off is on the step grid, so it reads `blend` and `height`.
     pub start_zmp: [I16F16; TABLE],
-    /// Start step: lateral point-mass ZMP.
-    pub start_zmp_point_mass: [I16F16; TABLE],
-    /// Start step: the left foot's swing cubic (0 before lift-off).
-    pub start_blend: [I16F16; TABLE],
-    /// Start step: the left foot's height.
-    pub start_height: [I16F16; TABLE],
 }
 
 /// A validated configuration and everything derived from it.
@@ -316,6 +329,8 @@ pub struct Gait {
     pub(crate) point_mass_share: I16F16,
     /// foot_width + min_foot_gap.
     pub(crate) spacing: I16F16,
+    /// f^2: the model ZMP's share of the start's point-mass ZMP offset.
+    pub(crate) factor_sq: I16F16,
     /// Tick index at which the start step's left foot lifts.
     pub(crate) start_lift: u16,
     /// The start's merge time T_m (s).
@@ -375,10 +390,7 @@ impl Gait {
     }
 }
 
-/// A Q16.16 constant from a `W`, or the error.
-pub(crate) fn narrow(w: Option<W>, field: Field, reason: Reason) -> Result<I16F16, ConfigError> {
-    w.and_then(W::to_q16).ok_or(ConfigError::new(field, reason))
-}
-
 /// Zero tables.
 pub(crate) const ZERO_TABLE: [I16F16; TABLE] = [q(0); TABLE];
+/// Zero step tables.
+pub(crate) const ZERO_STEP_TABLE: [I16F16; STEP_TABLE] = [q(0); STEP_TABLE];

@@ -1,10 +1,11 @@
 //! Everything [`crate::Config::validate`] derives, in the Q67.60 arithmetic
 //! of [`crate::wide`]: the same formulas as `gait-f64`'s `config`,
-//! `foot_solve`, `end_velocity` and `start` modules, evaluated once.
+//! `foot_solve`, `end_velocity` and `start` modules, evaluated once, as
+//! `const fn`s so that a firmware can validate at compile time.
 
 use crate::config::{
-    narrow, Config, ConfigError, Field, FootConstants, Gait, Reason, Tables, MAX_TICKS_PER_STEP,
-    PHASE_RANGE, ZERO_TABLE,
+    Config, ConfigError, Field, FootConstants, Gait, Reason, Tables, MAX_TICKS_PER_STEP,
+    PHASE_RANGE, ZERO_STEP_TABLE, ZERO_TABLE,
 };
 use crate::wide::W;
 use fixed::types::I16F16;
@@ -12,47 +13,115 @@ use fixed::types::I16F16;
 /// pi in Q60.
 const PI: W = W(3_622_009_729_038_561_421);
 
-fn w(x: I16F16) -> W {
+/// `?` for `Option` in a `const fn`.
+macro_rules! q {
+    ($e:expr) => {
+        match $e {
+            Some(v) => v,
+            None => return None,
+        }
+    };
+}
+
+/// An `Option` into the result: `None` (past the i128 range, which the
+/// field ranges rule out) refuses the configuration, naming `$f`.
+macro_rules! t {
+    ($e:expr, $f:expr) => {
+        match $e {
+            Some(v) => v,
+            None => return Err(ConfigError::new($f, Reason::OutOfRange)),
+        }
+    };
+}
+
+const fn w(x: I16F16) -> W {
     W::from_q16(x)
 }
 
-/// The operations of this module fail only past the i128 range, which the
-/// field ranges rule out; should one fail, the configuration is refused
-/// with the field most likely at fault.
-struct Ctx {
-    field: Field,
+const fn q16(x: W) -> Option<I16F16> {
+    x.to_q16()
 }
 
-impl Ctx {
-    fn err(&self) -> ConfigError {
-        ConfigError::new(self.field, Reason::OutOfRange)
-    }
-    fn mul(&self, a: W, b: W) -> Result<W, ConfigError> {
-        a.checked_mul(b).ok_or(self.err())
-    }
-    fn div(&self, a: W, b: W) -> Result<W, ConfigError> {
-        a.checked_div(b).ok_or(self.err())
-    }
-    fn add(&self, a: W, b: W) -> Result<W, ConfigError> {
-        a.add(b).ok_or(self.err())
-    }
-    fn sub(&self, a: W, b: W) -> Result<W, ConfigError> {
-        a.sub(b).ok_or(self.err())
-    }
-    fn q16(&self, a: W) -> Result<I16F16, ConfigError> {
-        narrow(Some(a), self.field, Reason::OutOfRange)
-    }
-    fn cosh_sinh(&self, x: W) -> Result<(W, W), ConfigError> {
-        x.cosh_sinh().ok_or(self.err())
-    }
-    fn sqrt(&self, x: W) -> Result<W, ConfigError> {
-        x.sqrt().ok_or(self.err())
-    }
+/// The foot-solve constants (2.3.5)-(2.3.14) in the local frame, see
+/// [`crate::foot_solve`].
+const fn foot_constants(omega: W, ch: W, sh: W) -> Option<FootConstants> {
+    let one = W::ONE;
+    let two = W::int(2);
+    let c2 = q!(ch.mul(ch));
+    let s2 = q!(sh.mul(sh));
+    let a11 = q!(q!(c2.neg().add(ch)).sub(s2));
+    let a12 = q!(one.sub(ch));
+    let a21 = q!(q!(omega.mul(sh)).mul(q!(one.sub(q!(two.mul(ch))))));
+    let a22 = q!(omega.mul(sh)).neg();
+    let k1 = q!(c2.add(s2));
+    let k2 = q!(q!(q!(two.mul(ch)).mul(sh)).div(omega));
+    // Row 1 of the inverse of [[a11, b], [a21, a22]]: (a22, -b) / det.
+    let det = q!(q!(a11.mul(a22)).sub(q!(a12.mul(a21))));
+    let (m11, m12) = (q!(a22.div(det)), q!(a12.neg().div(det)));
+    let b = q!(a12.sub(one));
+    let det_s = q!(q!(a11.mul(a22)).sub(q!(b.mul(a21))));
+    let (n11, n12) = (q!(a22.div(det_s)), q!(b.neg().div(det_s)));
+    let free_m = q!(q!(m11.mul(k2)).add(q!(m12.mul(k1)))).neg();
+    let free_n = q!(q!(n11.mul(k2)).add(q!(n12.mul(k1)))).neg();
+    let e = q!(ch.add(sh));
+    let one_minus_e = q!(one.sub(e));
+    let k_xi = q!(one.div(one_minus_e));
+    let k_v = q!(q!(e.mul(e)).div(q!(omega.mul(one_minus_e))));
+    Some(FootConstants {
+        walk_l: [q!(q16(m11)), q!(q16(m12)), q!(q16(free_m))],
+        walk_r: [
+            q!(q16(k_xi)),
+            q!(q16(q!(k_xi.div(omega)))),
+            q!(q16(e.neg())),
+            q!(q16(k_v.neg())),
+        ],
+        stop_l: [q!(q16(n11)), q!(q16(free_n))],
+        stop_r: [
+            q!(q16(one_minus_e)),
+            q!(q16(q!(e.div(omega)))),
+            q!(q16(q!(one.div(e)).neg())),
+        ],
+    })
 }
 
-/// The lateral start curve in W: the free pendulum on the right foot that
-/// reaches the midpoint with the steady speed at T, and the elliptic arc
-/// that joins it at T_m (see `gait-f64`'s `start` module).
+/// Time of tick j of a cycle of `ticks`.
+const fn time(period: W, j: i64, ticks: i64) -> Option<W> {
+    q!(period.mul(W::int(j))).div(W::int(ticks))
+}
+
+/// The swing curves at phase s: (3 s^2 - 2 s^3, 16 h s^2 (1 - s)^2).
+const fn swing(s: W, h: W) -> Option<(W, W)> {
+    let s2 = q!(s.mul(s));
+    let blend = q!(s2.mul(q!(W::int(3).sub(q!(W::int(2).mul(s))))));
+    let u = q!(s.mul(q!(W::ONE.sub(s))));
+    Some((blend, q!(q!(W::int(16).mul(h)).mul(q!(u.mul(u))))))
+}
+
+/// The pendulum and swing tables on the tick grid.
+const fn fill_tables(t: &mut Tables, omega: W, period: W, n: i64, h: W) -> Option<()> {
+    let mut j = 0;
+    while j <= 2 * n {
+        let (c, s) = q!(q!(omega.mul(q!(time(period, j, 2 * n)))).cosh_sinh());
+        let k = j as usize;
+        t.cosh[k] = q!(q16(c));
+        t.sinh_over_omega[k] = q!(q16(q!(s.div(omega))));
+        t.omega_sinh[k] = q!(q16(q!(omega.mul(s))));
+        j += 1;
+    }
+    let mut i = 0;
+    while i <= n {
+        let (b, z) = q!(swing(q!(W::int(i).div(W::int(n))), h));
+        t.blend[i as usize] = q!(q16(b));
+        t.height[i as usize] = q!(q16(z));
+        i += 1;
+    }
+    Some(())
+}
+
+/// The lateral start curve (see `gait-f64`'s `start` module): the free
+/// pendulum on the right foot reaching the midpoint with the steady speed
+/// at T, and the elliptic arc joining it at T_m.
+#[derive(Clone, Copy)]
 struct Start {
     omega: W,
     period: W,
@@ -64,230 +133,194 @@ struct Start {
 }
 
 impl Start {
-    fn pendulum(&self, x: &Ctx, t: W) -> Result<(W, W, W), ConfigError> {
-        let tau = x.sub(t, self.period)?;
-        let (c, s) = x.cosh_sinh(x.mul(self.omega, tau)?)?;
-        let eta = x.add(x.mul(self.half_sep, c)?, x.mul(x.div(self.speed, self.omega)?, s)?)?;
-        let v = x.add(x.mul(x.mul(self.omega, self.half_sep)?, s)?, x.mul(self.speed, c)?)?;
-        let acc = x.mul(x.mul(self.omega, self.omega)?, eta)?;
-        Ok((x.sub(eta, self.half_sep)?, v, acc))
+    /// (y, v, y'') on the pendulum.
+    const fn pendulum(&self, t: W) -> Option<(W, W, W)> {
+        let tau = q!(t.sub(self.period));
+        let (c, s) = q!(q!(self.omega.mul(tau)).cosh_sinh());
+        let eta = q!(q!(self.half_sep.mul(c)).add(q!(q!(self.speed.div(self.omega)).mul(s))));
+        let v = q!(q!(q!(self.omega.mul(self.half_sep)).mul(s)).add(q!(self.speed.mul(c))));
+        let acc = q!(q!(self.omega.mul(self.omega)).mul(eta));
+        Some((q!(eta.sub(self.half_sep)), v, acc))
     }
 
-    fn ellipse(&self, x: &Ctx, t: W) -> Result<(W, W, W), ConfigError> {
-        let u = x.div(t, self.a)?;
-        let qq = x.sqrt(x.sub(W::ONE, x.mul(u, u)?)?)?;
-        let y = x.mul(self.b.neg(), x.sub(W::ONE, qq)?)?;
-        let v = x.div(x.mul(self.b.neg(), u)?, x.mul(self.a, qq)?)?;
-        let q3 = x.mul(x.mul(qq, qq)?, qq)?;
-        let acc = x.div(self.b.neg(), x.mul(x.mul(self.a, self.a)?, q3)?)?;
-        Ok((y, v, acc))
+    /// (y, v, y'') on the ellipse y = -B (1 - sqrt(1 - (t/a)^2)).
+    const fn ellipse(&self, t: W) -> Option<(W, W, W)> {
+        let u = q!(t.div(self.a));
+        let qq = q!(q!(W::ONE.sub(q!(u.mul(u)))).sqrt());
+        let y = q!(self.b.neg().mul(q!(W::ONE.sub(qq))));
+        let v = q!(q!(self.b.neg().mul(u)).div(q!(self.a.mul(qq))));
+        let q3 = q!(q!(qq.mul(qq)).mul(qq));
+        let acc = q!(self.b.neg().div(q!(q!(self.a.mul(self.a)).mul(q3))));
+        Some((y, v, acc))
     }
 
-    fn lateral(&self, x: &Ctx, t: W) -> Result<(W, W, W), ConfigError> {
-        if t < self.merge {
-            self.ellipse(x, t)
+    const fn lateral(&self, t: W) -> Option<(W, W, W)> {
+        if t.lt(self.merge) {
+            self.ellipse(t)
         } else {
-            self.pendulum(x, t)
+            self.pendulum(t)
         }
+    }
+
+    /// Finds T_m where y / (v t) = 2/5 on the pendulum, by bisection on
+    /// [T/2, 3T/4], and sets the ellipse through it.
+    const fn fit(&mut self) -> Option<()> {
+        let ratio = q!(W::int(2).div(W::int(5)));
+        let mut lo = self.period.half();
+        let mut hi = q!(q!(W::int(3).mul(self.period)).div(W::int(4)));
+        let mut k = 0;
+        while k < 64 {
+            let mid = W((lo.0 + hi.0) / 2);
+            let (y, v, _) = q!(self.pendulum(mid));
+            if W::ZERO.lt(q!(y.sub(q!(q!(ratio.mul(v)).mul(mid))))) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            k += 1;
+        }
+        let merge = W((lo.0 + hi.0) / 2);
+        let (y_m, _, _) = q!(self.pendulum(merge));
+        let qq = q!(ratio.div(q!(W::ONE.sub(ratio))));
+        let root = q!(q!(W::ONE.sub(q!(qq.mul(qq)))).sqrt());
+        self.merge = merge;
+        self.a = q!(merge.div(root));
+        self.b = q!(y_m.neg().div(q!(W::ONE.sub(qq))));
+        Some(())
     }
 }
 
-/// Derives the gait of a configuration whose fields are in range.
-pub(crate) fn derive(c: Config) -> Result<Gait, ConfigError> {
-    let mut x = Ctx {
-        field: Field::ComHeight,
-    };
-    let omega0 = x.sqrt(x.div(w(c.gravity), w(c.com_height))?)?;
-    let omega = x.mul(omega0, w(c.omega_factor))?;
-    x.field = Field::CycleTime;
-    let period = w(c.cycle_time);
-    let half = W(period.0 / 2);
-    let phase = x.mul(omega, half)?;
-    if phase < w(PHASE_RANGE.0) || phase > w(PHASE_RANGE.1) {
-        return Err(ConfigError::new(Field::CycleTime, Reason::PendulumPhase));
+/// The model ZMP y - y''/w^2.
+const fn zmp(y: W, acc: W, w2: W) -> Option<W> {
+    y.sub(q!(acc.div(w2)))
+}
+
+/// The start tables; `None` past the i128 range.
+const fn fill_start(t: &mut Tables, s: &Start, n: i64) -> Option<()> {
+    let w2 = q!(s.omega.mul(s.omega));
+    let mut j = 0;
+    while j <= 2 * n {
+        let (y, v, acc) = q!(s.lateral(q!(time(s.period, j, 2 * n))));
+        let k = j as usize;
+        t.start_y[k] = q!(q16(y));
+        t.start_v[k] = q!(q16(v));
+        t.start_zmp[k] = q!(q16(q!(zmp(y, acc, w2))));
+        j += 1;
     }
-    x.field = Field::Tick;
-    let ratio = x.div(half, w(c.tick))?;
+    Some(())
+}
+
+/// Derives the gait of a configuration whose fields are in range.
+pub(crate) const fn derive(c: Config) -> Result<Gait, ConfigError> {
+    use Field::*;
+    let omega0 = t!(
+        t!(w(c.gravity).div(w(c.com_height)), ComHeight).sqrt(),
+        ComHeight
+    );
+    let omega = t!(omega0.mul(w(c.omega_factor)), OmegaFactor);
+    let period = w(c.cycle_time);
+    let half = period.half();
+    let phase = t!(omega.mul(half), CycleTime);
+    if phase.lt(w(PHASE_RANGE.0)) || w(PHASE_RANGE.1).lt(phase) {
+        return Err(ConfigError::new(CycleTime, Reason::PendulumPhase));
+    }
+    let ratio = t!(half.div(w(c.tick)), Tick);
     let n = (ratio.0 + (1 << 59)) >> 60;
-    if n < 2 || n > i128::from(MAX_TICKS_PER_STEP) {
-        return Err(ConfigError::new(Field::Tick, Reason::TickCount));
+    if n < 2 || n > MAX_TICKS_PER_STEP as i128 {
+        return Err(ConfigError::new(Tick, Reason::TickCount));
     }
     let n = n as i64;
-    let slack = x.sub(x.mul(W::int(n), w(c.tick))?, half)?;
-    if slack.0.abs() > i128::from(n) << 44 {
-        return Err(ConfigError::new(Field::Tick, Reason::TickDoesNotDivideStep));
+    let slack = t!(t!(W::int(n).mul(w(c.tick)), Tick).sub(half), Tick);
+    if slack.0 > (n as i128) << 44 || slack.0 < -((n as i128) << 44) {
+        return Err(ConfigError::new(Tick, Reason::TickDoesNotDivideStep));
     }
-    if c.foot_width.saturating_add(c.min_foot_gap) > c.foot_separation {
-        return Err(ConfigError::new(Field::MinFootGap, Reason::FeetTooClose));
+    let spacing = c
+        .foot_width
+        .to_bits()
+        .saturating_add(c.min_foot_gap.to_bits());
+    if spacing > c.foot_separation.to_bits() {
+        return Err(ConfigError::new(MinFootGap, Reason::FeetTooClose));
     }
-    if x.mul(w(c.max_turn), period)? > W(PI.0 / 2) {
-        return Err(ConfigError::new(Field::MaxTurn, Reason::TurnPerCycle));
+    if PI.half().lt(t!(w(c.max_turn).mul(period), MaxTurn)) {
+        return Err(ConfigError::new(MaxTurn, Reason::TurnPerCycle));
     }
-    x.field = Field::CycleTime;
-    let (ch, sh) = x.cosh_sinh(phase)?;
-    let e = x.add(ch, sh)?;
-    let one = W::ONE;
-    let two = W::int(2);
-
-    // The foot matrix (2.3.7)-(2.3.10) and the constants of the local solve.
-    let c2 = x.mul(ch, ch)?;
-    let s2 = x.mul(sh, sh)?;
-    let a11 = x.sub(x.add(c2.neg(), ch)?, s2)?;
-    let a12 = x.sub(one, ch)?;
-    let a21 = x.mul(x.mul(omega, sh)?, x.sub(one, x.mul(two, ch)?)?)?;
-    let a22 = x.mul(omega, sh)?.neg();
-    let k1 = x.add(c2, s2)?;
-    let k2 = x.div(x.mul(x.mul(two, ch)?, sh)?, omega)?;
-    let inv_row1 = |a12: W| -> Result<(W, W), ConfigError> {
-        let det = x.sub(x.mul(a11, a22)?, x.mul(a12, a21)?)?;
-        Ok((x.div(a22, det)?, x.div(a12.neg(), det)?))
-    };
-    let (m11, m12) = inv_row1(a12)?;
-    let (n11, n12) = inv_row1(x.sub(a12, one)?)?;
-    let free = |p: W, r: W| -> Result<W, ConfigError> {
-        Ok(x.add(x.mul(p, k2)?, x.mul(r, k1)?)?.neg())
-    };
-    let one_minus_e = x.sub(one, e)?;
-    let k_xi = x.div(one, one_minus_e)?;
-    let k_v = x.div(x.mul(e, e)?, x.mul(omega, one_minus_e)?)?;
-    let feet = FootConstants {
-        walk_l: [x.q16(m11)?, x.q16(m12)?, x.q16(free(m11, m12)?)?],
-        walk_r: [
-            x.q16(k_xi)?,
-            x.q16(x.div(k_xi, omega)?)?,
-            x.q16(e.neg())?,
-            x.q16(k_v.neg())?,
-        ],
-        stop_l: [x.q16(n11)?, x.q16(free(n11, n12)?)?],
-        stop_r: [
-            x.q16(one_minus_e)?,
-            x.q16(x.div(e, omega)?)?,
-            x.q16(x.div(one, e)?.neg())?,
-        ],
-    };
+    let (ch, sh) = t!(phase.cosh_sinh(), CycleTime);
+    let feet = t!(foot_constants(omega, ch, sh), CycleTime);
 
     // End velocity (2.2.1.3), (2.2.2.3).
+    let one = W::ONE;
     let d = w(c.foot_separation);
-    let forward_gain = x.div(
-        x.mul(x.mul(omega, period)?, x.add(one, ch)?)?,
-        x.mul(W::int(4), sh)?,
-    )?;
-    let lateral_speed = x.div(x.mul(x.mul(omega, d)?, x.sub(ch, one)?)?, x.mul(two, sh)?)?;
+    let fg = t!(omega.mul(period), CycleTime);
+    let fg = t!(fg.mul(t!(one.add(ch), CycleTime)), CycleTime);
+    let forward_gain = t!(fg.div(t!(W::int(4).mul(sh), CycleTime)), CycleTime);
+    let ls = t!(
+        t!(omega.mul(d), FootSeparation).mul(t!(ch.sub(one), CycleTime)),
+        CycleTime
+    );
+    let lateral_speed = t!(ls.div(t!(W::int(2).mul(sh), CycleTime)), CycleTime);
 
-    // Tables on the tick grid.
     let mut tables = Tables {
         cosh: ZERO_TABLE,
         sinh_over_omega: ZERO_TABLE,
         omega_sinh: ZERO_TABLE,
-        blend: ZERO_TABLE,
-        height: ZERO_TABLE,
+        blend: ZERO_STEP_TABLE,
+        height: ZERO_STEP_TABLE,
         start_y: ZERO_TABLE,
         start_v: ZERO_TABLE,
         start_zmp: ZERO_TABLE,
-        start_zmp_point_mass: ZERO_TABLE,
-        start_blend: ZERO_TABLE,
-        start_height: ZERO_TABLE,
     };
-    let cycle_ticks = 2 * n;
-    let time = |j: i64| x.div(x.mul(period, W::int(j))?, W::int(cycle_ticks));
-    let h = w(c.step_height);
-    let sixteen = W::int(16);
-    let three = W::int(3);
-    let swing = |s: W| -> Result<(W, W), ConfigError> {
-        let s2 = x.mul(s, s)?;
-        let blend = x.mul(s2, x.sub(three, x.mul(two, s)?)?)?;
-        let u = x.mul(s, x.sub(one, s)?)?;
-        Ok((blend, x.mul(x.mul(sixteen, h)?, x.mul(u, u)?)?))
-    };
-    for j in 0..=cycle_ticks {
-        let (cj, sj) = x.cosh_sinh(x.mul(omega, time(j)?)?)?;
-        let k = j as usize;
-        tables.cosh[k] = x.q16(cj)?;
-        tables.sinh_over_omega[k] = x.q16(x.div(sj, omega)?)?;
-        tables.omega_sinh[k] = x.q16(x.mul(omega, sj)?)?;
-    }
-    for i in 0..=n {
-        let (b, z) = swing(x.div(W::int(i), W::int(n))?)?;
-        tables.blend[i as usize] = x.q16(b)?;
-        tables.height[i as usize] = x.q16(z)?;
-    }
+    t!(
+        fill_tables(&mut tables, omega, period, n, w(c.step_height)),
+        StepHeight
+    );
 
-    // The start curve.
     let mut start = Start {
         omega,
         period,
-        half_sep: W(d.0 / 2),
+        half_sep: d.half(),
         speed: lateral_speed,
         merge: W::ZERO,
         a: one,
         b: W::ZERO,
     };
-    // The ratio y / (v t) at the merge time that fixes the arc's shape: 2/5.
-    let ratio = x.div(W::int(2), W::int(5))?;
-    let (mut lo, mut hi) = (half, x.div(x.mul(three, period)?, W::int(4))?);
-    let lift = hi;
-    for _ in 0..64 {
-        let mid = W((lo.0 + hi.0) / 2);
-        let (y, v, _) = start.pendulum(&x, mid)?;
-        if x.sub(y, x.mul(x.mul(ratio, v)?, mid)?)? > W::ZERO {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
+    t!(start.fit(), CycleTime);
+    let lift = t!(
+        t!(W::int(3).mul(period), CycleTime).div(W::int(4)),
+        CycleTime
+    );
+    if !W::ZERO.lt(start.b) || !start.merge.lt(lift) {
+        return Err(ConfigError::new(CycleTime, Reason::StartCurveInfeasible));
     }
-    let merge = W((lo.0 + hi.0) / 2);
-    let (y_m, _, _) = start.pendulum(&x, merge)?;
-    let qq = x.div(ratio, x.sub(one, ratio)?)?;
-    let root = x.sqrt(x.sub(one, x.mul(qq, qq)?)?)?;
-    start.merge = merge;
-    start.a = x.div(merge, root)?;
-    start.b = x.div(y_m.neg(), x.sub(one, qq)?)?;
-    if start.b <= W::ZERO || merge >= lift {
-        return Err(ConfigError::new(Field::CycleTime, Reason::StartCurveInfeasible));
+    // The ellipse's ZMP is largest at 0 or T_m (see gait-f64's start).
+    let w2 = t!(omega.mul(omega), CycleTime);
+    let hull = t!(d.half().add(w(c.foot_width).half()), FootWidth);
+    let (y0, _, a0) = t!(start.ellipse(W::ZERO), CycleTime);
+    let (ym, _, am) = t!(start.ellipse(start.merge), CycleTime);
+    if hull.lt(t!(zmp(y0, a0, w2), CycleTime)) || hull.lt(t!(zmp(ym, am, w2), CycleTime)) {
+        return Err(ConfigError::new(FootWidth, Reason::StartZmpOutside));
     }
-    let w2 = x.mul(omega, omega)?;
-    let w02 = x.mul(omega0, omega0)?;
-    let zmp = |y: W, acc: W, w2: W| x.sub(y, x.div(acc, w2)?);
-    let hull = x.add(W(d.0 / 2), W(w(c.foot_width).0 / 2))?;
-    for t in [W::ZERO, merge] {
-        let (y, _, acc) = start.ellipse(&x, t)?;
-        if zmp(y, acc, w2)? > hull {
-            return Err(ConfigError::new(Field::FootWidth, Reason::StartZmpOutside));
-        }
-    }
-    let lift_tick = (3 * n + 1) / 2;
-    for j in 0..=cycle_ticks {
-        let (y, v, acc) = start.lateral(&x, time(j)?)?;
-        let k = j as usize;
-        tables.start_y[k] = x.q16(y)?;
-        tables.start_v[k] = x.q16(v)?;
-        tables.start_zmp[k] = x.q16(zmp(y, acc, w2)?)?;
-        tables.start_zmp_point_mass[k] = x.q16(zmp(y, acc, w02)?)?;
-        if j >= lift_tick {
-            // s = (t - 3T/4) / (T/4) = (2j - 3n) / n.
-            let (b, z) = swing(x.div(W::int(2 * j - 3 * n), W::int(n))?)?;
-            tables.start_blend[k] = x.q16(b)?;
-            tables.start_height[k] = x.q16(z)?;
-        }
-    }
+    t!(fill_start(&mut tables, &start, n), CycleTime);
 
     let f = w(c.omega_factor);
-    let units_per_rate = (i128::from(c.cycle_time.to_bits()) * i128::from(crate::trig::UNITS_PER_RAD_Q32) + (1 << 31)) >> 32;
+    let f2 = t!(f.mul(f), OmegaFactor);
+    let units_per_rate =
+        (c.cycle_time.to_bits() as i128 * crate::trig::UNITS_PER_RAD_Q32 as i128 + (1 << 31)) >> 32;
     Ok(Gait {
         config: c,
-        omega: x.q16(omega)?,
-        cosh: x.q16(ch)?,
-        sinh: x.q16(sh)?,
+        omega: t!(q16(omega), ComHeight),
+        cosh: t!(q16(ch), CycleTime),
+        sinh: t!(q16(sh), CycleTime),
         ticks_per_step: n as u16,
-        tick: x.q16(time(1)?)?,
-        tick_fraction: ((1u64 << 32) / (cycle_ticks as u64)) as u32,
+        tick: t!(q16(t!(time(period, 1, 2 * n), Tick)), Tick),
+        tick_fraction: ((1u64 << 32) / (2 * n as u64)) as u32,
         turn_units_per_rate: units_per_rate as i64,
-        forward_gain: x.q16(forward_gain)?,
-        lateral_speed: x.q16(lateral_speed)?,
-        point_mass_share: x.q16(x.sub(one, x.mul(f, f)?)?)?,
-        spacing: c.foot_width.saturating_add(c.min_foot_gap),
-        start_lift: lift_tick as u16,
-        start_merge: x.q16(merge)?,
+        forward_gain: t!(q16(forward_gain), CycleTime),
+        lateral_speed: t!(q16(lateral_speed), FootSeparation),
+        point_mass_share: t!(q16(t!(one.sub(f2), OmegaFactor)), OmegaFactor),
+        factor_sq: t!(q16(f2), OmegaFactor),
+        spacing: I16F16::from_bits(spacing),
+        start_lift: ((3 * n + 1) / 2) as u16,
+        start_merge: t!(q16(start.merge), CycleTime),
         feet,
         tables,
     })

@@ -19,38 +19,34 @@ use crate::math::Acc;
 use crate::vec2::Vec2;
 use fixed::types::I16F16;
 
-fn each(f: impl Fn(fn(&Vec2) -> I16F16) -> I16F16) -> Vec2 {
-    Vec2::new(f(|v| v.x), f(|v| v.y))
-}
-
 /// Local left stance of a walking cycle: end position `xe` (local), end
 /// velocity `ve`, start velocity `v0`.
 pub fn left(k: &FootConstants, xe: Vec2, ve: Vec2, v0: Vec2) -> Vec2 {
     let [a, b, c] = k.walk_l;
-    each(|p| Acc::ZERO.mul(a, p(&xe)).mul(b, p(&ve)).mul(c, p(&v0)).round())
+    let axis =
+        |xe: I16F16, ve: I16F16, v0: I16F16| Acc::ZERO.mul(a, xe).mul(b, ve).mul(c, v0).round();
+    Vec2::new(axis(xe.x, ve.x, v0.x), axis(xe.y, ve.y, v0.y))
 }
 
 /// Local right stance of a walking cycle given the local left stance `l`.
 pub fn right(k: &FootConstants, xe: Vec2, ve: Vec2, l: Vec2, v0: Vec2) -> Vec2 {
     let [a, b, c, d] = k.walk_r;
-    each(|p| {
-        Acc::ZERO
-            .mul(a, p(&xe))
-            .mul(b, p(&ve))
-            .mul(c, p(&l))
-            .mul(d, p(&v0))
-            .round()
-    })
+    let axis = |xe: I16F16, ve: I16F16, l: I16F16, v0: I16F16| {
+        Acc::ZERO.mul(a, xe).mul(b, ve).mul(c, l).mul(d, v0).round()
+    };
+    Vec2::new(axis(xe.x, ve.x, l.x, v0.x), axis(xe.y, ve.y, l.y, v0.y))
 }
 
 /// Local left stance of a stop cycle ending at rest at R + `delta`.
 pub fn left_stop(k: &FootConstants, delta: Vec2, v0: Vec2) -> Vec2 {
     let [a, b] = k.stop_l;
-    each(|p| Acc::ZERO.mul(a, p(&delta)).mul(b, p(&v0)).round())
+    let axis = |d: I16F16, v0: I16F16| Acc::ZERO.mul(a, d).mul(b, v0).round();
+    Vec2::new(axis(delta.x, v0.x), axis(delta.y, v0.y))
 }
 
 /// Local right stance of a stop cycle given the local left stance `l`.
 pub fn right_stop(k: &FootConstants, delta: Vec2, l: Vec2, v0: Vec2) -> Vec2 {
     let [a, b, c] = k.stop_r;
-    each(|p| Acc::ZERO.mul(a, p(&l)).mul(b, p(&v0)).mul(c, p(&delta)).round())
+    let axis = |d: I16F16, l: I16F16, v0: I16F16| Acc::ZERO.mul(a, l).mul(b, v0).mul(c, d).round();
+    Vec2::new(axis(delta.x, l.x, v0.x), axis(delta.y, l.y, v0.y))
 }

@@ -38,8 +38,14 @@ fn axis(g: &Gait, j: usize, x0: I16F16, v0: I16F16, l: I16F16, r: I16F16) -> (I1
     let n = usize::from(g.ticks_per_step);
     let off = sub(x0, l);
     if j <= n {
-        let x = Acc::ZERO.mul(off, t.cosh[j]).mul(v0, t.sinh_over_omega[j]).round();
-        let v = Acc::ZERO.mul(off, t.omega_sinh[j]).mul(v0, t.cosh[j]).round();
+        let x = Acc::ZERO
+            .mul(off, t.cosh[j])
+            .mul(v0, t.sinh_over_omega[j])
+            .round();
+        let v = Acc::ZERO
+            .mul(off, t.omega_sinh[j])
+            .mul(v0, t.cosh[j])
+            .round();
         (add(l, x), v)
     } else {
         let i = j - n;

@@ -161,12 +161,12 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     } else {
         foot_solve::right(k, chord, end_velocity, local_left, v0)
     };
-    let mut mirrored = origin.plus(local_right).neg();
+    let mut mirrored = origin.plus(local_right).negated();
     acted.flag(
         Limits::FOOT_GAP,
-        keep_gap(&mut mirrored, left.neg(), across_right, spacing),
+        keep_gap(&mut mirrored, left.negated(), across_right, spacing),
     );
-    let right = mirrored.neg();
+    let right = mirrored.negated();
     let n = gait.ticks_per_step;
     let mid = pendulum::at(gait, n, start, left, right);
     let end = pendulum::at(gait, 2 * n, start, left, right);
@@ -174,11 +174,17 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let (len, wid) = (c.foot_length, c.foot_width);
     let on = |yaw: Angle, stance: Vec2, a: Vec2, b: Vec2| {
         let h = Unit::of(yaw);
-        zmp::on_foot(share, a.minus(stance), h, len, wid) && zmp::on_foot(share, b.minus(stance), h, len, wid)
+        zmp::on_foot(share, a.minus(stance), h, len, wid)
+            && zmp::on_foot(share, b.minus(stance), h, len, wid)
     };
-    let ok = on(yaw_left, left, start.position, mid.position) && on(yaw_right, right, mid.position, end.position);
+    let ok = on(yaw_left, left, start.position, mid.position)
+        && on(yaw_right, right, mid.position, end.position);
     acted.flag(Limits::ZMP, !ok);
-    let waypoint = if stop { right.plus(offset) } else { origin.plus(chord) };
+    let waypoint = if stop {
+        right.plus(offset)
+    } else {
+        origin.plus(chord)
+    };
     let final_left = stop.then(|| Pose {
         position: right.plus(Vec2::of_unit(across_right, c.foot_separation)),
         yaw: yaw_right,

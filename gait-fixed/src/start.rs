@@ -10,6 +10,7 @@
 //! Error: the tables' 1/2 LSB and one rounding per product: below 1 LSB.
 
 use crate::config::Gait;
+use crate::math::{add, mul, sub};
 use fixed::types::I16F16;
 
 /// Lateral values at start tick `j`, relative to the feet's midpoint, in
@@ -26,21 +27,28 @@ pub struct Lateral {
     pub zmp_point_mass: I16F16,
 }
 
-/// The lateral start curve at tick `j` (0..2n; later reads as 2n).
+/// The lateral start curve at tick `j` (0..2n; later reads as 2n). The
+/// point-mass ZMP is y - y''/w0^2 = y + f^2 (zmp - y).
 pub fn lateral(g: &Gait, j: u16) -> Lateral {
     let t = &g.tables;
     let j = usize::from(j.min(g.ticks_per_cycle()));
+    let (y, zmp) = (t.start_y[j], t.start_zmp[j]);
     Lateral {
-        offset: t.start_y[j],
+        offset: y,
         velocity: t.start_v[j],
-        zmp: t.start_zmp[j],
-        zmp_point_mass: t.start_zmp_point_mass[j],
+        zmp,
+        zmp_point_mass: add(y, mul(g.factor_sq, sub(zmp, y))),
     }
 }
 
 /// The left foot's (blend, height) at start tick `j`, or `None` before it
-/// lifts at 3T/4.
+/// lifts at 3T/4. Its phase (t - 3T/4)/(T/4) = (2j - 3n)/n is on the step
+/// grid of the swing tables.
 pub fn left_swing(g: &Gait, j: u16) -> Option<(I16F16, I16F16)> {
-    let k = usize::from(j.min(g.ticks_per_cycle()));
-    (j >= g.start_lift).then(|| (g.tables.start_blend[k], g.tables.start_height[k]))
+    let n = g.ticks_per_step;
+    if j < g.start_lift {
+        return None;
+    }
+    let k = usize::from((2 * j.min(2 * n)).saturating_sub(3 * n).min(n));
+    Some((g.tables.blend[k], g.tables.height[k]))
 }

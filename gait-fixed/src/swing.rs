@@ -37,9 +37,11 @@ pub fn foot(from: &Pose, to: &Pose, b: I16F16, z: I16F16) -> Foot {
     // turn (< 2^31 units) times b (<= 1.0 = 2^16): below 2^47.
     let turned = (i64::from(turn) * i64::from(b.to_bits()) + (1 << 15)) >> 16;
     Foot {
-        position: Vec2::new(add(from.position.x, mul(d.x, b)), add(from.position.y, mul(d.y, b))),
+        position: Vec2::new(
+            add(from.position.x, mul(d.x, b)),
+            add(from.position.y, mul(d.y, b)),
+        ),
         z,
         yaw: from.yaw.offset(turned as i32),
     }
 }
-

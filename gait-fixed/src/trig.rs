@@ -181,7 +181,9 @@ mod tests {
 
     #[test]
     fn radians_round_trip_and_wrap() {
-        for bits in [0, 1, -1, 102_944, -102_944, 205_887, 411_775, 1_000_000, -3_000_000] {
+        for bits in [
+            0, 1, -1, 102_944, -102_944, 205_887, 411_775, 1_000_000, -3_000_000,
+        ] {
             let a = Angle::from_radians(I16F16::from_bits(bits));
             let back = a.to_radians().to_bits();
             // Back in (-pi, pi]: equal modulo 2 pi (411775 LSB) to 1 LSB.

@@ -60,7 +60,7 @@ impl Vec2 {
 
     /// Negation (saturating at the most negative value).
     #[must_use]
-    pub fn neg(self) -> Vec2 {
+    pub fn negated(self) -> Vec2 {
         Vec2::new(self.x.saturating_neg(), self.y.saturating_neg())
     }
 

@@ -279,7 +279,10 @@ impl<'g> Walker<'g> {
         let across = Unit::of(heading).left();
         CycleStart {
             cycle: self.current.cycle.wrapping_add(1),
-            state: ComState::new(self.stance.com, Vec2::of_unit(across, self.gait.lateral_speed)),
+            state: ComState::new(
+                self.stance.com,
+                Vec2::of_unit(across, self.gait.lateral_speed),
+            ),
             yaw: heading,
             command: Command::ZERO,
             right: self.stance.right,

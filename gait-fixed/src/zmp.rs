@@ -10,7 +10,10 @@ use fixed::types::I16F16;
 /// The point-mass ZMP for the COM at `com` on the stance at `stance`.
 pub fn point_mass(share: I16F16, com: Vec2, stance: Vec2) -> Vec2 {
     let d = com.minus(stance);
-    Vec2::new(add(stance.x, mul(share, d.x)), add(stance.y, mul(share, d.y)))
+    Vec2::new(
+        add(stance.x, mul(share, d.x)),
+        add(stance.y, mul(share, d.y)),
+    )
 }
 
 /// Whether `share * offset` lies on a foot of `length` x `width` whose

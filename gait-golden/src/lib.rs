@@ -201,11 +201,17 @@ pub fn plan_words(p: &Plan) -> [u32; 31] {
     ]
 }
 
-/// Writes one line: a tag and hex words.
+/// Writes one line: a tag and hex words. Only `write_char` is used, no
+/// `core::fmt` formatting: that machinery misbehaves on the ATmega2560
+/// (rust-lang/rust#149223).
 pub fn write_line(out: &mut impl Write, tag: char, words: &[u32]) -> fmt::Result {
     out.write_char(tag)?;
-    for w in words {
-        write!(out, " {w:08x}")?;
+    for &w in words {
+        out.write_char(' ')?;
+        for k in (0..8).rev() {
+            let d = (w >> (4 * k)) & 0xF;
+            out.write_char(char::from(b"0123456789abcdef"[d as usize]))?;
+        }
     }
     out.write_char('\n')
 }
@@ -217,7 +223,11 @@ pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write
     let mut w = Walker::new(gait);
     for seg in scenario.segments {
         let [f, sd, t] = seg.command;
-        let cmd = Command::new(I16F16::from_bits(f), I16F16::from_bits(sd), I16F16::from_bits(t));
+        let cmd = Command::new(
+            I16F16::from_bits(f),
+            I16F16::from_bits(sd),
+            I16F16::from_bits(t),
+        );
         let _ = w.command(cmd);
         let refused = match seg.action {
             Action::Walk => false,
@@ -239,6 +249,12 @@ pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write
 }
 
 /// The configuration every golden scenario runs.
-pub fn config() -> Config {
+pub const fn config() -> Config {
     Config::drake()
 }
+
+/// The golden configuration validated when the firmware is compiled.
+pub static GAIT: gait_fixed::Gait = match config().validate() {
+    Ok(g) => g,
+    Err(_) => panic!("the golden configuration is invalid"),
+};

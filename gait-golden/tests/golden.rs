@@ -20,10 +20,24 @@ fn golden_vectors_match_bit_for_bit() {
         }
         let want = std::fs::read_to_string(&path)
             .unwrap_or_else(|e| panic!("{}: {e} (bless with GAIT_GOLDEN_BLESS=1)", path.display()));
-        if let Some((k, (a, b))) = text.lines().zip(want.lines()).enumerate().find(|(_, (a, b))| a != b) {
-            failures.push(format!("{}: line {} differs\n  got  {a}\n  want {b}", s.name, k + 1));
+        if let Some((k, (a, b))) = text
+            .lines()
+            .zip(want.lines())
+            .enumerate()
+            .find(|(_, (a, b))| a != b)
+        {
+            failures.push(format!(
+                "{}: line {} differs\n  got  {a}\n  want {b}",
+                s.name,
+                k + 1
+            ));
         } else if text.lines().count() != want.lines().count() {
-            failures.push(format!("{}: {} lines, want {}", s.name, text.lines().count(), want.lines().count()));
+            failures.push(format!(
+                "{}: {} lines, want {}",
+                s.name,
+                text.lines().count(),
+                want.lines().count()
+            ));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));

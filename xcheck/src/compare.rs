@@ -209,12 +209,24 @@ pub fn cycle(
     );
     let cx = convert::plan(px);
     let e = errors;
-    e.add(Quantity::FootPosition, d(cx.left.position, pr.left.position), at);
-    e.add(Quantity::FootPosition, d(cx.right.position, pr.right.position), at);
+    e.add(
+        Quantity::FootPosition,
+        d(cx.left.position, pr.left.position),
+        at,
+    );
+    e.add(
+        Quantity::FootPosition,
+        d(cx.right.position, pr.right.position),
+        at,
+    );
     e.add(Quantity::FootYaw, dyaw(cx.left.yaw, pr.left.yaw), at);
     e.add(Quantity::FootYaw, dyaw(cx.right.yaw, pr.right.yaw), at);
     e.add(Quantity::Waypoint, d(cx.waypoint, pr.waypoint), at);
-    e.add(Quantity::EndVelocity, d(cx.end_velocity, pr.end_velocity), at);
+    e.add(
+        Quantity::EndVelocity,
+        d(cx.end_velocity, pr.end_velocity),
+        at,
+    );
     if let (Some(a), Some(b)) = (cx.final_left, pr.final_left) {
         e.add(Quantity::FootPosition, d(a.position, b.position), at);
     }
@@ -228,13 +240,27 @@ pub fn cycle(
     for j in 0..2 * n {
         let first = j < n;
         let i = if first { j } else { j - n };
-        let comx = convert::com(x::pendulum::at(g, j, px.start, px.left.position, px.right.position));
+        let comx = convert::com(x::pendulum::at(
+            g,
+            j,
+            px.start,
+            px.left.position,
+            px.right.position,
+        ));
         let t = f64::from(i) * rg.tick();
-        let (base, stance) = if first { (pr.start, pr.left) } else { (pr.mid, pr.right) };
+        let (base, stance) = if first {
+            (pr.start, pr.left)
+        } else {
+            (pr.mid, pr.right)
+        };
         let comr = r::pendulum::propagate(base, stance.position, rg.omega(), t);
         e.add(Quantity::ComPosition, d(comx.position, comr.position), at);
         e.add(Quantity::ComVelocity, d(comx.velocity, comr.velocity), at);
-        let stance_x = convert::vec2(if first { px.left.position } else { px.right.position });
+        let stance_x = convert::vec2(if first {
+            px.left.position
+        } else {
+            px.right.position
+        });
         let zx = x::zmp::point_mass(
             g_share(g),
             convert::vec2_q(comx.position),
@@ -248,7 +274,12 @@ pub fn cycle(
         let (sx, sr) = if first {
             (
                 x::swing::foot(&from.right, &px.right, b, z),
-                swing_r(&convert::pose(from.right), &pr.right, f64::from(i) / f64::from(n), h),
+                swing_r(
+                    &convert::pose(from.right),
+                    &pr.right,
+                    f64::from(i) / f64::from(n),
+                    h,
+                ),
             )
         } else {
             (
@@ -257,7 +288,11 @@ pub fn cycle(
             )
         };
         let sx = convert::foot(sx);
-        e.add(Quantity::SwingFoot, d(sx.position, sr.position).max((sx.z - sr.z).abs()), at);
+        e.add(
+            Quantity::SwingFoot,
+            d(sx.position, sr.position).max((sx.z - sr.z).abs()),
+            at,
+        );
         let yx = convert::angle(x::yaw::com(px.yaw_start, px.turn, j, fraction(g)));
         let yr = r::yaw::com(pr.yaw_start, pr.turn, f64::from(j) / f64::from(2 * n));
         e.add(Quantity::ComYaw, dyaw(yx, yr), at);
@@ -284,21 +319,44 @@ fn swing_r(from: &r::Pose, to: &r::Pose, s: f64, h: f64) -> r::Foot {
 }
 
 /// Compares two runs tick by tick and plan by plan (free-running).
-pub fn runs(a: &[r::Sample], b: &[r::Sample], pa: &[r::Plan], pb: &[r::Plan], errors: &mut Errors, at: &dyn Fn(usize) -> String) {
+pub fn runs(
+    a: &[r::Sample],
+    b: &[r::Sample],
+    pa: &[r::Plan],
+    pb: &[r::Plan],
+    errors: &mut Errors,
+    at: &dyn Fn(usize) -> String,
+) {
     for (k, (x, y)) in a.iter().zip(b).enumerate() {
         let at = || at(k);
         errors.add(Quantity::ComPosition, d(x.com.position, y.com.position), at);
         errors.add(Quantity::ComVelocity, d(x.com.velocity, y.com.velocity), at);
         errors.add(Quantity::ComYaw, dyaw(x.yaw, y.yaw), at);
-        errors.add(Quantity::Zmp, d(x.zmp, y.zmp).max(d(x.zmp_point_mass, y.zmp_point_mass)), at);
+        errors.add(
+            Quantity::Zmp,
+            d(x.zmp, y.zmp).max(d(x.zmp_point_mass, y.zmp_point_mass)),
+            at,
+        );
         for (fx, fy) in [(x.left, y.left), (x.right, y.right)] {
-            errors.add(Quantity::SwingFoot, d(fx.position, fy.position).max((fx.z - fy.z).abs()), at);
+            errors.add(
+                Quantity::SwingFoot,
+                d(fx.position, fy.position).max((fx.z - fy.z).abs()),
+                at,
+            );
         }
     }
     for (k, (x, y)) in pa.iter().zip(pb).enumerate() {
         let at = || at(k);
-        errors.add(Quantity::FootPosition, d(x.left.position, y.left.position).max(d(x.right.position, y.right.position)), at);
-        errors.add(Quantity::FootYaw, dyaw(x.left.yaw, y.left.yaw).max(dyaw(x.right.yaw, y.right.yaw)), at);
+        errors.add(
+            Quantity::FootPosition,
+            d(x.left.position, y.left.position).max(d(x.right.position, y.right.position)),
+            at,
+        );
+        errors.add(
+            Quantity::FootYaw,
+            dyaw(x.left.yaw, y.left.yaw).max(dyaw(x.right.yaw, y.right.yaw)),
+            at,
+        );
         errors.add(Quantity::Waypoint, d(x.waypoint, y.waypoint), at);
         errors.add(Quantity::EndVelocity, d(x.end_velocity, y.end_velocity), at);
     }

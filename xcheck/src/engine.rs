@@ -58,7 +58,10 @@ impl Engine for gait_fixed::Walker<'_> {
     }
     fn tick(&mut self) -> (Sample, Option<Plan>) {
         let t = gait_fixed::Walker::tick(self);
-        (crate::convert::sample(t.sample), t.plan.map(crate::convert::plan))
+        (
+            crate::convert::sample(t.sample),
+            t.plan.map(crate::convert::plan),
+        )
     }
     fn phase(&self) -> Phase {
         crate::convert::phase(gait_fixed::Walker::phase(self))

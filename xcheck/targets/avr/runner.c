@@ -1,0 +1,72 @@
+/*
+ * Runs an ATmega2560 firmware in simavr (Debian's libsimavr) until it
+ * sleeps with interrupts off. USART0 output goes to stdout, byte for byte.
+ * Each write the firmware makes to GPIOR0 (data address 0x3E) is logged
+ * to the file named by the second argument as "<value> <cycle>": the
+ * simulator's own cycle counter, so marked spans are exact cycle counts.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <simavr/sim_avr.h>
+#include <simavr/sim_elf.h>
+#include <simavr/avr_uart.h>
+
+static FILE *markers;
+
+static void uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+	(void)irq;
+	(void)param;
+	putchar((int)value);
+}
+
+static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
+{
+	(void)addr;
+	(void)param;
+	fprintf(markers, "%u %llu\n", v, (unsigned long long)avr->cycle);
+}
+
+int main(int argc, char **argv)
+{
+	if (argc != 3) {
+		fprintf(stderr, "usage: %s FIRMWARE.elf MARKERS.txt\n", argv[0]);
+		return 2;
+	}
+	markers = fopen(argv[2], "w");
+	if (!markers) {
+		perror(argv[2]);
+		return 2;
+	}
+	elf_firmware_t f = {0};
+	if (elf_read_firmware(argv[1], &f)) {
+		fprintf(stderr, "cannot read %s\n", argv[1]);
+		return 2;
+	}
+	avr_t *avr = avr_make_mcu_by_name("atmega2560");
+	if (!avr) {
+		fprintf(stderr, "no atmega2560 core\n");
+		return 2;
+	}
+	avr_init(avr);
+	avr->frequency = 16000000;
+	avr->log = LOG_ERROR;
+	avr_load_firmware(avr, &f);
+	uint32_t flags = 0;
+	avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
+	flags &= ~AVR_UART_FLAG_STDIO;
+	avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
+	avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), uart_out, NULL);
+	avr_register_io_write(avr, 0x3E, marker, NULL);
+	int state;
+	do {
+		state = avr_run(avr);
+	} while (state != cpu_Done && state != cpu_Crashed);
+	fflush(stdout);
+	fclose(markers);
+	if (state == cpu_Crashed) {
+		fprintf(stderr, "firmware crashed at pc 0x%x\n", avr->pc);
+		return 1;
+	}
+	return 0;
+}
