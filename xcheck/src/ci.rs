@@ -1,25 +1,23 @@
-//! `cargo xcheck ci`: the one test command. Each step prints a line; a
-//! summary closes the run; the first failing step fails it (later steps
-//! still run, so one run shows every problem).
+//! `cargo xcheck ci`: the one test command. It installs what is missing
+//! (rustup components and targets, Debian packages when run as root), then
+//! runs each step with a line before and after and a summary at the end.
+//! A failing step fails the run, but later steps still run, so one run
+//! shows every problem.
+//!
+//! Property-test cases: `GAIT_PROPTEST_CASES` (default 48 per property);
+//! report cases: `GAIT_REPORT_CASES` (default 300 per class).
 
 use std::process::Command;
 use std::time::Instant;
 
-/// A step: a name and the command line it runs.
-struct Step {
-    name: &'static str,
-    program: &'static str,
-    args: Vec<&'static str>,
-    env: Vec<(&'static str, String)>,
+enum Action {
+    Run(&'static str, Vec<&'static str>),
+    Call(fn() -> Result<(), String>),
 }
 
-fn step(name: &'static str, program: &'static str, args: &[&'static str]) -> Step {
-    Step {
-        name,
-        program,
-        args: args.to_vec(),
-        env: Vec::new(),
-    }
+struct Step {
+    name: &'static str,
+    action: Action,
 }
 
 fn succeeds(program: &str, args: &[&str]) -> bool {
@@ -30,51 +28,126 @@ fn succeeds(program: &str, args: &[&str]) -> bool {
         .unwrap_or(false)
 }
 
-/// Installs the rustup components the steps need when they are missing.
-fn ensure_components() -> Result<(), String> {
+fn is_root() -> bool {
+    Command::new("id")
+        .arg("-u")
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
+        .unwrap_or(false)
+}
+
+/// Installs what the steps need, saying what it installed.
+fn ensure_tools() -> Result<(), String> {
     for (probe, component) in [("fmt", "rustfmt"), ("clippy", "clippy")] {
-        if succeeds("cargo", &[probe, "--version"]) {
-            continue;
+        if !succeeds("cargo", &[probe, "--version"]) {
+            println!("ci: installing rustup component {component}");
+            if !succeeds("rustup", &["component", "add", component]) {
+                return Err(format!("run `rustup component add {component}`"));
+            }
         }
-        println!("ci: installing rustup component {component}");
-        if !succeeds("rustup", &["component", "add", component]) {
+    }
+    let installed = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
+        .unwrap_or_default();
+    for target in ["thumbv6m-none-eabi", "thumbv7m-none-eabi"] {
+        if !installed.lines().any(|l| l.trim() == target) {
+            println!("ci: installing rustup target {target}");
+            if !succeeds("rustup", &["target", "add", target]) {
+                return Err(format!("run `rustup target add {target}`"));
+            }
+        }
+    }
+    let missing: Vec<&str> = [("qemu-system-arm", "qemu-system-arm"), ("nm", "binutils")]
+        .iter()
+        .filter(|(bin, _)| !succeeds("sh", &["-c", &format!("command -v {bin}")]))
+        .map(|(_, pkg)| *pkg)
+        .collect();
+    if !missing.is_empty() {
+        if !is_root() {
             return Err(format!(
-                "could not install {component}: run `rustup component add {component}`"
+                "run `sudo apt-get install -y {}`",
+                missing.join(" ")
             ));
+        }
+        println!("ci: installing Debian packages {}", missing.join(" "));
+        let _ = Command::new("apt-get").arg("update").output();
+        let ok = Command::new("apt-get")
+            .args(["install", "-y"])
+            .args(&missing)
+            .env("DEBIAN_FRONTEND", "noninteractive")
+            .status()
+            .map(|s| s.success())
+            .unwrap_or(false);
+        if !ok {
+            return Err(format!("apt-get install -y {} failed", missing.join(" ")));
         }
     }
     Ok(())
 }
 
+fn report() -> Result<(), String> {
+    crate::report::command(std::path::Path::new("target/xcheck"))
+}
+
+fn targets() -> Result<(), String> {
+    crate::targets::cortex_m().map(|_| ())
+}
+
 /// Runs every step.
 pub fn run() -> Result<(), String> {
-    ensure_components()?;
+    ensure_tools()?;
     let steps = vec![
-        step("format", "cargo", &["fmt", "--all", "--", "--check"]),
-        step(
-            "clippy",
-            "cargo",
-            &[
-                "clippy",
-                "--workspace",
-                "--all-targets",
-                "--",
-                "-D",
-                "warnings",
-            ],
-        ),
-        step("tests", "cargo", &["test", "--workspace"]),
+        Step {
+            name: "format",
+            action: Action::Run("cargo", vec!["fmt", "--all", "--", "--check"]),
+        },
+        Step {
+            name: "clippy",
+            action: Action::Run(
+                "cargo",
+                vec![
+                    "clippy",
+                    "--workspace",
+                    "--all-targets",
+                    "--",
+                    "-D",
+                    "warnings",
+                ],
+            ),
+        },
+        Step {
+            name: "tests",
+            action: Action::Run("cargo", vec!["test", "--workspace", "--release"]),
+        },
+        Step {
+            name: "report",
+            action: Action::Call(report),
+        },
+        Step {
+            name: "cortex-m",
+            action: Action::Call(targets),
+        },
     ];
     let mut results = Vec::new();
     for s in &steps {
         println!("ci: {} ...", s.name);
         let t = Instant::now();
-        let ok = Command::new(s.program)
-            .args(&s.args)
-            .envs(s.env.iter().map(|(k, v)| (*k, v.as_str())))
-            .status()
-            .map(|st| st.success())
-            .unwrap_or(false);
+        let ok = match &s.action {
+            Action::Run(p, args) => Command::new(p)
+                .args(args)
+                .status()
+                .map(|st| st.success())
+                .unwrap_or(false),
+            Action::Call(f) => match f() {
+                Ok(()) => true,
+                Err(e) => {
+                    println!("ci: {}: {e}", s.name);
+                    false
+                }
+            },
+        };
         let secs = t.elapsed().as_secs_f64();
         println!(
             "ci: {} {} in {:.0} s",

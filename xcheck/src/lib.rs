@@ -4,6 +4,8 @@
 //! The binary `xcheck` (run as `cargo xcheck <command>`) has the commands
 //! `walk` and `ci`.
 
+pub mod budget;
+pub mod cases;
 pub mod ci;
 pub mod compare;
 pub mod convert;
@@ -11,8 +13,10 @@ pub mod engine;
 pub mod output;
 pub mod plot;
 pub mod record;
+pub mod report;
 pub mod scenario;
 pub mod summary;
+pub mod targets;
 pub mod walk;
 
 /// The README's examples, run as doctests.

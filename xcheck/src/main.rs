@@ -25,7 +25,13 @@ enum Cmd {
         #[arg(long, default_value = "target/walk")]
         out: PathBuf,
     },
-    /// Run every check CI runs: format, lints, tests.
+    /// Measure gait-fixed against gait-f64 and check the error budget.
+    Report {
+        /// Output folder.
+        #[arg(long, default_value = "target/xcheck")]
+        out: PathBuf,
+    },
+    /// Run every check CI runs: format, lints, tests, report, targets.
     Ci,
 }
 
@@ -37,6 +43,7 @@ fn main() -> ExitCode {
             engine,
             out,
         } => xcheck::walk::walk(scenario, engine, &out).map(|_| ()),
+        Cmd::Report { out } => xcheck::report::command(&out),
         Cmd::Ci => xcheck::ci::run(),
     };
     match result {

@@ -1,0 +1,318 @@
+//! Cross-check cases: a configuration and a command sequence, run on both
+//! engines, compared per cycle and free-running ([`crate::compare`]).
+
+use crate::compare::{self, Errors, Pair, Quantity};
+use crate::convert;
+use fixed::types::I16F16;
+use gait_f64 as r;
+use gait_fixed as x;
+
+/// What a step does before its ticks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// Only the command.
+    None,
+    /// Start (or cancel a stop).
+    Start,
+    /// Ask for a stop.
+    Stop,
+}
+
+/// One step of a command sequence.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Step {
+    /// The action.
+    pub action: Action,
+    /// The command, Q16.16 bits of forward, side, turn.
+    pub command: [i32; 3],
+    /// Ticks to run after it.
+    pub ticks: u16,
+}
+
+impl Step {
+    fn command(&self) -> x::Command {
+        let [f, s, t] = self.command.map(I16F16::from_bits);
+        x::Command::new(f, s, t)
+    }
+}
+
+/// A configuration and a command sequence.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// The fixed configuration (the reference gets the same values).
+    pub config: x::Config,
+    /// The sequence.
+    pub steps: Vec<Step>,
+}
+
+impl Case {
+    /// A compact description: the configuration's non-default values and
+    /// the steps.
+    pub fn describe(&self) -> String {
+        let c = &self.config;
+        let mut s = format!(
+            "H={} f={} T={} tick={} D={} split={:?};",
+            c.com_height, c.omega_factor, c.cycle_time, c.tick, c.foot_separation, c.yaw_split
+        );
+        for st in &self.steps {
+            let [f, sd, t] = st.command.map(I16F16::from_bits);
+            let a = match st.action {
+                Action::None => "",
+                Action::Start => "start ",
+                Action::Stop => "stop ",
+            };
+            s.push_str(&format!(" {a}({f},{sd},{t})x{}", st.ticks));
+        }
+        s
+    }
+}
+
+/// What a case produced, besides its errors.
+#[derive(Clone, Debug, Default)]
+pub struct Outcome {
+    /// Ticks run.
+    pub ticks: usize,
+    /// Plans made.
+    pub plans: usize,
+    /// The first tick at which the engines disagreed on a discrete fact
+    /// (phase, support, whether a plan was made or a request refused).
+    pub desync: Option<String>,
+    /// The tick from which the free-running comparison was cut off: the
+    /// second of two consecutive plans in which the foot-gap limit moved a
+    /// stance (in either engine). A limit that acts once is made up for by
+    /// the next plan; one that keeps acting keeps the feet from where the
+    /// pendulum needs them, the divergent component then grows by
+    /// e^(wT/2) a step, and both engines diverge from any nearby walk, each
+    /// other included: past that point the figure would measure the
+    /// instability, not the arithmetic.
+    pub cut: Option<usize>,
+}
+
+/// Runs `case` on both engines, adding per-cycle errors to `per_cycle`
+/// and free-running errors to `free`.
+pub fn run(case: &Case, per_cycle: &mut Errors, free: &mut Errors) -> Result<Outcome, String> {
+    let pair = Pair::new(case.config)?;
+    let mut wx = x::Walker::new(&pair.fixed);
+    let mut wr = r::Walker::new(&pair.reference);
+    let mut out = Outcome::default();
+    let mut inputs = Vec::new();
+    let (mut sx, mut sr, mut px, mut pr) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let desc = case.describe();
+    let (mut gapped, mut cut_plans) = (false, 0);
+    for (k, st) in case.steps.iter().enumerate() {
+        let cx = st.command();
+        let _ = wx.command(cx);
+        let _ = wr.command(convert::command(cx));
+        let (a, b) = match st.action {
+            Action::None => (true, true),
+            Action::Start => (wx.start().is_ok(), wr.start().is_ok()),
+            Action::Stop => (wx.stop().is_ok(), wr.stop().is_ok()),
+        };
+        if a != b && out.desync.is_none() {
+            out.desync = Some(format!("step {k}: fixed accepted={a}, f64 accepted={b}"));
+        }
+        for _ in 0..st.ticks {
+            let input = wx
+                .planning_input()
+                .map(|cs| (cs, wx.target(), wx.is_stopping()));
+            let tx = wx.tick();
+            let tr = wr.tick();
+            let (a, b) = (convert::sample(tx.sample), tr.sample);
+            if (a.phase != b.phase
+                || a.support != b.support
+                || tx.plan.is_some() != tr.plan.is_some())
+                && out.desync.is_none()
+            {
+                out.desync = Some(format!(
+                    "tick {}: {:?}/{:?} vs {:?}/{:?}",
+                    a.tick, a.phase, a.support, b.phase, b.support
+                ));
+            }
+            sx.push(a);
+            sr.push(b);
+            if let (Some(p), Some(q)) = (tx.plan, tr.plan) {
+                let gap = p.limits.contains(x::Limits::FOOT_GAP)
+                    || q.limits.contains(r::Limits::FOOT_GAP);
+                if out.cut.is_none() && gap && gapped {
+                    out.cut = Some(sx.len());
+                    cut_plans = px.len();
+                }
+                gapped = gap;
+                if let Some(i) = input {
+                    inputs.push((i, p));
+                }
+                px.push(convert::plan(p));
+                pr.push(q);
+            }
+        }
+    }
+    out.ticks = sx.len();
+    out.plans = px.len();
+    for k in 0..inputs.len() {
+        let ((cs, target, stopping), p) = &inputs[k];
+        let next_left = inputs
+            .get(k + 1)
+            .filter(|n| n.1.cycle == p.cycle.wrapping_add(1))
+            .map(|n| n.1.left)
+            .unwrap_or(p.left);
+        let at = || format!("cycle {} of: {desc}", p.cycle);
+        compare::cycle(&pair, cs, *target, *stopping, next_left, per_cycle, &at);
+    }
+    if out.desync.is_none() {
+        let ticks = out.cut.unwrap_or(sx.len());
+        let plans = if out.cut.is_some() {
+            cut_plans
+        } else {
+            px.len()
+        };
+        compare::runs(
+            &sx[..ticks],
+            &sr[..ticks],
+            &px[..plans],
+            &pr[..plans],
+            free,
+            &|k| format!("at {k} of: {desc}"),
+        );
+    }
+    Ok(out)
+}
+
+/// A small deterministic generator (SplitMix64) for the report's cases.
+#[derive(Clone, Debug)]
+pub struct Rng(u64);
+
+impl Rng {
+    /// Seeded.
+    pub fn new(seed: u64) -> Self {
+        Rng(seed)
+    }
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+    /// Uniform integer in [lo, hi].
+    pub fn int(&mut self, lo: u64, hi: u64) -> u64 {
+        lo + self.next_u64() % (hi - lo + 1)
+    }
+}
+
+/// A random valid configuration across the documented envelope: COM
+/// height 0.12-0.6 m, omega factor 0.5-1.0, T 0.3-1.2 s, 4-20 ticks a
+/// step, feet 0.05-0.2 m apart, both yaw splits, limits from gentle to
+/// the configuration's reach. Retries until both engines accept it.
+pub fn config(rng: &mut Rng) -> x::Config {
+    loop {
+        let q = convert::q;
+        let t = rng.range(0.3, 1.2);
+        let n = rng.int(4, 20) as f64;
+        let d = rng.range(0.05, 0.2);
+        let width = rng.range(0.02, d * 0.6);
+        let c = x::Config {
+            com_height: q(rng.range(0.12, 0.6)),
+            gravity: q(9.81),
+            omega_factor: q(rng.range(0.5, 1.0)),
+            cycle_time: q(t),
+            tick: q(t / 2.0 / n),
+            foot_separation: q(d),
+            step_height: q(rng.range(0.0, 0.06)),
+            yaw_split: if rng.int(0, 1) == 0 {
+                x::YawSplit::Quarter
+            } else {
+                x::YawSplit::Half
+            },
+            foot_length: q(rng.range(0.05, 0.2)),
+            foot_width: q(width),
+            min_foot_gap: q(rng.range(0.0, (d - width) * 0.8)),
+            max_forward: q(rng.range(0.05, 0.6)),
+            max_side: q(rng.range(0.02, 0.2)),
+            max_turn: q(rng.range(0.2, 1.2)),
+            max_forward_change: q(rng.range(0.01, 0.2)),
+            max_side_change: q(rng.range(0.01, 0.1)),
+            max_turn_change: q(rng.range(0.05, 0.6)),
+        };
+        if Pair::new(c).is_ok() {
+            return c;
+        }
+    }
+}
+
+/// A random command sequence of `len` steps: commands up to twice the
+/// limits, starts and stops at random ticks (mid-start and mid-stop too).
+pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> Vec<Step> {
+    let f = |v: I16F16| convert::f(v);
+    let mut out = vec![Step {
+        action: Action::Start,
+        command: [0, 0, 0],
+        ticks: rng.int(1, u64::from(max_ticks)) as u16,
+    }];
+    for _ in 1..len {
+        let action = match rng.int(0, 9) {
+            0 => Action::Stop,
+            1 => Action::Start,
+            _ => Action::None,
+        };
+        let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-2.0 * m, 2.0 * m)).to_bits();
+        let command = [
+            c(rng, f(config.max_forward)),
+            c(rng, f(config.max_side)),
+            c(rng, f(config.max_turn)),
+        ];
+        out.push(Step {
+            action,
+            command,
+            ticks: rng.int(1, u64::from(max_ticks)) as u16,
+        });
+    }
+    out
+}
+
+/// The free-running drift over a long walk: the largest distance between
+/// the two engines' COM over `cycles` cycles of the Drake robot walking
+/// random commands that change every few cycles (forward up to 0.25 m/s,
+/// side 0.02 m/s, turn 0.3 rad/s), where the foot-gap limit never acts
+/// twice in a row, so that the whole walk is compared.
+pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors), String> {
+    let config = x::Config::drake();
+    let mut rng = Rng::new(seed);
+    let per = u32::from(
+        config
+            .validate()
+            .map_err(|e| e.to_string())?
+            .ticks_per_cycle(),
+    );
+    let mut steps = vec![Step {
+        action: Action::Start,
+        command: [0, 0, 0],
+        ticks: per as u16,
+    }];
+    let mut left = cycles;
+    while left > 0 {
+        let n = (rng.int(2, 8) as u32).min(left);
+        let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-m, m)).to_bits();
+        steps.push(Step {
+            action: Action::None,
+            command: [c(&mut rng, 0.25), c(&mut rng, 0.02), c(&mut rng, 0.3)],
+            ticks: (n * per) as u16,
+        });
+        left -= n;
+    }
+    let case = Case { config, steps };
+    let mut per_cycle = Errors::default();
+    let mut free = Errors::default();
+    let out = run(&case, &mut per_cycle, &mut free)?;
+    if let Some(d) = out.desync {
+        return Err(format!("drift walk desynchronised: {d}"));
+    }
+    if let Some(t) = out.cut {
+        return Err(format!("drift walk left the envelope at tick {t}"));
+    }
+    Ok((free.get(Quantity::ComPosition).max(), free))
+}

@@ -1,0 +1,256 @@
+//! `cargo xcheck report`: the error figures of the Q16.16 engine against
+//! the f64 reference, gated by `budget.toml`, as `target/xcheck/report.md`
+//! (a table for a CI job summary) and `target/xcheck/report.json`.
+//!
+//! Cases: `GAIT_REPORT_CASES` per class (default 300), from fixed seeds,
+//! so a run is reproducible; the drift walk is 1,000 cycles.
+
+use crate::budget::{self, Budget, Limits};
+use crate::cases::{self, Case, Rng};
+use crate::compare::{Errors, Quantity, LSB};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde_json::{json, Map, Value};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The figures of one class of cases.
+#[derive(Debug, Default)]
+pub struct ClassFigures {
+    /// Per-cycle errors.
+    pub per_cycle: Errors,
+    /// Free-running errors.
+    pub free_running: Errors,
+    /// Cases run.
+    pub cases: usize,
+    /// Cases whose free-running comparison was cut.
+    pub cut: usize,
+    /// Disagreements on discrete facts (must be none).
+    pub desyncs: Vec<String>,
+}
+
+/// Runs `n` cases of one class; `drake` keeps the Drake configuration.
+pub fn class(n: usize, seed: u64, drake: bool, bar: &ProgressBar) -> Result<ClassFigures, String> {
+    let mut f = ClassFigures::default();
+    for i in 0..n {
+        let mut rng = Rng::new(seed + i as u64);
+        let config = if drake {
+            gait_fixed::Config::drake()
+        } else {
+            cases::config(&mut rng)
+        };
+        let steps = cases::steps(&mut rng, &config, 12, 120);
+        let case = Case { config, steps };
+        let out = cases::run(&case, &mut f.per_cycle, &mut f.free_running)?;
+        if let Some(d) = out.desync {
+            f.desyncs.push(format!("{d} in {}", case.describe()));
+        }
+        f.cut += usize::from(out.cut.is_some());
+        f.cases += 1;
+        bar.inc(1);
+    }
+    Ok(f)
+}
+
+/// The report: every figure, and whether each is within budget.
+pub struct Report {
+    /// Drake cases.
+    pub drake: ClassFigures,
+    /// Envelope cases.
+    pub envelope: ClassFigures,
+    /// Drift (m) and its cycles.
+    pub drift: (f64, u32),
+    /// The budget it was held to.
+    pub budget: Budget,
+}
+
+fn check(errors: &Errors, limits: &Limits) -> Vec<(Quantity, bool)> {
+    Quantity::ALL
+        .iter()
+        .map(|&q| (q, errors.get(q).max() <= budget::si(limits, q) + 1e-12))
+        .collect()
+}
+
+impl Report {
+    /// Runs it.
+    pub fn run(cases_per_class: usize) -> Result<Report, String> {
+        let budget = Budget::load()?;
+        let bar = ProgressBar::new(2 * cases_per_class as u64 + 1);
+        bar.set_style(
+            ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} {elapsed}")
+                .map_err(|e| e.to_string())?
+                .progress_chars("=> "),
+        );
+        bar.set_message("drake");
+        let drake = class(cases_per_class, 1_000, true, &bar)?;
+        bar.set_message("envelope");
+        let envelope = class(cases_per_class, 2_000_000, false, &bar)?;
+        bar.set_message("drift");
+        let cycles = budget.drift.cycles;
+        let (drift, _) = cases::drift(cycles, 7)?;
+        bar.inc(1);
+        bar.finish_and_clear();
+        Ok(Report {
+            drake,
+            envelope,
+            drift: (drift, cycles),
+            budget,
+        })
+    }
+
+    /// Every figure within budget, and no desynchronisation.
+    pub fn passes(&self) -> bool {
+        let b = &self.budget;
+        let all = [
+            check(&self.drake.per_cycle, &b.drake.per_cycle),
+            check(&self.drake.free_running, &b.drake.free_running),
+            check(&self.envelope.per_cycle, &b.envelope.per_cycle),
+            check(&self.envelope.free_running, &b.envelope.free_running),
+        ];
+        all.iter().flatten().all(|(_, ok)| *ok)
+            && self.drake.desyncs.is_empty()
+            && self.envelope.desyncs.is_empty()
+            && self.drift.0 <= b.drift.max_m
+    }
+
+    fn rows(&self) -> Vec<(&'static str, &'static str, &Errors, &Limits)> {
+        let b = &self.budget;
+        vec![
+            (
+                "drake",
+                "per cycle",
+                &self.drake.per_cycle,
+                &b.drake.per_cycle,
+            ),
+            (
+                "drake",
+                "free-running",
+                &self.drake.free_running,
+                &b.drake.free_running,
+            ),
+            (
+                "envelope",
+                "per cycle",
+                &self.envelope.per_cycle,
+                &b.envelope.per_cycle,
+            ),
+            (
+                "envelope",
+                "free-running",
+                &self.envelope.free_running,
+                &b.envelope.free_running,
+            ),
+        ]
+    }
+
+    /// The Markdown table.
+    pub fn markdown(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(s, "# gait-fixed against gait-f64\n");
+        let _ = writeln!(
+            s,
+            "{} cases per class ({} and {} free-running comparisons cut at a sustained foot-gap limit); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s).\n",
+            self.drake.cases, self.drake.cut, self.envelope.cut
+        );
+        let _ = writeln!(s, "| class | kind | quantity | max | max LSB | p99 LSB | mean LSB | budget LSB | result | worst case |");
+        let _ = writeln!(
+            s,
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+        );
+        for (class, kind, e, limits) in self.rows() {
+            for q in Quantity::ALL {
+                let st = e.get(q);
+                let ok = st.max() <= budget::si(limits, q) + 1e-12;
+                let worst: String = st.worst.chars().take(160).collect();
+                let _ = writeln!(
+                    s,
+                    "| {class} | {kind} | {} | {:.3e} {} | {:.2} | {:.2} | {:.3} | {} | {} | `{}` |",
+                    q.key(),
+                    st.max(),
+                    q.unit(),
+                    st.max() / LSB,
+                    st.p99() / LSB,
+                    st.mean() / LSB,
+                    limits.get(q.key()).copied().unwrap_or(0.0),
+                    if ok { "pass" } else { "FAIL" },
+                    worst
+                );
+            }
+        }
+        let (d, c) = self.drift;
+        let ok = d <= self.budget.drift.max_m;
+        let _ = writeln!(
+            s,
+            "\nDrift: the Drake robot's COM in the two engines differs by at most {:.4} mm over {c} cycles (budget {:.3} mm): {}.",
+            d * 1000.0,
+            self.budget.drift.max_m * 1000.0,
+            if ok { "pass" } else { "FAIL" }
+        );
+        for d in self.drake.desyncs.iter().chain(&self.envelope.desyncs) {
+            let _ = writeln!(s, "\nDESYNC: {d}");
+        }
+        s
+    }
+
+    /// The JSON document: `errors.*` are the Drake per-cycle figures (the
+    /// product's configuration), `classes.*` all four sets.
+    pub fn json(&self) -> Value {
+        let stat = |e: &Errors| {
+            let mut m = Map::new();
+            for q in Quantity::ALL {
+                let st = e.get(q);
+                let u = q.unit();
+                let mut o = Map::new();
+                o.insert(format!("max_{u}"), json!(st.max()));
+                o.insert(format!("p99_{u}"), json!(st.p99()));
+                o.insert(format!("mean_{u}"), json!(st.mean()));
+                o.insert("max_lsb".into(), json!(st.max() / LSB));
+                o.insert("count".into(), json!(st.count()));
+                o.insert("worst".into(), json!(st.worst));
+                m.insert(q.key().into(), Value::Object(o));
+            }
+            Value::Object(m)
+        };
+        json!({
+            "cases": self.drake.cases + self.envelope.cases,
+            "errors": stat(&self.drake.per_cycle),
+            "classes": {
+                "drake": { "per_cycle": stat(&self.drake.per_cycle), "free_running": stat(&self.drake.free_running), "cases": self.drake.cases },
+                "envelope": { "per_cycle": stat(&self.envelope.per_cycle), "free_running": stat(&self.envelope.free_running), "cases": self.envelope.cases },
+            },
+            "drift": { "cycles": self.drift.1, "max_m": self.drift.0, "budget_m": self.budget.drift.max_m },
+            "pass": self.passes(),
+        })
+    }
+}
+
+/// The cases per class: `GAIT_REPORT_CASES`, default 300.
+pub fn cases_from_env() -> usize {
+    std::env::var("GAIT_REPORT_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(300)
+}
+
+/// The `report` command: writes both files into `dir`, prints the table's
+/// failures, and fails if any figure is over budget.
+pub fn command(dir: &Path) -> Result<(), String> {
+    let r = Report::run(cases_from_env())?;
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let md = r.markdown();
+    std::fs::write(dir.join("report.md"), &md).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string_pretty(&r.json()).map_err(|e| e.to_string())?;
+    std::fs::write(dir.join("report.json"), json).map_err(|e| e.to_string())?;
+    for line in md
+        .lines()
+        .filter(|l| l.contains("FAIL") || l.starts_with("Drift") || l.contains("DESYNC"))
+    {
+        println!("{line}");
+    }
+    println!("wrote {} and report.json", dir.join("report.md").display());
+    if r.passes() {
+        println!("report: every figure within budget");
+        Ok(())
+    } else {
+        Err("report: figures over budget (see report.md)".into())
+    }
+}

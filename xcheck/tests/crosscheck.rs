@@ -1,0 +1,113 @@
+//! Property tests of gait-fixed against gait-f64, held to budget.toml.
+//!
+//! Cases: `GAIT_PROPTEST_CASES` per property (default 48, from a fixed seed
+//! so CI is reproducible; set `GAIT_PROPTEST_SEED` to explore others). A
+//! failing case shrinks to a short command sequence; proptest keeps it in
+//! `proptest-regressions/` and replays it first on every later run.
+
+use proptest::prelude::*;
+use proptest::test_runner::{Config as PConfig, RngSeed};
+use xcheck::budget::{self, Budget, Limits};
+use xcheck::cases::{self, Action, Case, Rng, Step};
+use xcheck::compare::{Errors, Quantity, LSB};
+
+fn proptest_config() -> PConfig {
+    let cases = std::env::var("GAIT_PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(48);
+    let seed = std::env::var("GAIT_PROPTEST_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(20_261_214);
+    PConfig {
+        cases,
+        rng_seed: RngSeed::Fixed(seed),
+        ..PConfig::default()
+    }
+}
+
+fn step() -> impl Strategy<Value = Step> {
+    (0u8..10, -2.0..2.0f64, -2.0..2.0f64, -2.0..2.0f64, 1u16..120).prop_map(
+        |(a, f, s, t, ticks)| Step {
+            action: match a {
+                0 => Action::Stop,
+                1 => Action::Start,
+                _ => Action::None,
+            },
+            // Up to twice the Drake limits (0.3, 0.1, 1.0).
+            command: [0.6 * f / 2.0, 0.2 * s / 2.0, 2.0 * t / 2.0]
+                .map(|v| xcheck::convert::q(v).to_bits()),
+            ticks,
+        },
+    )
+}
+
+fn sequence() -> impl Strategy<Value = Vec<Step>> {
+    proptest::collection::vec(step(), 1..14).prop_map(|mut v| {
+        v.insert(
+            0,
+            Step {
+                action: Action::Start,
+                command: [0, 0, 0],
+                ticks: 7,
+            },
+        );
+        v
+    })
+}
+
+fn within(errors: &Errors, limits: &Limits, what: &str) -> Result<(), TestCaseError> {
+    for q in Quantity::ALL {
+        let st = errors.get(q);
+        let lim = budget::si(limits, q);
+        prop_assert!(
+            st.max() <= lim + 1e-12,
+            "{what} {}: {:.2} LSB over the budget of {:.0} at {}",
+            q.key(),
+            st.max() / LSB,
+            lim / LSB,
+            st.worst
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(proptest_config())]
+
+    /// The Drake robot under random command sequences.
+    #[test]
+    fn drake_within_budget(steps in sequence()) {
+        let b = Budget::load().unwrap();
+        let case = Case { config: gait_fixed::Config::drake(), steps };
+        let (mut pc, mut fr) = (Errors::default(), Errors::default());
+        let out = cases::run(&case, &mut pc, &mut fr).unwrap();
+        prop_assert!(out.desync.is_none(), "{:?}", out.desync);
+        within(&pc, &b.drake.per_cycle, "per cycle")?;
+        within(&fr, &b.drake.free_running, "free-running")?;
+    }
+
+    /// Random configurations across the envelope.
+    #[test]
+    fn envelope_within_budget(seed in 0u64..1_000_000, steps in sequence()) {
+        let b = Budget::load().unwrap();
+        let config = cases::config(&mut Rng::new(seed));
+        let case = Case { config, steps };
+        let (mut pc, mut fr) = (Errors::default(), Errors::default());
+        let out = cases::run(&case, &mut pc, &mut fr).unwrap();
+        prop_assert!(out.desync.is_none(), "{:?}", out.desync);
+        within(&pc, &b.envelope.per_cycle, "per cycle")?;
+        within(&fr, &b.envelope.free_running, "free-running")?;
+    }
+}
+
+/// Over 1,000 cycles of walking, the two engines' COM stay within the
+/// drift budget (under 1 mm).
+#[test]
+fn drift_over_a_long_walk_is_within_budget() {
+    let b = Budget::load().unwrap();
+    let (d, free) = cases::drift(b.drift.cycles, 7).unwrap();
+    assert!(d <= b.drift.max_m, "drift {d} m");
+    assert!(free.get(Quantity::ComPosition).count() >= 20 * b.drift.cycles as usize);
+}
