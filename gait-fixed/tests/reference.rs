@@ -211,3 +211,36 @@ fn refusals_change_nothing_and_wild_commands_are_safe() {
         }
     }
 }
+
+/// Bad configurations name their field and reason, as in the reference.
+#[test]
+fn bad_configurations_name_their_field() {
+    let bad = |f: fn(&mut x::Config)| {
+        let mut c = x::Config::drake();
+        f(&mut c);
+        c.validate().unwrap_err()
+    };
+    let e = bad(|c| c.com_height = I16F16::from_num(-1));
+    assert_eq!(
+        (e.field, e.reason),
+        (x::Field::ComHeight, x::Reason::OutOfRange)
+    );
+    let e = bad(|c| c.tick = I16F16::from_num(0.02));
+    assert_eq!(
+        (e.field, e.reason),
+        (x::Field::Tick, x::Reason::TickDoesNotDivideStep)
+    );
+    let e = bad(|c| c.min_foot_gap = I16F16::from_num(0.05));
+    assert_eq!(
+        (e.field, e.reason),
+        (x::Field::MinFootGap, x::Reason::FeetTooClose)
+    );
+    let e = bad(|c| c.max_turn = I16F16::from_num(3.5));
+    assert_eq!(
+        (e.field, e.reason),
+        (x::Field::MaxTurn, x::Reason::TurnPerCycle)
+    );
+    let e = bad(|c| c.tick = I16F16::from_num(0.001));
+    assert_eq!((e.field, e.reason), (x::Field::Tick, x::Reason::TickCount));
+    assert!(e.to_string().contains("tick"));
+}
