@@ -61,9 +61,12 @@ impl Limits {
     pub const FOOT_GAP: Limits = Limits(1 << 6);
     /// The point-mass ZMP leaves a stance foot.
     pub const ZMP: Limits = Limits(1 << 7);
+    /// A value of the plan reached the end of the Q16.16 range (+-32 km,
+    /// +-32 km/s) and saturated there. Only the fixed engine sets it.
+    pub const RANGE: Limits = Limits(1 << 8);
 
     /// Every limit with its name, in reporting order.
-    pub const ALL: [(Limits, &'static str); 8] = [
+    pub const ALL: [(Limits, &'static str); 9] = [
         (Limits::FORWARD_SPEED, "forward_speed"),
         (Limits::SIDE_SPEED, "side_speed"),
         (Limits::TURN_SPEED, "turn_speed"),
@@ -72,6 +75,7 @@ impl Limits {
         (Limits::TURN_ACCEL, "turn_accel"),
         (Limits::FOOT_GAP, "foot_gap"),
         (Limits::ZMP, "zmp"),
+        (Limits::RANGE, "range"),
     ];
 
     /// Whether every limit in `other` is in `self`.
@@ -96,7 +100,7 @@ impl Limits {
 
     /// The set with these raw bits (unknown bits are dropped).
     pub const fn from_bits(bits: u16) -> Limits {
-        Limits(bits & 0xFF)
+        Limits(bits & 0x1FF)
     }
 
     /// The names of the limits that acted.

@@ -7,14 +7,14 @@
 //! carries at most 1/2 LSB of rounding, unbiased (the `fixed` crate's own
 //! multiply truncates towards minus infinity, which drifts over long walks).
 //!
-//! Overflow: a Q16.16 × Q16.16 product is below 2^62 and a Q16.16 × Q2.30
-//! product (shifted to Q32.32) below 2^48. Every sum [`Acc`] forms adds at
-//! most six products of *local* quantities (offsets from a stance or from
-//! the cycle start, velocities, configuration constants), all below 2^24
-//! in bits (256 m, 256 m/s) by the bounds [`crate::Config::validate`]
-//! enforces and the speed limits, so the sums stay below 2^51: [`Acc`]
-//! adds with `wrapping_add`, which cannot wrap there, and behaves the same
-//! in debug and release. The one narrowing, [`Acc::round`], saturates.
+//! Overflow: every [`Acc`] sum adds at most four products, each of a
+//! Q16.16 value (below 2^31 in bits, whatever the walker's state) and a
+//! table entry or constant that validation bounds below 2^29 in bits
+//! (w sinh(w T) <= 7,400 at the edge of the envelope), so each product is
+//! below 2^60 and the sum below 2^62: `wrapping_add` cannot wrap, and debug
+//! and release behave the same. A Q16.16 x Q2.30 product is below 2^62
+//! before its shift. The one narrowing, [`Acc::round`], saturates; a plan
+//! whose values reach the end of the range says so ([`crate::Limits::RANGE`]).
 //! World positions enter only through additions, which saturate
 //! ([`add`]): the engine works to +-32 km from the origin.
 

@@ -14,6 +14,7 @@ use crate::pendulum::{self, ComState};
 use crate::trig::{turn_units, Angle};
 use crate::vec2::{Unit, Vec2};
 use crate::{end_velocity, foot_solve, waypoint, yaw, zmp};
+use fixed::types::I16F16;
 
 /// A foot's place on the ground: position and yaw.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -108,7 +109,7 @@ impl Plan {
 
 /// Moves `foot` along `across` so that it is at least `spacing` on the
 /// positive side of `other`; returns whether it moved.
-fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: fixed::types::I16F16) -> bool {
+fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16) -> bool {
     let gap = foot.minus(other).along(across);
     if gap < spacing {
         *foot = foot.plus(Vec2::of_unit(across, spacing.saturating_sub(gap)));
@@ -185,6 +186,24 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     } else {
         origin.plus(chord)
     };
+    // Saturated values sit at the ends of the range: report them.
+    let ends = |v: Vec2| {
+        [v.x, v.y]
+            .iter()
+            .any(|c| *c == I16F16::MAX || *c == I16F16::MIN)
+    };
+    let saturated = [
+        left,
+        right,
+        waypoint,
+        mid.position,
+        mid.velocity,
+        end.position,
+        end.velocity,
+    ]
+    .into_iter()
+    .any(ends);
+    acted.flag(Limits::RANGE, saturated);
     let final_left = stop.then(|| Pose {
         position: right.plus(Vec2::of_unit(across_right, c.foot_separation)),
         yaw: yaw_right,

@@ -244,3 +244,25 @@ fn bad_configurations_name_their_field() {
     assert_eq!((e.field, e.reason), (x::Field::Tick, x::Reason::TickCount));
     assert!(e.to_string().contains("tick"));
 }
+
+/// At the end of the Q16.16 range positions saturate, and the plan says so.
+#[test]
+fn saturation_at_the_edge_of_the_range_is_reported() {
+    let g = x::Config::drake().validate().unwrap();
+    let edge = x::Vec2::new(I16F16::MAX - I16F16::from_num(0.2), I16F16::ZERO);
+    let mut w = x::Walker::standing_at(&g, edge, x::Angle(0));
+    w.command(x::Command::new(
+        I16F16::from_num(0.3),
+        I16F16::ZERO,
+        I16F16::ZERO,
+    ))
+    .unwrap();
+    w.start().unwrap();
+    let mut flagged = false;
+    for _ in 0..400 {
+        if let Some(p) = w.tick().plan {
+            flagged |= p.limits.contains(x::Limits::RANGE);
+        }
+    }
+    assert!(flagged);
+}
