@@ -12,7 +12,10 @@
 //! [`crate::math`]) and make the result independent of how far the robot
 //! is from the origin. Method: constants from validation, one exact sum of
 //! products per component, one rounding. Error: 1/2 LSB of rounding and
-//! 1/2 LSB of each constant times the local inputs (below 1 m): under 1 LSB.
+//! 1/2 LSB of each constant times the local inputs (well below 1 m) for L;
+//! R follows the rounded L with gain e, so against the f64 reference it
+//! differs by up to e/2 LSB more (`cargo xcheck report`: stances 4.3 LSB at
+//! most for Drake, e = 3.2).
 
 use crate::config::FootConstants;
 use crate::math::Acc;

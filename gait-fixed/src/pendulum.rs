@@ -8,9 +8,10 @@
 //! x = R + (L - R) C_i + (x0 - L) C_j + v0 S_j/w,
 //! v = (L - R) w S_i + (x0 - L) w S_j + v0 C_j.
 //! Method: three exact products per component, one rounding ([`Acc`]).
-//! Error: 1/2 LSB of rounding plus the tables' 1/2 LSB times the offsets
-//! (below 1 m), so under 1 LSB; the offsets are local (below 2^24 bits),
-//! which is the bound [`crate::math`] relies on.
+//! Error, for given stances: 1/2 LSB of rounding plus the tables' 1/2 LSB
+//! times the offsets from the stances (well below 1 m). Against the f64
+//! reference, which places its stances without rounding, `cargo xcheck
+//! report` measures the COM per cycle (3.7 LSB at most for Drake).
 
 use crate::config::Gait;
 use crate::math::{add, sub, Acc};

@@ -13,7 +13,9 @@
 //! Method: exp by range reduction x = k ln 2 + r, |r| <= ln 2 / 2, and the
 //! Taylor series of e^r to 25 terms (below 2^-60); square root by Newton
 //! iteration on integers; division by long division in 15-bit chunks.
-//! Error: below 2^-56 relative for the magnitudes validation uses.
+//! Error: the tests hold exp, cosh^2 - sinh^2, sqrt and division to
+//! 4,096 units of 2^-60 or better; the tables built from them are within
+//! 1/2 LSB of f64 (`gait-fixed/tests/reference.rs`).
 //! Overflow: every operation is checked and returns `None` past the `i128`
 //! range; validation turns that into an error instead of wrapping.
 
