@@ -24,7 +24,7 @@ use fixed::types::I16F16;
 
 /// Local left stance of a walking cycle: end position `xe` (local), end
 /// velocity `ve`, start velocity `v0`.
-pub fn left(k: &FootConstants, xe: Vec2, ve: Vec2, v0: Vec2) -> Vec2 {
+pub fn left(k: &FootConstants, xe: &Vec2, ve: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c] = k.walk_l;
     let axis =
         |xe: I16F16, ve: I16F16, v0: I16F16| Acc::ZERO.mul(a, xe).mul(b, ve).mul(c, v0).round();
@@ -32,7 +32,7 @@ pub fn left(k: &FootConstants, xe: Vec2, ve: Vec2, v0: Vec2) -> Vec2 {
 }
 
 /// Local right stance of a walking cycle given the local left stance `l`.
-pub fn right(k: &FootConstants, xe: Vec2, ve: Vec2, l: Vec2, v0: Vec2) -> Vec2 {
+pub fn right(k: &FootConstants, xe: &Vec2, ve: &Vec2, l: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c, d] = k.walk_r;
     let axis = |xe: I16F16, ve: I16F16, l: I16F16, v0: I16F16| {
         Acc::ZERO.mul(a, xe).mul(b, ve).mul(c, l).mul(d, v0).round()
@@ -41,14 +41,14 @@ pub fn right(k: &FootConstants, xe: Vec2, ve: Vec2, l: Vec2, v0: Vec2) -> Vec2 {
 }
 
 /// Local left stance of a stop cycle ending at rest at R + `delta`.
-pub fn left_stop(k: &FootConstants, delta: Vec2, v0: Vec2) -> Vec2 {
+pub fn left_stop(k: &FootConstants, delta: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b] = k.stop_l;
     let axis = |d: I16F16, v0: I16F16| Acc::ZERO.mul(a, d).mul(b, v0).round();
     Vec2::new(axis(delta.x, v0.x), axis(delta.y, v0.y))
 }
 
 /// Local right stance of a stop cycle given the local left stance `l`.
-pub fn right_stop(k: &FootConstants, delta: Vec2, l: Vec2, v0: Vec2) -> Vec2 {
+pub fn right_stop(k: &FootConstants, delta: &Vec2, l: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c] = k.stop_r;
     let axis = |d: I16F16, l: I16F16, v0: I16F16| Acc::ZERO.mul(a, l).mul(b, v0).mul(c, d).round();
     Vec2::new(axis(delta.x, l.x, v0.x), axis(delta.y, l.y, v0.y))

@@ -146,9 +146,9 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         )
     };
     let local_left = if stop {
-        foot_solve::left_stop(k, offset, v0)
+        foot_solve::left_stop(k, &offset, &v0)
     } else {
-        foot_solve::left(k, chord, end_velocity, v0)
+        foot_solve::left(k, &chord, &end_velocity, &v0)
     };
     let mut left = origin.plus(local_left);
     let spacing = gait.spacing;
@@ -158,9 +158,9 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     );
     let local_left = left.minus(origin);
     let local_right = if stop {
-        foot_solve::right_stop(k, offset, local_left, v0)
+        foot_solve::right_stop(k, &offset, &local_left, &v0)
     } else {
-        foot_solve::right(k, chord, end_velocity, local_left, v0)
+        foot_solve::right(k, &chord, &end_velocity, &local_left, &v0)
     };
     let mut mirrored = origin.plus(local_right).negated();
     acted.flag(

@@ -88,11 +88,7 @@ fn ensure_tools() -> Result<(), String> {
 }
 
 fn report() -> Result<(), String> {
-    crate::report::command(std::path::Path::new("target/xcheck"))
-}
-
-fn targets() -> Result<(), String> {
-    crate::targets::cortex_m().map(|_| ())
+    crate::report::command(std::path::Path::new("target/xcheck"), true)
 }
 
 /// Runs every step.
@@ -124,10 +120,6 @@ pub fn run() -> Result<(), String> {
         Step {
             name: "report",
             action: Action::Call(report),
-        },
-        Step {
-            name: "cortex-m",
-            action: Action::Call(targets),
         },
     ];
     let mut results = Vec::new();

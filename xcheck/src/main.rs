@@ -30,6 +30,10 @@ enum Cmd {
         /// Output folder.
         #[arg(long, default_value = "target/xcheck")]
         out: PathBuf,
+        /// Also build and run the Cortex-M firmware in QEMU (needs the
+        /// thumbv6m/thumbv7m targets and qemu-system-arm).
+        #[arg(long)]
+        targets: bool,
     },
     /// Run every check CI runs: format, lints, tests, report, targets.
     Ci,
@@ -43,7 +47,7 @@ fn main() -> ExitCode {
             engine,
             out,
         } => xcheck::walk::walk(scenario, engine, &out).map(|_| ()),
-        Cmd::Report { out } => xcheck::report::command(&out),
+        Cmd::Report { out, targets } => xcheck::report::command(&out, targets),
         Cmd::Ci => xcheck::ci::run(),
     };
     match result {

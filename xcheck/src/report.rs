@@ -231,14 +231,71 @@ pub fn cases_from_env() -> usize {
         .unwrap_or(300)
 }
 
+fn spread(s: &crate::targets::Spread) -> Value {
+    json!({ "min": s.min, "median": s.median, "max": s.max })
+}
+
+/// `targets.*` of report.json and its table.
+fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
+    let mut m = Map::new();
+    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM are the firmware's minus a baseline build without the engine (`size`).\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    for o in all {
+        m.insert(
+            o.key.into(),
+            json!({
+                "bit_exact": o.bit_exact,
+                "vectors": o.vectors,
+                "plan_instructions": spread(&o.plan_instructions),
+                "tick_instructions": spread(&o.tick_instructions),
+                "flash_bytes": o.flash_bytes,
+                "ram_bytes": o.ram_bytes,
+                "walker_bytes": o.walker_bytes,
+                "gait_bytes": o.gait_bytes,
+                "float_symbols": o.float_symbols,
+            }),
+        );
+        let (p, t) = (&o.plan_instructions, &o.tick_instructions);
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} / {} / {} | {} / {} / {} | {} | {} | {} | {} |",
+            o.key,
+            o.bit_exact,
+            o.vectors,
+            p.min,
+            p.median,
+            p.max,
+            t.min,
+            t.median,
+            t.max,
+            o.flash_bytes,
+            o.ram_bytes,
+            o.walker_bytes,
+            o.gait_bytes
+        );
+    }
+    (Value::Object(m), md)
+}
+
 /// The `report` command: writes both files into `dir`, prints the table's
-/// failures, and fails if any figure is over budget.
-pub fn command(dir: &Path) -> Result<(), String> {
+/// failures, and fails if any figure is over budget or, with `targets`, if
+/// a firmware is not bit-exact.
+pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
     let r = Report::run(cases_from_env())?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let md = r.markdown();
+    let mut md = r.markdown();
+    let mut doc = r.json();
+    let mut chips_ok = true;
+    if targets {
+        let all = crate::targets::cortex_m_all()?;
+        chips_ok = all
+            .iter()
+            .all(|o| o.bit_exact && o.float_symbols.is_empty());
+        let (v, table) = targets_section(&all);
+        doc["targets"] = v;
+        md.push_str(&table);
+    }
     std::fs::write(dir.join("report.md"), &md).map_err(|e| e.to_string())?;
-    let json = serde_json::to_string_pretty(&r.json()).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
     std::fs::write(dir.join("report.json"), json).map_err(|e| e.to_string())?;
     for line in md
         .lines()
@@ -247,6 +304,11 @@ pub fn command(dir: &Path) -> Result<(), String> {
         println!("{line}");
     }
     println!("wrote {} and report.json", dir.join("report.md").display());
+    if !chips_ok {
+        return Err(
+            "report: a firmware differs from the golden vectors or links float routines".into(),
+        );
+    }
     if r.passes() {
         println!("report: every figure within budget");
         Ok(())

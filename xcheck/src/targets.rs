@@ -38,6 +38,32 @@ pub const BOARDS: [Board; 2] = [
     },
 ];
 
+/// min, median, max.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Spread {
+    /// Smallest.
+    pub min: u64,
+    /// Median.
+    pub median: u64,
+    /// Largest.
+    pub max: u64,
+}
+
+impl Spread {
+    /// Of a list of values (zeros when empty).
+    pub fn of(mut v: Vec<u64>) -> Spread {
+        v.sort_unstable();
+        match (v.first(), v.last()) {
+            (Some(&min), Some(&max)) => Spread {
+                min,
+                median: v[v.len() / 2],
+                max,
+            },
+            _ => Spread::default(),
+        }
+    }
+}
+
 /// The result of one board.
 #[derive(Debug)]
 pub struct Outcome {
@@ -49,6 +75,57 @@ pub struct Outcome {
     pub vectors: usize,
     /// Soft-float symbols found in the ELF (must be none).
     pub float_symbols: Vec<String>,
+    /// Instructions per plan (QEMU -icount, SysTick calibrated).
+    pub plan_instructions: Spread,
+    /// Instructions per tick that does not plan.
+    pub tick_instructions: Spread,
+    /// Flash of the engine: firmware minus the baseline firmware (text + data).
+    pub flash_bytes: i64,
+    /// RAM of the engine: firmware minus baseline (data + bss); the gait
+    /// is a static in .data.
+    pub ram_bytes: i64,
+    /// size_of the walker state and the validated gait on the chip.
+    pub walker_bytes: u64,
+    /// size_of the validated gait (its tables) on the chip.
+    pub gait_bytes: u64,
+}
+
+/// (text, data, bss) of an ELF from binutils' `size`.
+fn sizes(elf: &Path) -> Result<(i64, i64, i64), String> {
+    let out = run(Command::new("size").arg(elf))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let row: Vec<i64> = text
+        .lines()
+        .nth(1)
+        .unwrap_or("")
+        .split_whitespace()
+        .take(3)
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    match row[..] {
+        [t, d, b] => Ok((t, d, b)),
+        _ => Err(format!("size {}: {text}", elf.display())),
+    }
+}
+
+fn build(dir: &Path, b: &Board, features: &str) -> Result<(), String> {
+    let out = run(Command::new("cargo").current_dir(dir).args([
+        "build",
+        "--release",
+        "--target",
+        b.target,
+        "--features",
+        features,
+    ]))?;
+    if out.status.success() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}: build failed\n{}",
+            b.key,
+            String::from_utf8_lossy(&out.stderr)
+        ))
+    }
 }
 
 fn root() -> PathBuf {
@@ -99,22 +176,11 @@ fn run(cmd: &mut Command) -> Result<std::process::Output, String> {
 /// Builds and runs one board.
 pub fn board(b: &Board) -> Result<Outcome, String> {
     let dir = root().join("xcheck/targets/cortex-m");
-    let out = run(Command::new("cargo").current_dir(&dir).args([
-        "build",
-        "--release",
-        "--target",
-        b.target,
-        "--features",
-        b.feature,
-    ]))?;
-    if !out.status.success() {
-        return Err(format!(
-            "{}: build failed\n{}",
-            b.key,
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
     let elf = dir.join(format!("target/{}/release/gait-target-cortex-m", b.target));
+    build(&dir, b, &format!("{},baseline", b.feature))?;
+    let (bt, bd, bb) = sizes(&elf)?;
+    build(&dir, b, b.feature)?;
+    let (t, d, bss) = sizes(&elf)?;
     let nm = run(Command::new("nm").arg(&elf))?;
     let float_symbols = String::from_utf8_lossy(&nm.stdout)
         .lines()
@@ -125,33 +191,80 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
     let q = run(Command::new("timeout")
         .arg("600")
         .arg("qemu-system-arm")
-        .args(["-machine", b.machine, "-cpu", b.cpu, "-nographic"])
+        .args([
+            "-machine",
+            b.machine,
+            "-cpu",
+            b.cpu,
+            "-nographic",
+            "-icount",
+            "shift=7",
+        ])
         .args(["-semihosting-config", "enable=on,target=native", "-kernel"])
         .arg(&elf))?;
     if !q.status.success() {
         return Err(format!("{}: qemu exited with {}", b.key, q.status));
     }
     let (want, vectors) = expected()?;
-    let got = String::from_utf8_lossy(&q.stdout);
+    let text = String::from_utf8_lossy(&q.stdout);
+    let mut got = String::new();
+    let (mut plans, mut ticks) = (Vec::new(), Vec::new());
+    let (mut calibration, mut on_chip) = ((0u64, 1u64), (0, 0));
+    for l in text.lines() {
+        let f: Vec<&str> = l.split(' ').collect();
+        let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
+        match (f.first().copied(), f.get(1).copied()) {
+            (Some("C"), Some("calibrate")) => calibration = (num(2), num(3).max(1)),
+            (Some("C"), Some("sizes")) => on_chip = (num(2), num(3)),
+            (Some("C"), Some("plan")) => plans.push(num(2)),
+            (Some("C"), Some("tick")) => ticks.push(num(2)),
+            (Some("C"), _) => {}
+            _ => {
+                got.push_str(l);
+                got.push('\n');
+            }
+        }
+    }
+    // SysTick ticks to instructions: the calibration loop ran a known
+    // number of instructions.
+    let (ct, ci) = calibration;
+    let to_instr = |v: Vec<u64>| {
+        Spread::of(
+            v.into_iter()
+                .map(|n| (n * ci + ct / 2) / ct.max(1))
+                .collect(),
+        )
+    };
     Ok(Outcome {
         key: b.key,
         bit_exact: got == want,
         vectors,
         float_symbols,
+        plan_instructions: to_instr(plans),
+        tick_instructions: to_instr(ticks),
+        flash_bytes: (t + d) - (bt + bd),
+        ram_bytes: (d + bss) - (bd + bb),
+        walker_bytes: on_chip.0,
+        gait_bytes: on_chip.1,
     })
 }
 
-/// Runs every board; `Err` when one does not match or links float code.
-pub fn cortex_m() -> Result<Vec<Outcome>, String> {
+/// Runs every board; `Err` only when one cannot be built or run.
+pub fn cortex_m_all() -> Result<Vec<Outcome>, String> {
     let mut all = Vec::new();
     for b in &BOARDS {
         let o = board(b)?;
         println!(
-            "targets: {} bit_exact={} vectors={} float symbols={}",
+            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} instructions, engine flash {} B, RAM {} B, walker {} B",
             o.key,
             o.bit_exact,
             o.vectors,
-            o.float_symbols.len()
+            o.float_symbols.len(),
+            o.plan_instructions,
+            o.tick_instructions,
+            o.flash_bytes,
+            o.ram_bytes,
+            o.walker_bytes
         );
         all.push(o);
     }
