@@ -88,10 +88,60 @@ pub struct Outcome {
     pub cut: Option<usize>,
 }
 
+/// How much a configuration amplifies the rounding of a stance: g =
+/// e^(wT/2)^2 for positions (a stance rounds by 1/2 LSB, the next stance
+/// moves by e times that, the COM by up to e^2/2 times it between them) and
+/// w g for velocities; yaws are not amplified. The envelope's figures are
+/// these errors divided by g ("LSB per unit of amplification"), so one
+/// budget holds across configurations whose pendulum grows 1.1 or 20 times
+/// a step.
+pub fn amplification(pair: &Pair, q: Quantity) -> f64 {
+    let g = &pair.fixed;
+    let e = convert::f(g.cosh()) + convert::f(g.sinh());
+    match q {
+        Quantity::FootYaw | Quantity::ComYaw => 1.0,
+        Quantity::ComVelocity | Quantity::EndVelocity => e * e * convert::f(g.omega()),
+        _ => e * e,
+    }
+}
+
+/// Runs `case` on both engines, adding per-cycle errors to `per_cycle`
+/// and free-running errors to `free`; with `normalize`, each divided by the
+/// configuration's [`amplification`].
+pub fn run_scaled(
+    case: &Case,
+    per_cycle: &mut Errors,
+    free: &mut Errors,
+    normalize: bool,
+) -> Result<Outcome, String> {
+    let pair = Pair::new(case.config)?;
+    let (mut pc, mut fr) = (Errors::default(), Errors::default());
+    let out = run_pair(&pair, case, &mut pc, &mut fr)?;
+    let k = |q| {
+        if normalize {
+            amplification(&pair, q)
+        } else {
+            1.0
+        }
+    };
+    per_cycle.merge(&pc.scaled(k));
+    free.merge(&fr.scaled(k));
+    Ok(out)
+}
+
 /// Runs `case` on both engines, adding per-cycle errors to `per_cycle`
 /// and free-running errors to `free`.
 pub fn run(case: &Case, per_cycle: &mut Errors, free: &mut Errors) -> Result<Outcome, String> {
-    let pair = Pair::new(case.config)?;
+    run_scaled(case, per_cycle, free, false)
+}
+
+fn run_pair(
+    pair: &Pair,
+    case: &Case,
+    per_cycle: &mut Errors,
+    free: &mut Errors,
+) -> Result<Outcome, String> {
+    let pair = pair;
     let mut wx = x::Walker::new(&pair.fixed);
     let mut wr = r::Walker::new(&pair.reference);
     let mut out = Outcome::default();
@@ -156,7 +206,7 @@ pub fn run(case: &Case, per_cycle: &mut Errors, free: &mut Errors) -> Result<Out
             .map(|n| n.1.left)
             .unwrap_or(p.left);
         let at = || format!("cycle {} of: {desc}", p.cycle);
-        compare::cycle(&pair, cs, *target, *stopping, next_left, per_cycle, &at);
+        compare::cycle(pair, cs, *target, *stopping, next_left, per_cycle, &at);
     }
     if out.desync.is_none() {
         let ticks = out.cut.unwrap_or(sx.len());

@@ -5,7 +5,8 @@
 //! shows every problem.
 //!
 //! Property-test cases: `GAIT_PROPTEST_CASES` (default 48 per property);
-//! report cases: `GAIT_REPORT_CASES` (default 300 per class).
+//! report cases: `GAIT_REPORT_CASES` (default 300 per class); fuzzing:
+//! `GAIT_FUZZ_SECONDS` per target (default 60).
 
 use std::process::Command;
 use std::time::Instant;
@@ -87,6 +88,10 @@ fn ensure_tools() -> Result<(), String> {
     Ok(())
 }
 
+fn fuzz() -> Result<(), String> {
+    crate::fuzz::command(crate::fuzz::seconds_from_env())
+}
+
 fn report() -> Result<(), String> {
     crate::report::command(std::path::Path::new("target/xcheck"), true)
 }
@@ -116,6 +121,10 @@ pub fn run() -> Result<(), String> {
         Step {
             name: "tests",
             action: Action::Run("cargo", vec!["test", "--workspace", "--release"]),
+        },
+        Step {
+            name: "fuzz",
+            action: Action::Call(fuzz),
         },
         Step {
             name: "report",

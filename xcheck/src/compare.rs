@@ -151,6 +151,21 @@ impl Errors {
         self.0.get(&q).cloned().unwrap_or_default()
     }
 
+    /// The same errors divided by `scale(q)`.
+    pub fn scaled(&self, scale: impl Fn(Quantity) -> f64) -> Errors {
+        let mut out = Errors::default();
+        for (q, s) in &self.0 {
+            let k = scale(*q);
+            let mut t = s.clone();
+            t.max /= k;
+            for v in &mut t.values {
+                *v /= k;
+            }
+            out.0.insert(*q, t);
+        }
+        out
+    }
+
     /// Merges another set.
     pub fn merge(&mut self, o: &Errors) {
         for (q, s) in &o.0 {

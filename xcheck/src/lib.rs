@@ -10,6 +10,7 @@ pub mod ci;
 pub mod compare;
 pub mod convert;
 pub mod engine;
+pub mod fuzz;
 pub mod output;
 pub mod plot;
 pub mod record;

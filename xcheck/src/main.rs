@@ -35,7 +35,13 @@ enum Cmd {
         #[arg(long)]
         targets: bool,
     },
-    /// Run every check CI runs: format, lints, tests, report, targets.
+    /// Run every cargo-fuzz target for a bounded time.
+    Fuzz {
+        /// Seconds per target (default: GAIT_FUZZ_SECONDS or 60).
+        #[arg(long)]
+        seconds: Option<u64>,
+    },
+    /// Run every check CI runs: format, lints, tests, fuzz, report, targets.
     Ci,
 }
 
@@ -48,6 +54,9 @@ fn main() -> ExitCode {
             out,
         } => xcheck::walk::walk(scenario, engine, &out).map(|_| ()),
         Cmd::Report { out, targets } => xcheck::report::command(&out, targets),
+        Cmd::Fuzz { seconds } => {
+            xcheck::fuzz::command(seconds.unwrap_or_else(xcheck::fuzz::seconds_from_env))
+        }
         Cmd::Ci => xcheck::ci::run(),
     };
     match result {

@@ -40,7 +40,7 @@ pub fn class(n: usize, seed: u64, drake: bool, bar: &ProgressBar) -> Result<Clas
         };
         let steps = cases::steps(&mut rng, &config, 12, 120);
         let case = Case { config, steps };
-        let out = cases::run(&case, &mut f.per_cycle, &mut f.free_running)?;
+        let out = cases::run_scaled(&case, &mut f.per_cycle, &mut f.free_running, !drake)?;
         if let Some(d) = out.desync {
             f.desyncs.push(format!("{d} in {}", case.describe()));
         }
@@ -148,7 +148,7 @@ impl Report {
         let _ = writeln!(s, "# gait-fixed against gait-f64\n");
         let _ = writeln!(
             s,
-            "{} cases per class ({} and {} free-running comparisons cut at a sustained foot-gap limit); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s).\n",
+            "{} cases per class ({} and {} free-running comparisons cut at a sustained foot-gap limit); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s). The envelope's figures are divided by each configuration's amplification g = e^(wT/2)^2 (w g for velocities; see xcheck/src/cases.rs): they are LSB per unit of g.\n",
             self.drake.cases, self.drake.cut, self.envelope.cut
         );
         let _ = writeln!(s, "| class | kind | quantity | max | max LSB | p99 LSB | mean LSB | budget LSB | result | worst case |");
@@ -293,6 +293,22 @@ pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
         let (v, table) = targets_section(&all);
         doc["targets"] = v;
         md.push_str(&table);
+    }
+    // The last `cargo xcheck fuzz` run, if any.
+    if let Ok(text) = std::fs::read_to_string(dir.join("fuzz.json")) {
+        if let Ok(v) = serde_json::from_str::<Value>(&text) {
+            md.push_str("\n## Fuzzing (last `cargo xcheck fuzz`)\n\n| target | executions | seconds | clean |\n| --- | --- | --- | --- |\n");
+            if let Some(m) = v.as_object() {
+                for (k, t) in m {
+                    let _ = writeln!(
+                        md,
+                        "| {k} | {} | {} | {} |",
+                        t["execs"], t["seconds"], t["clean"]
+                    );
+                }
+            }
+            doc["fuzz"] = v;
+        }
     }
     std::fs::write(dir.join("report.md"), &md).map_err(|e| e.to_string())?;
     let json = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;

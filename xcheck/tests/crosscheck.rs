@@ -95,7 +95,7 @@ proptest! {
         let config = cases::config(&mut Rng::new(seed));
         let case = Case { config, steps };
         let (mut pc, mut fr) = (Errors::default(), Errors::default());
-        let out = cases::run(&case, &mut pc, &mut fr).unwrap();
+        let out = cases::run_scaled(&case, &mut pc, &mut fr, true).unwrap();
         prop_assert!(out.desync.is_none(), "{:?}", out.desync);
         within(&pc, &b.envelope.per_cycle, "per cycle")?;
         within(&fr, &b.envelope.free_running, "free-running")?;

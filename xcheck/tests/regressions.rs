@@ -1,0 +1,68 @@
+//! Cases the fuzzers found, kept so they run on every CI run. Each says
+//! what it found and what was done about it.
+
+use xcheck::budget::{self, Budget};
+use xcheck::cases::{self, Action, Case, Rng, Step};
+use xcheck::compare::{Errors, Quantity, LSB};
+
+fn within_envelope_budget(seed: u64, steps: &[(u8, [i16; 3], u8)]) {
+    let config = cases::config(&mut Rng::new(seed));
+    let mut all = vec![Step {
+        action: Action::Start,
+        command: [0, 0, 0],
+        ticks: 7,
+    }];
+    for (a, c, t) in steps {
+        all.push(Step {
+            action: match a % 8 {
+                0 => Action::Stop,
+                1 => Action::Start,
+                _ => Action::None,
+            },
+            command: c.map(|v| i32::from(v) * 4),
+            ticks: u16::from(*t),
+        });
+    }
+    let case = Case { config, steps: all };
+    let (mut pc, mut fr) = (Errors::default(), Errors::default());
+    let out = cases::run_scaled(&case, &mut pc, &mut fr, true).unwrap();
+    assert!(out.desync.is_none());
+    let b = Budget::load().unwrap();
+    for q in Quantity::ALL {
+        let (p, f) = (pc.get(q).max(), fr.get(q).max());
+        assert!(
+            p <= budget::si(&b.envelope.per_cycle, q) + 1e-12,
+            "per cycle {} {} LSB",
+            q.key(),
+            p / LSB
+        );
+        assert!(
+            f <= budget::si(&b.envelope.free_running, q) + 1e-12,
+            "free {} {} LSB",
+            q.key(),
+            f / LSB
+        );
+    }
+}
+
+/// fuzz/differential, crash-1699877c: a configuration with omega T/2 near
+/// the top of the envelope, commanded far past its limits at once. Its
+/// per-cycle COM velocity error, 565 LSB, exceeded the budget of 520: the
+/// velocity carries the stance difference times w sinh(w t), up to ~70 in
+/// that configuration. Not an arithmetic fault; the budget was raised.
+#[test]
+fn fuzz_differential_1699877c() {
+    within_envelope_budget(8_026_952_118_955_761_459, &[(99, [8297, 2570, 23407], 243)]);
+}
+
+/// fuzz/differential, second finding: per-cycle COM position 115 LSB, over
+/// the absolute budget of 87, again at omega T/2 near 3. Led to the
+/// envelope budget normalized by the amplification (budget.toml).
+#[test]
+fn fuzz_differential_com_position() {
+    within_envelope_budget(SECOND.0, SECOND.1);
+}
+
+/// The input of the second finding (crash-ff7fa85c).
+const SECOND: (u64, &[(u8, [i16; 3], u8)]) =
+    (18_436_892_447_855_411_144, &[(255, [-1, 10751, 4607], 255)]);
