@@ -141,7 +141,6 @@ fn run_pair(
     per_cycle: &mut Errors,
     free: &mut Errors,
 ) -> Result<Outcome, String> {
-    let pair = pair;
     let mut wx = x::Walker::new(&pair.fixed);
     let mut wr = r::Walker::new(&pair.reference);
     let mut out = Outcome::default();

@@ -5,11 +5,14 @@ use xcheck::budget::{self, Budget};
 use xcheck::cases::{self, Action, Case, Rng, Step};
 use xcheck::compare::{Errors, Quantity, LSB};
 
-fn within_envelope_budget(seed: u64, steps: &[(u8, [i16; 3], u8)]) {
+/// A fuzz input's steps: (action byte, command, ticks).
+type Steps = [(u8, [i16; 3], u8)];
+
+fn within_envelope_budget(seed: u64, steps: &Steps) {
     check(seed, steps, true)
 }
 
-fn check(seed: u64, steps: &[(u8, [i16; 3], u8)], free_running: bool) {
+fn check(seed: u64, steps: &Steps, free_running: bool) {
     let config = cases::config(&mut Rng::new(seed));
     let mut all = vec![Step {
         action: Action::Start,
@@ -68,8 +71,7 @@ fn fuzz_differential_com_position() {
 }
 
 /// The input of the second finding (crash-ff7fa85c).
-const SECOND: (u64, &[(u8, [i16; 3], u8)]) =
-    (18_436_892_447_855_411_144, &[(255, [-1, 10751, 4607], 255)]);
+const SECOND: (u64, &Steps) = (18_436_892_447_855_411_144, &[(255, [-1, 10751, 4607], 255)]);
 
 /// fuzz/differential, crash-f1950fdf: a free-running waypoint 10.1 LSB per
 /// unit of amplification apart, over the 9 of the budget, after a turn
