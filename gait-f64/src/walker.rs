@@ -254,11 +254,6 @@ impl<'g> Walker<'g> {
         self.target
     }
 
-    /// The plan of the cycle under way, if walking.
-    pub fn current_plan(&self) -> Option<&Plan> {
-        (self.mode == Mode::Cycling).then_some(&self.current)
-    }
-
     /// Ticks since the walker was made (wraps after 2^32 ticks).
     pub fn clock(&self) -> u32 {
         self.tick

@@ -102,6 +102,59 @@ impl core::fmt::Display for WalkError {
     }
 }
 
+/// What the walker keeps of a plan: what its ticks and the next plan need.
+/// The plan's mid and end states are recomputed when needed (the same 12
+/// products `plan_cycle` used, so the same bits), its waypoint and end
+/// velocity are not kept: this keeps the walker under 256 bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+struct Cycle {
+    cycle: u32,
+    command: Command,
+    start: ComState,
+    yaw_start: Angle,
+    turn: i32,
+    left: Pose,
+    right: Pose,
+    final_left: Option<Pose>,
+}
+
+impl Cycle {
+    fn of(p: &Plan) -> Cycle {
+        Cycle {
+            cycle: p.cycle,
+            command: p.command,
+            start: p.start,
+            yaw_start: p.yaw_start,
+            turn: p.turn,
+            left: p.left,
+            right: p.right,
+            final_left: p.final_left,
+        }
+    }
+
+    /// The COM state at the cycle's end (2.3.3)-(2.3.4).
+    fn end(&self, g: &Gait) -> ComState {
+        pendulum::at(
+            g,
+            g.ticks_per_cycle(),
+            self.start,
+            self.left.position,
+            self.right.position,
+        )
+    }
+
+    /// As [`Plan::successor`].
+    fn successor(&self, g: &Gait) -> CycleStart {
+        CycleStart {
+            cycle: self.cycle.wrapping_add(1),
+            state: self.end(g),
+            yaw: self.yaw_start.offset(self.turn),
+            command: self.command,
+            right: self.right,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct Stance {
     left: Pose,
@@ -138,8 +191,8 @@ pub struct Walker<'g> {
     mode: Mode,
     stopping: bool,
     stance: Stance,
-    current: Plan,
-    next: Plan,
+    current: Cycle,
+    next: Cycle,
     previous_right: Pose,
     target: Command,
 }
@@ -161,21 +214,15 @@ impl<'g> Walker<'g> {
             position: position.minus(across),
             yaw: heading,
         };
-        let rest = ComState::new(position, Vec2::ZERO);
-        let idle = Plan {
+        let idle = Cycle {
             cycle: 0,
             command: Command::ZERO,
-            start: rest,
+            start: ComState::new(position, Vec2::ZERO),
             yaw_start: heading,
             turn: 0,
-            waypoint: position,
-            end_velocity: Vec2::ZERO,
             left,
             right,
-            mid: rest,
-            end: rest,
             final_left: None,
-            limits: crate::Limits::NONE,
         };
         Walker {
             gait,
@@ -213,11 +260,6 @@ impl<'g> Walker<'g> {
     /// The command the walker heads for (before limits).
     pub fn target(&self) -> Command {
         self.target
-    }
-
-    /// The plan of the cycle under way, if walking.
-    pub fn current_plan(&self) -> Option<&Plan> {
-        (self.mode == Mode::Cycling).then_some(&self.current)
     }
 
     /// Ticks since the walker was made (wraps after 2^32 ticks).
@@ -295,7 +337,7 @@ impl<'g> Walker<'g> {
         match self.mode {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
             Mode::Cycling if self.step == 0 && self.current.final_left.is_none() => {
-                Some(self.current.successor())
+                Some(self.current.successor(self.gait))
             }
             _ => None,
         }
@@ -310,8 +352,9 @@ impl<'g> Walker<'g> {
     pub fn tick(&mut self) -> Tick {
         let from = self.planning_input();
         let plan = from.map(|from| {
-            self.next = plan_cycle(self.gait, &from, self.target, self.stopping);
-            self.next
+            let plan = plan_cycle(self.gait, &from, self.target, self.stopping);
+            self.next = Cycle::of(&plan);
+            plan
         });
         let sample = self.sample();
         self.advance();
@@ -338,7 +381,7 @@ impl<'g> Walker<'g> {
                 self.stance = Stance {
                     left,
                     right: self.current.right,
-                    com: self.current.end.position,
+                    com: self.current.end(self.gait).position,
                 };
                 self.mode = Mode::Standing;
                 self.stopping = false;

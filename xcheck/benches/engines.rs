@@ -21,7 +21,7 @@ fn walkers(c: &mut Criterion) {
         wx.tick();
         wr.tick();
     }
-    let from_x = wx.current_plan().unwrap().successor();
+    let from_x = wx.planning_input().expect("200 ticks end a cycle");
     let from_r = xcheck::convert::cycle_start(&from_x);
     let target = wx.target();
     c.bench_function("fixed plan", |b| {
