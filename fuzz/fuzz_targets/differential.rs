@@ -9,7 +9,7 @@
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
 use xcheck::budget::{self, Budget};
-use xcheck::cases::{self, Action, Case, Rng, Step};
+use xcheck::cases;
 use xcheck::compare::{Errors, Quantity, LSB};
 
 #[derive(Arbitrary, Debug)]
@@ -19,21 +19,7 @@ struct Input {
 }
 
 fuzz_target!(|input: Input| {
-    let config = cases::config(&mut Rng::new(input.seed));
-    let mut steps = vec![Step { action: Action::Start, command: [0, 0, 0], ticks: 7 }];
-    for (a, c, t) in input.steps.iter().take(16) {
-        steps.push(Step {
-            action: match a % 8 {
-                0 => Action::Stop,
-                1 => Action::Start,
-                _ => Action::None,
-            },
-            // Up to 2 m/s, 2 rad/s: beyond every limit of the envelope.
-            command: c.map(|v| i32::from(v) * 4),
-            ticks: u16::from(*t),
-        });
-    }
-    let case = Case { config, steps };
+    let case = cases::fuzz_case(input.seed, &input.steps);
     let (mut pc, mut fr) = (Errors::default(), Errors::default());
     // fr collects the free-running figures, which are not held to a budget.
     let out = cases::run_scaled(&case, &mut pc, &mut fr, true).expect("a valid configuration");

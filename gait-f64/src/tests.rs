@@ -460,14 +460,12 @@ proptest! {
                     if !p.limits.contains(Limits::FOOT_GAP) {
                         prop_assert!((p.end.position - p.waypoint).norm() < 1e-9);
                     }
-                    plans.push((p, s.right));
+                    plans.push(p);
                 }
             }
         }
         let spacing = gait.min_foot_spacing();
-        for (p, right_then) in &plans {
-            // The left stance lands beside the right stance of the cycle before.
-            let _ = right_then;
+        for p in &plans {
             let across = Vec2::left_of(p.right.yaw);
             prop_assert!((p.left.position - p.right.position).dot(across) >= spacing - 1e-12);
         }

@@ -50,13 +50,3 @@ impl Command {
         }
     }
 }
-
-#[cfg(feature = "std")]
-impl Command {
-    /// A command from f64 components, rounded to nearest and saturated
-    /// (host tools only); `None` if any is not finite.
-    pub fn from_f64(forward: f64, side: f64, turn: f64) -> Option<Command> {
-        let c = |v: f64| v.is_finite().then(|| I16F16::saturating_from_num(v));
-        Some(Command::new(c(forward)?, c(side)?, c(turn)?))
-    }
-}

@@ -388,6 +388,15 @@ impl Gait {
     pub fn min_foot_spacing(&self) -> I16F16 {
         self.spacing
     }
+    /// 1 - f^2, the share of the COM offset in the point-mass ZMP.
+    pub fn point_mass_share(&self) -> I16F16 {
+        self.point_mass_share
+    }
+    /// 2^32 / (2n): one tick's fraction of a cycle, Q0.32 (for
+    /// [`crate::yaw::com`]).
+    pub fn tick_fraction(&self) -> u32 {
+        self.tick_fraction
+    }
 }
 
 /// Zero tables.

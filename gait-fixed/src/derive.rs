@@ -7,21 +7,11 @@ use crate::config::{
     Config, ConfigError, Field, FootConstants, Gait, Reason, Tables, MAX_TICKS_PER_STEP,
     PHASE_RANGE, ZERO_STEP_TABLE, ZERO_TABLE,
 };
-use crate::wide::W;
+use crate::wide::{q, W};
 use fixed::types::I16F16;
 
 /// pi in Q60.
 const PI: W = W(3_622_009_729_038_561_421);
-
-/// `?` for `Option` in a `const fn`.
-macro_rules! q {
-    ($e:expr) => {
-        match $e {
-            Some(v) => v,
-            None => return None,
-        }
-    };
-}
 
 /// An `Option` into the result: `None` (past the i128 range, which the
 /// field ranges rule out) refuses the configuration, naming `$f`.

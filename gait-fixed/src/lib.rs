@@ -6,9 +6,9 @@
 //! (never `usize`-dependent), products are exact in 64 bits and rounded
 //! once to nearest ([`math`]), headings are binary angles that wrap
 //! exactly ([`trig`]). Everything that depends only on the configuration is
-//! computed once by [`Config::validate`] ([`wide`]); a plan then costs four
-//! sine/cosine pairs and some sixty products, and a tick about twenty
-//! products and table reads.
+//! computed once by [`Config::validate`] ([`wide`]); a plan then needs four
+//! sine/cosine pairs and no division, a tick only products and table reads
+//! (instruction counts: `cargo xcheck report --targets`).
 //!
 //! ```
 //! use fixed::types::I16F16;
@@ -28,7 +28,7 @@
 #![no_std]
 #![forbid(unsafe_code)]
 
-#[cfg(any(test, feature = "std"))]
+#[cfg(test)]
 extern crate std;
 
 pub mod command;

@@ -4,8 +4,8 @@
 //!
 //! All work is in the cycle's local frame (relative to the COM at its
 //! start), then moved to the world with saturating additions.
-//! Per plan: four sine/cosine pairs, one sinc, about 60 products, no
-//! division.
+//! Per plan: four sine/cosine pairs, one sinc, no division; `cargo xcheck
+//! report --targets` counts 2,616 instructions at most on a Cortex-M3.
 
 use crate::command::Command;
 use crate::config::Gait;

@@ -83,11 +83,3 @@ impl Vec2 {
         Vec2::new(crate::math::mul30(k, u.cos), crate::math::mul30(k, u.sin))
     }
 }
-
-#[cfg(feature = "std")]
-impl Vec2 {
-    /// The components as f64 (host tools only).
-    pub fn to_f64(self) -> (f64, f64) {
-        (self.x.to_num(), self.y.to_num())
-    }
-}

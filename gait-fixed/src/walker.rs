@@ -1,6 +1,6 @@
 //! The walker: start, command, stop, and a sample at every control tick,
-//! as `gait-f64`'s `walker`. A tick is a handful of table reads and about
-//! twenty products; a plan runs at the first tick of each cycle.
+//! as `gait-f64`'s `walker`. A tick is table reads and products; a plan
+//! runs at the first tick of each cycle.
 
 use crate::command::Command;
 use crate::config::Gait;

@@ -35,6 +35,7 @@ macro_rules! q {
         }
     };
 }
+pub(crate) use q;
 
 /// A Q67.60 number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]

@@ -226,6 +226,35 @@ fn run_pair(
     Ok(out)
 }
 
+/// A fuzz input's steps: (action byte, command, ticks).
+pub type FuzzSteps = [(u8, [i16; 3], u8)];
+
+/// The case a `fuzz/differential` input describes: a configuration from
+/// the envelope chosen by `seed`, a start, then up to 16 steps, whose
+/// action byte is a stop (0 mod 8), a start (1) or neither, and whose
+/// command is in units of 4 LSB: up to 2 m/s and 2 rad/s, beyond every
+/// limit of the envelope.
+pub fn fuzz_case(seed: u64, steps: &FuzzSteps) -> Case {
+    let config = config(&mut Rng::new(seed));
+    let mut all = vec![Step {
+        action: Action::Start,
+        command: [0, 0, 0],
+        ticks: 7,
+    }];
+    for (a, c, t) in steps.iter().take(16) {
+        all.push(Step {
+            action: match a % 8 {
+                0 => Action::Stop,
+                1 => Action::Start,
+                _ => Action::None,
+            },
+            command: c.map(|v| i32::from(v) * 4),
+            ticks: u16::from(*t),
+        });
+    }
+    Case { config, steps: all }
+}
+
 /// A small deterministic generator (SplitMix64) for the report's cases.
 #[derive(Clone, Debug)]
 pub struct Rng(u64);

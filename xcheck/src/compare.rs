@@ -277,7 +277,7 @@ pub fn cycle(
             px.right.position
         });
         let zx = x::zmp::point_mass(
-            g_share(g),
+            g.point_mass_share(),
             convert::vec2_q(comx.position),
             convert::vec2_q(stance_x),
         );
@@ -308,20 +308,11 @@ pub fn cycle(
             d(sx.position, sr.position).max((sx.z - sr.z).abs()),
             at,
         );
-        let yx = convert::angle(x::yaw::com(px.yaw_start, px.turn, j, fraction(g)));
+        let yx = convert::angle(x::yaw::com(px.yaw_start, px.turn, j, g.tick_fraction()));
         let yr = r::yaw::com(pr.yaw_start, pr.turn, f64::from(j) / f64::from(2 * n));
         e.add(Quantity::ComYaw, dyaw(yx, yr), at);
     }
     px
-}
-
-fn g_share(g: &x::Gait) -> fixed::types::I16F16 {
-    let f = g.config().omega_factor;
-    fixed::types::I16F16::ONE - f * f
-}
-
-fn fraction(g: &x::Gait) -> u32 {
-    ((1u64 << 32) / u64::from(g.ticks_per_cycle())) as u32
 }
 
 fn swing_r(from: &r::Pose, to: &r::Pose, s: f64, h: f64) -> r::Foot {

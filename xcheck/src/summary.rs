@@ -32,10 +32,7 @@ pub struct Summary {
 impl Summary {
     /// The figures of `rec`.
     pub fn of(rec: &Record) -> Summary {
-        let mut limits = BTreeMap::new();
-        for (name, _) in Limits::ALL.iter().map(|(l, n)| (*n, l)) {
-            limits.insert(name, 0);
-        }
+        let mut limits: BTreeMap<_, _> = Limits::ALL.iter().map(|(_, n)| (*n, 0)).collect();
         let mut distance = 0.0;
         let mut turn = 0.0;
         for (_, p) in &rec.plans {

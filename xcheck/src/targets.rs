@@ -136,8 +136,7 @@ fn root() -> PathBuf {
 pub fn expected() -> Result<(String, usize), String> {
     let dir = root().join("gait-golden/vectors");
     let mut s = String::new();
-    let names = ["demo", "long-turn", "start-stop-reverse", "limits"];
-    for n in names {
+    for n in gait_golden::SCENARIOS.iter().map(|sc| sc.name) {
         s.push_str(&format!("# {n}\n"));
         s.push_str(
             &std::fs::read_to_string(dir.join(format!("{n}.txt")))
@@ -145,7 +144,7 @@ pub fn expected() -> Result<(String, usize), String> {
         );
     }
     s.push_str("# end\n");
-    Ok((s, names.len()))
+    Ok((s, gait_golden::SCENARIOS.len()))
 }
 
 /// Soft-float routine names (ARM EABI and libgcc).

@@ -2,35 +2,15 @@
 //! what it found and what was done about it.
 
 use xcheck::budget::{self, Budget};
-use xcheck::cases::{self, Action, Case, Rng, Step};
+use xcheck::cases::{self, FuzzSteps};
 use xcheck::compare::{Errors, Quantity, LSB};
 
-/// A fuzz input's steps: (action byte, command, ticks).
-type Steps = [(u8, [i16; 3], u8)];
-
-fn within_envelope_budget(seed: u64, steps: &Steps) {
+fn within_envelope_budget(seed: u64, steps: &FuzzSteps) {
     check(seed, steps, true)
 }
 
-fn check(seed: u64, steps: &Steps, free_running: bool) {
-    let config = cases::config(&mut Rng::new(seed));
-    let mut all = vec![Step {
-        action: Action::Start,
-        command: [0, 0, 0],
-        ticks: 7,
-    }];
-    for (a, c, t) in steps {
-        all.push(Step {
-            action: match a % 8 {
-                0 => Action::Stop,
-                1 => Action::Start,
-                _ => Action::None,
-            },
-            command: c.map(|v| i32::from(v) * 4),
-            ticks: u16::from(*t),
-        });
-    }
-    let case = Case { config, steps: all };
+fn check(seed: u64, steps: &FuzzSteps, free_running: bool) {
+    let case = cases::fuzz_case(seed, steps);
     let (mut pc, mut fr) = (Errors::default(), Errors::default());
     let out = cases::run_scaled(&case, &mut pc, &mut fr, true).unwrap();
     assert!(out.desync.is_none());
@@ -71,7 +51,7 @@ fn fuzz_differential_com_position() {
 }
 
 /// The input of the second finding (crash-ff7fa85c).
-const SECOND: (u64, &Steps) = (18_436_892_447_855_411_144, &[(255, [-1, 10751, 4607], 255)]);
+const SECOND: (u64, &FuzzSteps) = (18_436_892_447_855_411_144, &[(255, [-1, 10751, 4607], 255)]);
 
 /// fuzz/differential, crash-f1950fdf: a free-running waypoint 10.1 LSB per
 /// unit of amplification apart, over the 9 of the budget, after a turn
