@@ -10,7 +10,10 @@
 //! R = (1 - e) L + e v0 / w - delta / e.
 //! Local coordinates keep every product small (the bound of
 //! [`crate::math`]) and make the result independent of how far the robot
-//! is from the origin. Method: constants from validation, one exact sum of
+//! is from the origin.
+//! The four functions are always inlined (each has one caller): promoted to
+//! values, their vector arguments would not fit AVR's argument registers
+//! ([`crate::avr`]). Method: constants from validation, one exact sum of
 //! products per component, one rounding. Error: 1/2 LSB of rounding and
 //! 1/2 LSB of each constant times the local inputs (well below 1 m) for L;
 //! R follows the rounded L with gain e, so against the f64 reference it
@@ -24,6 +27,7 @@ use fixed::types::I16F16;
 
 /// Local left stance of a walking cycle: end position `xe` (local), end
 /// velocity `ve`, start velocity `v0`.
+#[inline(always)]
 pub fn left(k: &FootConstants, xe: &Vec2, ve: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c] = k.walk_l;
     let axis =
@@ -32,6 +36,7 @@ pub fn left(k: &FootConstants, xe: &Vec2, ve: &Vec2, v0: &Vec2) -> Vec2 {
 }
 
 /// Local right stance of a walking cycle given the local left stance `l`.
+#[inline(always)]
 pub fn right(k: &FootConstants, xe: &Vec2, ve: &Vec2, l: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c, d] = k.walk_r;
     let axis = |xe: I16F16, ve: I16F16, l: I16F16, v0: I16F16| {
@@ -41,6 +46,7 @@ pub fn right(k: &FootConstants, xe: &Vec2, ve: &Vec2, l: &Vec2, v0: &Vec2) -> Ve
 }
 
 /// Local left stance of a stop cycle ending at rest at R + `delta`.
+#[inline(always)]
 pub fn left_stop(k: &FootConstants, delta: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b] = k.stop_l;
     let axis = |d: I16F16, v0: I16F16| Acc::ZERO.mul(a, d).mul(b, v0).round();
@@ -48,6 +54,7 @@ pub fn left_stop(k: &FootConstants, delta: &Vec2, v0: &Vec2) -> Vec2 {
 }
 
 /// Local right stance of a stop cycle given the local left stance `l`.
+#[inline(always)]
 pub fn right_stop(k: &FootConstants, delta: &Vec2, l: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c] = k.stop_r;
     let axis = |d: I16F16, l: I16F16, v0: I16F16| Acc::ZERO.mul(a, l).mul(b, v0).mul(c, d).round();

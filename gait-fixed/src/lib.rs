@@ -31,6 +31,7 @@
 #[cfg(test)]
 extern crate std;
 
+pub mod avr;
 pub mod command;
 pub mod config;
 mod derive;

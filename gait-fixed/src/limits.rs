@@ -77,56 +77,42 @@ impl Limits {
     }
 }
 
-fn axis(
-    wanted: I16F16,
-    previous: I16F16,
-    max: I16F16,
-    change: I16F16,
-    speed: Limits,
-    accel: Limits,
-    acted: &mut Limits,
-) -> I16F16 {
-    let (v, s) = clamp(wanted, -max, max);
-    acted.flag(speed, s);
+/// `wanted` within `max` of zero and within `change` of `previous`, and
+/// whether each of the two bounds acted.
+fn axis(wanted: I16F16, previous: I16F16, max: I16F16, change: I16F16) -> (I16F16, bool, bool) {
+    let (v, speed) = clamp(wanted, -max, max);
     // |previous| <= max <= 2 and change <= 4: the bounds cannot overflow.
     let lo = previous.saturating_sub(change);
     let hi = previous.saturating_add(change);
-    let (v, a) = clamp(v, lo, hi);
-    acted.flag(accel, a);
-    v
+    let (v, accel) = clamp(v, lo, hi);
+    (v, speed, accel)
 }
 
 /// The command a cycle uses: `wanted` within the speed limits and within
 /// the change limits of the `previous` cycle's command.
 pub fn command(gait: &Gait, wanted: Command, previous: Command, acted: &mut Limits) -> Command {
     let c = &gait.config;
+    let (forward, fs, fa) = axis(
+        wanted.forward,
+        previous.forward,
+        c.max_forward,
+        c.max_forward_change,
+    );
+    let (side, ss, sa) = axis(wanted.side, previous.side, c.max_side, c.max_side_change);
+    let (turn, ts, ta) = axis(wanted.turn, previous.turn, c.max_turn, c.max_turn_change);
+    for (limit, hit) in [
+        (Limits::FORWARD_SPEED, fs),
+        (Limits::FORWARD_ACCEL, fa),
+        (Limits::SIDE_SPEED, ss),
+        (Limits::SIDE_ACCEL, sa),
+        (Limits::TURN_SPEED, ts),
+        (Limits::TURN_ACCEL, ta),
+    ] {
+        acted.flag(limit, hit);
+    }
     Command {
-        forward: axis(
-            wanted.forward,
-            previous.forward,
-            c.max_forward,
-            c.max_forward_change,
-            Limits::FORWARD_SPEED,
-            Limits::FORWARD_ACCEL,
-            acted,
-        ),
-        side: axis(
-            wanted.side,
-            previous.side,
-            c.max_side,
-            c.max_side_change,
-            Limits::SIDE_SPEED,
-            Limits::SIDE_ACCEL,
-            acted,
-        ),
-        turn: axis(
-            wanted.turn,
-            previous.turn,
-            c.max_turn,
-            c.max_turn_change,
-            Limits::TURN_SPEED,
-            Limits::TURN_ACCEL,
-            acted,
-        ),
+        forward,
+        side,
+        turn,
     }
 }

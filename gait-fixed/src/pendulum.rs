@@ -34,7 +34,17 @@ impl ComState {
     }
 }
 
-fn axis(g: &Gait, j: usize, x0: I16F16, v0: I16F16, l: I16F16, r: I16F16) -> (I16F16, I16F16) {
+/// One axis of a cycle: start position and velocity, left and right stance.
+/// Passed by reference (see [`crate::avr`]).
+struct Axis {
+    x0: I16F16,
+    v0: I16F16,
+    l: I16F16,
+    r: I16F16,
+}
+
+fn axis(g: &Gait, j: usize, a: &Axis) -> (I16F16, I16F16) {
+    let Axis { x0, v0, l, r } = *a;
     let t = &g.tables;
     let n = usize::from(g.ticks_per_step);
     let off = sub(x0, l);
@@ -65,12 +75,39 @@ fn axis(g: &Gait, j: usize, x0: I16F16, v0: I16F16, l: I16F16, r: I16F16) -> (I1
     }
 }
 
-/// The COM at tick `j` (0..=2n) of a cycle that starts at `start` on the
-/// stances `left` (first step) and `right` (second step). `j` past 2n reads
-/// as 2n.
-pub fn at(g: &Gait, j: u16, start: ComState, left: Vec2, right: Vec2) -> ComState {
+/// The stances of a cycle: left (first step), right (second step).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Stances {
+    /// Left stance position.
+    pub left: Vec2,
+    /// Right stance position.
+    pub right: Vec2,
+}
+
+/// The COM at tick `j` (0..=2n) of a cycle that starts at `start` on
+/// `stances`. `j` past 2n reads as 2n.
+pub fn at(g: &Gait, j: u16, start: &ComState, stances: &Stances) -> ComState {
     let j = usize::from(j.min(g.ticks_per_cycle()));
-    let (px, vx) = axis(g, j, start.position.x, start.velocity.x, left.x, right.x);
-    let (py, vy) = axis(g, j, start.position.y, start.velocity.y, left.y, right.y);
+    let (p, v, f) = (start.position, start.velocity, stances);
+    let (px, vx) = axis(
+        g,
+        j,
+        &Axis {
+            x0: p.x,
+            v0: v.x,
+            l: f.left.x,
+            r: f.right.x,
+        },
+    );
+    let (py, vy) = axis(
+        g,
+        j,
+        &Axis {
+            x0: p.y,
+            v0: v.y,
+            l: f.left.y,
+            r: f.right.y,
+        },
+    );
     ComState::new(Vec2::new(px, py), Vec2::new(vx, vy))
 }

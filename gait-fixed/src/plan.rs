@@ -10,7 +10,7 @@
 use crate::command::Command;
 use crate::config::Gait;
 use crate::limits::{self, Limits};
-use crate::pendulum::{self, ComState};
+use crate::pendulum::{self, ComState, Stances};
 use crate::trig::{turn_units, Angle};
 use crate::vec2::{Unit, Vec2};
 use crate::{end_velocity, foot_solve, waypoint, yaw, zmp};
@@ -108,7 +108,9 @@ impl Plan {
 }
 
 /// Moves `foot` along `across` so that it is at least `spacing` on the
-/// positive side of `other`; returns whether it moved.
+/// positive side of `other`; returns whether it moved. Always inlined: its
+/// 22 bytes of arguments would not fit AVR's argument registers ([`crate::avr`]).
+#[inline(always)]
 fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16) -> bool {
     let gap = foot.minus(other).along(across);
     if gap < spacing {
@@ -169,14 +171,12 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     );
     let right = mirrored.negated();
     let n = gait.ticks_per_step;
-    let mid = pendulum::at(gait, n, start, left, right);
-    let end = pendulum::at(gait, 2 * n, start, left, right);
-    let share = gait.point_mass_share;
-    let (len, wid) = (c.foot_length, c.foot_width);
+    let stances = Stances { left, right };
+    let mid = pendulum::at(gait, n, &start, &stances);
+    let end = pendulum::at(gait, 2 * n, &start, &stances);
     let on = |yaw: Angle, stance: Vec2, a: Vec2, b: Vec2| {
         let h = Unit::of(yaw);
-        zmp::on_foot(share, a.minus(stance), h, len, wid)
-            && zmp::on_foot(share, b.minus(stance), h, len, wid)
+        zmp::on_foot(gait, a.minus(stance), h) && zmp::on_foot(gait, b.minus(stance), h)
     };
     let ok = on(yaw_left, left, start.position, mid.position)
         && on(yaw_right, right, mid.position, end.position);

@@ -4,7 +4,7 @@
 
 use crate::command::Command;
 use crate::config::Gait;
-use crate::pendulum::{self, ComState};
+use crate::pendulum::{self, ComState, Stances};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
 use crate::swing::{self, Foot};
 use crate::trig::Angle;
@@ -134,13 +134,14 @@ impl Cycle {
 
     /// The COM state at the cycle's end (2.3.3)-(2.3.4).
     fn end(&self, g: &Gait) -> ComState {
-        pendulum::at(
-            g,
-            g.ticks_per_cycle(),
-            self.start,
-            self.left.position,
-            self.right.position,
-        )
+        pendulum::at(g, g.ticks_per_cycle(), &self.start, &self.stances())
+    }
+
+    fn stances(&self) -> Stances {
+        Stances {
+            left: self.left.position,
+            right: self.right.position,
+        }
     }
 
     /// As [`Plan::successor`].
@@ -448,7 +449,7 @@ impl<'g> Walker<'g> {
             let swing = swing::foot(&p.left, &landing, b, z);
             (p.right, swing, Foot::ground(&p.right), Support::Right)
         };
-        let com = pendulum::at(g, self.step, p.start, p.left.position, p.right.position);
+        let com = pendulum::at(g, self.step, &p.start, &p.stances());
         Sample {
             tick: self.tick,
             phase: self.phase(),
@@ -456,7 +457,7 @@ impl<'g> Walker<'g> {
             com,
             yaw: yaw::com(p.yaw_start, p.turn, self.step, g.tick_fraction),
             zmp: stance.position,
-            zmp_point_mass: zmp::point_mass(g.point_mass_share, com.position, stance.position),
+            zmp_point_mass: zmp::point_mass(g, com.position, stance.position),
             left,
             right,
         }

@@ -255,13 +255,11 @@ pub fn cycle(
     for j in 0..2 * n {
         let first = j < n;
         let i = if first { j } else { j - n };
-        let comx = convert::com(x::pendulum::at(
-            g,
-            j,
-            px.start,
-            px.left.position,
-            px.right.position,
-        ));
+        let stances = x::pendulum::Stances {
+            left: px.left.position,
+            right: px.right.position,
+        };
+        let comx = convert::com(x::pendulum::at(g, j, &px.start, &stances));
         let t = f64::from(i) * rg.tick();
         let (base, stance) = if first {
             (pr.start, pr.left)
@@ -276,11 +274,7 @@ pub fn cycle(
         } else {
             px.right.position
         });
-        let zx = x::zmp::point_mass(
-            g.point_mass_share(),
-            convert::vec2_q(comx.position),
-            convert::vec2_q(stance_x),
-        );
+        let zx = x::zmp::point_mass(g, convert::vec2_q(comx.position), convert::vec2_q(stance_x));
         let zr = stance.position + (comr.position - stance.position) * (1.0 - f * f);
         e.add(Quantity::Zmp, d(stance_x, stance.position), at);
         e.add(Quantity::Zmp, d(convert::vec2(zx), zr), at);
