@@ -10,6 +10,9 @@
 //! these lines; equal text means equal bits.
 #![no_std]
 
+#[cfg(feature = "f64")]
+pub mod reference;
+
 use core::fmt::{self, Write};
 use fixed::types::I16F16;
 use gait_fixed::{Command, Config, Phase, Plan, Sample, Support, Walker};

@@ -60,11 +60,35 @@ fn ensure_tools() -> Result<(), String> {
             }
         }
     }
-    let missing: Vec<&str> = [("qemu-system-arm", "qemu-system-arm"), ("nm", "binutils")]
-        .iter()
-        .filter(|(bin, _)| !succeeds("sh", &["-c", &format!("command -v {bin}")]))
-        .map(|(_, pkg)| *pkg)
-        .collect();
+    // The AVR firmware builds core from source with nightly.
+    let nightly_src = Command::new("rustup")
+        .args(["component", "list", "--toolchain", "nightly", "--installed"])
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).contains("rust-src"))
+        .unwrap_or(false);
+    if !nightly_src {
+        println!("ci: installing rustup component rust-src for nightly");
+        if !succeeds(
+            "rustup",
+            &["component", "add", "rust-src", "--toolchain", "nightly"],
+        ) {
+            return Err("run `rustup component add rust-src --toolchain nightly`".into());
+        }
+    }
+    // (shell probe, Debian package): QEMU and binutils for Cortex-M; the
+    // AVR linker and libc, and libsimavr for the AVR runner.
+    let missing: Vec<&str> = [
+        ("command -v qemu-system-arm", "qemu-system-arm"),
+        ("command -v nm", "binutils"),
+        ("command -v avr-gcc && command -v avr-objdump", "gcc-avr"),
+        ("test -f /usr/lib/avr/include/avr/io.h", "avr-libc"),
+        ("test -f /usr/include/simavr/sim_avr.h", "libsimavr-dev"),
+        ("command -v gcc", "gcc"),
+    ]
+    .iter()
+    .filter(|(probe, _)| !succeeds("sh", &["-c", probe]))
+    .map(|(_, pkg)| *pkg)
+    .collect();
     if !missing.is_empty() {
         if !is_root() {
             return Err(format!(

@@ -4,6 +4,7 @@
 //! The binary `xcheck` (run as `cargo xcheck <command>`) has the commands
 //! `walk` and `ci`.
 
+pub mod avr;
 pub mod budget;
 pub mod cases;
 pub mod ci;

@@ -276,6 +276,86 @@ fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
     (Value::Object(m), md)
 }
 
+/// `targets.avr` of report.json and its table.
+fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
+    let p = &o.peer;
+    let (plan_ratio, tick_ratio) = p.ratio();
+    let v = json!({
+        "chip": crate::avr::CHIP,
+        "bit_exact": o.bit_exact,
+        "vectors": o.vectors,
+        "plan_cycles": spread(&o.plan_cycles),
+        "tick_cycles": spread(&o.tick_cycles),
+        "worst_plan": o.worst_plan,
+        "worst_tick": o.worst_tick,
+        "flash_bytes": o.flash_bytes,
+        "ram_bytes": o.ram_bytes,
+        "walker_bytes": o.walker_bytes,
+        "gait_bytes": o.gait_bytes,
+        "stack_argument_functions": o.stack_args,
+        "f64_chip": crate::avr::PEER_CHIP,
+        "f64_plan_cycles": spread(&p.f64_plan_cycles),
+        "f64_tick_cycles": spread(&p.f64_tick_cycles),
+        "f64_ratio": { "plan": plan_ratio, "tick": tick_ratio },
+        "f64_matches_host": p.f64_matches_host,
+        "f64_walker_bytes": p.f64_walker_bytes,
+        "fixed_on_f64_chip": {
+            "bit_exact": p.fixed_bit_exact,
+            "plan_cycles": spread(&p.fixed_plan_cycles),
+            "tick_cycles": spread(&p.fixed_tick_cycles),
+        },
+    });
+    let row = |chip: &str,
+               engine: &str,
+               exact: bool,
+               a: &crate::targets::Spread,
+               b: &crate::targets::Spread| {
+        format!(
+            "| {chip} | {engine} | {exact} | {} / {} / {} | {} / {} / {} |\n",
+            a.min, a.median, a.max, b.min, b.median, b.max
+        )
+    };
+    let mut md = format!(
+        "\nAVR in simavr: exact cycles from the simulator's cycle counter (GPIOR0 markers around each plan and each tick that does not plan, minus an empty span). gait-fixed runs the golden vectors on the {chip}; the f64 reference (soft-float, libm) cannot run correctly there (LLVM reads stack arguments one byte off on a 3-byte-PC chip, see `gait_fixed::avr`), so both engines are also timed on the {peer}, the same core with a 2-byte PC, for the ratio.\n\n| chip | engine | output checked | plan cycles min / median / max | tick cycles min / median / max |\n| --- | --- | --- | --- | --- |\n",
+        chip = crate::avr::CHIP,
+        peer = crate::avr::PEER_CHIP
+    );
+    md.push_str(&row(
+        crate::avr::CHIP,
+        "gait-fixed",
+        o.bit_exact,
+        &o.plan_cycles,
+        &o.tick_cycles,
+    ));
+    md.push_str(&row(
+        crate::avr::PEER_CHIP,
+        "gait-fixed",
+        p.fixed_bit_exact,
+        &p.fixed_plan_cycles,
+        &p.fixed_tick_cycles,
+    ));
+    md.push_str(&row(
+        crate::avr::PEER_CHIP,
+        "gait-f64",
+        p.f64_matches_host,
+        &p.f64_plan_cycles,
+        &p.f64_tick_cycles,
+    ));
+    let _ = write!(
+        md,
+        "\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
+        o.worst_plan,
+        o.worst_tick,
+        o.flash_bytes,
+        o.ram_bytes,
+        o.gait_bytes,
+        o.walker_bytes,
+        p.f64_walker_bytes,
+        if o.stack_args.is_empty() { "none".to_string() } else { o.stack_args.join(", ") }
+    );
+    (v, md)
+}
+
 /// The `report` command: writes both files into `dir`, prints the table's
 /// failures, and fails if any figure is over budget or, with `targets`, if
 /// a firmware is not bit-exact.
@@ -292,6 +372,25 @@ pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
             .all(|o| o.bit_exact && o.float_symbols.is_empty());
         let (v, table) = targets_section(&all);
         doc["targets"] = v;
+        md.push_str(&table);
+        let avr = crate::avr::all()?;
+        println!(
+            "targets: avr bit_exact={} plan {:?} tick {:?} cycles; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
+            avr.bit_exact,
+            avr.plan_cycles,
+            avr.tick_cycles,
+            crate::avr::PEER_CHIP,
+            avr.peer.f64_plan_cycles,
+            avr.peer.f64_tick_cycles,
+            avr.peer.f64_matches_host,
+            avr.stack_args
+        );
+        chips_ok &= avr.bit_exact
+            && avr.stack_args.is_empty()
+            && avr.peer.fixed_bit_exact
+            && avr.peer.f64_matches_host;
+        let (v, table) = avr_section(&avr);
+        doc["targets"]["avr"] = v;
         md.push_str(&table);
     }
     // The last `cargo xcheck fuzz` run, if any.
@@ -322,7 +421,7 @@ pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
     println!("wrote {} and report.json", dir.join("report.md").display());
     if !chips_ok {
         return Err(
-            "report: a firmware differs from the golden vectors or links float routines".into(),
+            "report: a firmware differs from the golden vectors (or the AVR reference from the host), links float routines, or reads stack arguments on the ATmega2560".into(),
         );
     }
     if r.passes() {

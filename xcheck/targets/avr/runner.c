@@ -1,5 +1,6 @@
 /*
- * Runs an ATmega2560 firmware in simavr (Debian's libsimavr) until it
+ * Runs an AVR firmware (ATmega2560 unless a third argument names another
+ * core) in simavr (Debian's libsimavr) until it
  * sleeps with interrupts off. USART0 output goes to stdout, byte for byte.
  * Each write the firmware makes to GPIOR0 (data address 0x3E) is logged
  * to the file named by the second argument as "<value> <cycle>": the
@@ -29,10 +30,11 @@ static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param
 
 int main(int argc, char **argv)
 {
-	if (argc != 3) {
-		fprintf(stderr, "usage: %s FIRMWARE.elf MARKERS.txt\n", argv[0]);
+	if (argc != 3 && argc != 4) {
+		fprintf(stderr, "usage: %s FIRMWARE.elf MARKERS.txt [MCU]\n", argv[0]);
 		return 2;
 	}
+	const char *mcu = argc == 4 ? argv[3] : "atmega2560";
 	markers = fopen(argv[2], "w");
 	if (!markers) {
 		perror(argv[2]);
@@ -43,9 +45,9 @@ int main(int argc, char **argv)
 		fprintf(stderr, "cannot read %s\n", argv[1]);
 		return 2;
 	}
-	avr_t *avr = avr_make_mcu_by_name("atmega2560");
+	avr_t *avr = avr_make_mcu_by_name(mcu);
 	if (!avr) {
-		fprintf(stderr, "no atmega2560 core\n");
+		fprintf(stderr, "no %s core\n", mcu);
 		return 2;
 	}
 	avr_init(avr);

@@ -1,5 +1,17 @@
-//! gait-fixed on an ATmega2560: replays the golden scenarios and writes
-//! their lines on USART0.
+//! gait-fixed on an ATmega2560, as a robot's firmware embeds it: the
+//! configuration validated at compile time (`static GAIT`), then
+//! `Walker::command/start/stop` and one `Walker::tick` per control tick.
+//!
+//! Run in simavr by `cargo xcheck report --targets` (runner.c beside this
+//! crate), it writes on USART0 every golden scenario's lines, which the
+//! host compares bit for bit with the committed vectors, then replays the
+//! scenarios again with each plan and each tick that does not plan between
+//! two writes to GPIOR0: the runner logs each write with simavr's cycle
+//! counter, so the spans are exact cycle counts.
+//!
+//! Features: `f64` runs the reference engine gait-f64 (soft-float, libm)
+//! instead, the peer to beat, and writes its lines for the host to check;
+//! `baseline` calls no engine (the flash and RAM baseline).
 #![no_std]
 #![no_main]
 #![feature(asm_experimental_arch)]
@@ -9,6 +21,24 @@ use core::fmt::{self, Write};
 const UCSR0A: *mut u8 = 0xC0 as *mut u8;
 const UCSR0B: *mut u8 = 0xC1 as *mut u8;
 const UDR0: *mut u8 = 0xC6 as *mut u8;
+/// General-purpose I/O register 0 (data address 0x3E): the cycle markers.
+const GPIOR0: *mut u8 = 0x3E as *mut u8;
+
+/// Marker values, as runner.c logs them and `xcheck::avr` reads them.
+mod marker {
+    /// An empty span: its length is the markers' own cost.
+    pub const EMPTY_START: u8 = 5;
+    /// End of the empty span.
+    pub const EMPTY_END: u8 = 6;
+    /// Before a plan.
+    pub const PLAN_START: u8 = 1;
+    /// After a plan.
+    pub const PLAN_END: u8 = 2;
+    /// Before a tick that does not plan.
+    pub const TICK_START: u8 = 3;
+    /// After it.
+    pub const TICK_END: u8 = 4;
+}
 
 struct Uart;
 
@@ -25,12 +55,21 @@ impl Write for Uart {
     }
 }
 
+fn mark(v: u8) {
+    core::sync::atomic::compiler_fence(core::sync::atomic::Ordering::SeqCst);
+    // SAFETY: GPIOR0 is a plain register with no side effect on the chip.
+    unsafe { core::ptr::write_volatile(GPIOR0, v) };
+    core::sync::atomic::compiler_fence(core::sync::atomic::Ordering::SeqCst);
+}
+
 #[no_mangle]
 pub extern "C" fn main() -> ! {
     // SAFETY: enable the transmitter.
     unsafe { core::ptr::write_volatile(UCSR0B, 1 << 3) };
     let mut uart = Uart;
-    let _ = run(&mut uart);
+    if run(&mut uart).is_err() {
+        let _ = uart.write_str("# error\n");
+    }
     halt()
 }
 
@@ -41,6 +80,14 @@ fn halt() -> ! {
     loop {}
 }
 
+#[cfg(feature = "baseline")]
+fn run(out: &mut Uart) -> fmt::Result {
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
+    out.write_str("# end\n")
+}
+
+#[cfg(not(any(feature = "baseline", feature = "f64")))]
 fn run(out: &mut Uart) -> fmt::Result {
     // Validated at compile time: no validation code or stack on the chip.
     let gait = &gait_golden::GAIT;
@@ -50,7 +97,157 @@ fn run(out: &mut Uart) -> fmt::Result {
         out.write_char('\n')?;
         gait_golden::replay(gait, s, out)?;
     }
+    out.write_str("# end\n")?;
+    sizes(
+        out,
+        core::mem::size_of::<gait_fixed::Walker>(),
+        core::mem::size_of::<gait_fixed::Gait>(),
+    )?;
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
+    for s in &gait_golden::SCENARIOS {
+        timed_fixed(gait, s);
+    }
+    Ok(())
+}
+
+/// Writes `C sizes WALKER GAIT` (bytes on the chip).
+#[cfg(not(feature = "baseline"))]
+fn sizes(out: &mut Uart, walker: usize, gait: usize) -> fmt::Result {
+    out.write_str("C sizes")?;
+    for v in [walker, gait] {
+        out.write_char(' ')?;
+        let mut digits = [0u8; 5];
+        let mut n = v;
+        let mut k = digits.len();
+        loop {
+            k -= 1;
+            digits[k] = b'0' + (n % 10) as u8;
+            n /= 10;
+            if n == 0 || k == 0 {
+                break;
+            }
+        }
+        for &d in &digits[k..] {
+            out.write_char(char::from(d))?;
+        }
+    }
+    out.write_char('\n')
+}
+
+/// Replays `s`, each plan and each tick that does not plan between markers.
+#[cfg(not(any(feature = "baseline", feature = "f64")))]
+fn timed_fixed(gait: &gait_fixed::Gait, s: &gait_golden::Scenario) {
+    use fixed::types::I16F16;
+    use gait_fixed::{Command, Walker};
+    let mut w = Walker::new(gait);
+    for seg in s.segments {
+        let [f, sd, t] = seg.command.map(I16F16::from_bits);
+        let _ = w.command(Command::new(f, sd, t));
+        let _ = match seg.action {
+            gait_golden::Action::Walk => Ok(()),
+            gait_golden::Action::Start => w.start(),
+            gait_golden::Action::Stop => w.stop(),
+        };
+        for _ in 0..seg.ticks {
+            match w.planning_input() {
+                Some(from) => {
+                    let (target, stopping) = (w.target(), w.is_stopping());
+                    mark(marker::PLAN_START);
+                    let p = plan_fixed(gait, &from, &target, stopping);
+                    mark(marker::PLAN_END);
+                    core::hint::black_box(p);
+                    core::hint::black_box(w.tick());
+                }
+                None => {
+                    mark(marker::TICK_START);
+                    let t = w.tick();
+                    mark(marker::TICK_END);
+                    core::hint::black_box(t);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(not(any(feature = "baseline", feature = "f64")))]
+#[inline(never)]
+fn plan_fixed(
+    gait: &gait_fixed::Gait,
+    from: &gait_fixed::CycleStart,
+    target: &gait_fixed::Command,
+    stopping: bool,
+) -> gait_fixed::Plan {
+    gait_fixed::plan_cycle(gait, from, *target, stopping)
+}
+
+#[cfg(feature = "f64")]
+fn run(out: &mut Uart) -> fmt::Result {
+    use gait_golden::reference;
+    let Ok(gait) = reference::gait() else {
+        return out.write_str("# invalid\n");
+    };
+    sizes(
+        out,
+        core::mem::size_of::<gait_f64::Walker>(),
+        core::mem::size_of::<gait_f64::Gait>(),
+    )?;
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
+    for s in &gait_golden::SCENARIOS {
+        out.write_str("# ")?;
+        out.write_str(s.name)?;
+        out.write_char('\n')?;
+        timed_f64(&gait, s, out)?;
+    }
     out.write_str("# end\n")
+}
+
+/// Replays `s` with the reference, timed as `timed_fixed`, and writes its
+/// lines (outside the timed spans).
+#[cfg(feature = "f64")]
+fn timed_f64(gait: &gait_f64::Gait, s: &gait_golden::Scenario, out: &mut Uart) -> fmt::Result {
+    use gait_golden::reference::{begin, plan_words, sample_words, write_line};
+    let mut w = gait_f64::Walker::new(gait);
+    for seg in s.segments {
+        if begin(&mut w, seg) {
+            write_line(out, 'e', &[u64::from(w.clock())])?;
+        }
+        for _ in 0..seg.ticks {
+            let t = match w.planning_input() {
+                Some(from) => {
+                    let (target, stopping) = (w.target(), w.is_stopping());
+                    mark(marker::PLAN_START);
+                    let p = plan_f64(gait, &from, &target, stopping);
+                    mark(marker::PLAN_END);
+                    core::hint::black_box(p);
+                    w.tick()
+                }
+                None => {
+                    mark(marker::TICK_START);
+                    let t = w.tick();
+                    mark(marker::TICK_END);
+                    t
+                }
+            };
+            if let Some(p) = &t.plan {
+                write_line(out, 'p', &plan_words(p))?;
+            }
+            write_line(out, 's', &sample_words(&t.sample))?;
+        }
+    }
+    Ok(())
+}
+
+#[cfg(feature = "f64")]
+#[inline(never)]
+fn plan_f64(
+    gait: &gait_f64::Gait,
+    from: &gait_f64::CycleStart,
+    target: &gait_f64::Command,
+    stopping: bool,
+) -> gait_f64::Plan {
+    gait_f64::plan_cycle(gait, from, *target, stopping)
 }
 
 #[panic_handler]

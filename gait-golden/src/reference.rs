@@ -1,0 +1,91 @@
+//! The golden scenarios replayed by `gait-f64`, for the firmware that runs
+//! the reference on a chip as the peer to beat. Its lines (`p` per plan,
+//! `s` per tick, words the 16-digit hex bits of f64 values) let the host
+//! check that the chip computed what the host computes: IEEE arithmetic
+//! in software and libm give the same bits everywhere.
+
+use crate::{Action, Scenario, Segment};
+use core::fmt::{self, Write};
+use gait_f64::{Command, Config, Gait, Plan, Sample, Walker};
+
+/// The golden configuration for the reference engine.
+pub fn gait() -> Result<Gait, gait_f64::ConfigError> {
+    Config::drake().validate()
+}
+
+/// A segment's command in f64 (Q16.16 bits / 2^16, exact).
+pub fn command(seg: &Segment) -> Command {
+    let [f, s, t] = seg.command.map(|b| f64::from(b) / 65536.0);
+    Command::new(f, s, t)
+}
+
+/// Applies a segment's command and action; `true` when the walker refused.
+pub fn begin(w: &mut Walker, seg: &Segment) -> bool {
+    let _ = w.command(command(seg));
+    match seg.action {
+        Action::Walk => false,
+        Action::Start => w.start().is_err(),
+        Action::Stop => w.stop().is_err(),
+    }
+}
+
+/// The words of a plan line.
+pub fn plan_words(p: &Plan) -> [u64; 10] {
+    [
+        u64::from(p.cycle) | u64::from(p.limits.bits()) << 32,
+        p.left.position.x.to_bits(),
+        p.left.position.y.to_bits(),
+        p.left.yaw.to_bits(),
+        p.right.position.x.to_bits(),
+        p.right.position.y.to_bits(),
+        p.right.yaw.to_bits(),
+        p.end.position.x.to_bits(),
+        p.end.position.y.to_bits(),
+        p.end.velocity.x.to_bits(),
+    ]
+}
+
+/// The words of a sample line.
+pub fn sample_words(s: &Sample) -> [u64; 8] {
+    [
+        u64::from(s.tick),
+        s.com.position.x.to_bits(),
+        s.com.position.y.to_bits(),
+        s.com.velocity.x.to_bits(),
+        s.zmp_point_mass.y.to_bits(),
+        s.left.position.x.to_bits(),
+        s.right.z.to_bits(),
+        s.yaw.to_bits(),
+    ]
+}
+
+/// Writes a tag and 16-digit hex words, with `write_char` only.
+pub fn write_line(out: &mut impl Write, tag: char, words: &[u64]) -> fmt::Result {
+    out.write_char(tag)?;
+    for &w in words {
+        out.write_char(' ')?;
+        for k in (0..16).rev() {
+            let d = (w >> (4 * k)) & 0xF;
+            out.write_char(char::from(b"0123456789abcdef"[d as usize]))?;
+        }
+    }
+    out.write_char('\n')
+}
+
+/// Replays `scenario` with the reference engine, writing its lines.
+pub fn replay(gait: &Gait, scenario: &Scenario, out: &mut impl Write) -> fmt::Result {
+    let mut w = Walker::new(gait);
+    for seg in scenario.segments {
+        if begin(&mut w, seg) {
+            write_line(out, 'e', &[u64::from(w.clock())])?;
+        }
+        for _ in 0..seg.ticks {
+            let t = w.tick();
+            if let Some(p) = &t.plan {
+                write_line(out, 'p', &plan_words(p))?;
+            }
+            write_line(out, 's', &sample_words(&t.sample))?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,548 @@
+//! The AVR runs: build `xcheck/targets/avr` with `cargo +nightly`, run it in
+//! simavr (Debian's libsimavr, through `runner.c`), compare its lines with
+//! the golden vectors and count cycles.
+//!
+//! Cycles come from the simulator's own cycle counter: the firmware writes
+//! GPIOR0 before and after each plan and each tick that does not plan, the
+//! runner logs each write with the cycle it happened at, and a span's
+//! cycles are the difference minus that of an empty span (the marker's own
+//! store). So a plan's figure includes the call into `plan_cycle` and
+//! the copy of its result.
+//!
+//! gait-fixed runs on the ATmega2560. The f64 reference cannot: LLVM reads
+//! stack-passed arguments one byte off on a 3-byte-PC chip (see
+//! `gait_fixed::avr`), and gait-f64 and libm have such functions. So the
+//! peer comparison runs both engines on the ATmega1280, the same AVR core
+//! with a 2-byte PC (calls and returns take one cycle less), where the
+//! reference's output is checked bit for bit against the host's.
+
+use crate::targets::Spread;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The chip of the golden-vector run and its cycle counts.
+pub const CHIP: &str = "atmega2560";
+/// The chip of the peer comparison (2-byte PC).
+pub const PEER_CHIP: &str = "atmega1280";
+
+/// Marker values written to GPIOR0 (as `src/main.rs` of the firmware).
+mod marker {
+    pub const PLAN_START: u64 = 1;
+    pub const PLAN_END: u64 = 2;
+    pub const TICK_START: u64 = 3;
+    pub const TICK_END: u64 = 4;
+    pub const EMPTY_START: u64 = 5;
+    pub const EMPTY_END: u64 = 6;
+}
+
+/// Cycle counts of one run.
+#[derive(Debug, Clone, Default)]
+pub struct Cycles {
+    /// Per plan, in the firmware's order.
+    pub plans: Vec<u64>,
+    /// Per tick that does not plan, in order.
+    pub ticks: Vec<u64>,
+}
+
+impl Cycles {
+    /// Reads the runner's marker log (`<value> <cycle>` per line).
+    pub fn parse(log: &str) -> Result<Cycles, String> {
+        let mut c = Cycles::default();
+        let (mut open, mut empty) = (None::<(u64, u64)>, None::<u64>);
+        let mut spans = Vec::new();
+        for line in log.lines() {
+            let mut f = line.split_whitespace().map(str::parse::<u64>);
+            let (Some(Ok(v)), Some(Ok(at))) = (f.next(), f.next()) else {
+                return Err(format!("marker log: bad line {line:?}"));
+            };
+            match (v, open) {
+                (marker::PLAN_START | marker::TICK_START | marker::EMPTY_START, None) => {
+                    open = Some((v, at));
+                }
+                (marker::PLAN_END, Some((marker::PLAN_START, t0)))
+                | (marker::TICK_END, Some((marker::TICK_START, t0)))
+                | (marker::EMPTY_END, Some((marker::EMPTY_START, t0))) => {
+                    if v == marker::EMPTY_END {
+                        empty = Some(at - t0);
+                    } else {
+                        spans.push((v, at - t0));
+                    }
+                    open = None;
+                }
+                _ => return Err(format!("marker log: {v} at cycle {at} out of order")),
+            }
+        }
+        let overhead = empty.ok_or("marker log: no empty span")?;
+        for (v, n) in spans {
+            let n = n.saturating_sub(overhead);
+            if v == marker::PLAN_END {
+                c.plans.push(n);
+            } else {
+                c.ticks.push(n);
+            }
+        }
+        Ok(c)
+    }
+}
+
+/// What each timed span was: the scenario, the tick and the command, in
+/// the firmware's order (replayed on the host: the chip is bit-exact).
+#[derive(Debug, Clone, Default)]
+pub struct Schedule {
+    /// One label per plan.
+    pub plans: Vec<String>,
+    /// One label per tick that does not plan.
+    pub ticks: Vec<String>,
+}
+
+fn show(c: gait_fixed::Command) -> String {
+    format!(
+        "forward {} m/s, side {} m/s, turn {} rad/s",
+        c.forward, c.side, c.turn
+    )
+}
+
+/// The timed pass of the fixed firmware, replayed on the host.
+pub fn schedule() -> Schedule {
+    use fixed::types::I16F16;
+    let gait = &gait_golden::GAIT;
+    let mut s = Schedule::default();
+    for sc in &gait_golden::SCENARIOS {
+        let mut w = gait_fixed::Walker::new(gait);
+        for seg in sc.segments {
+            let [f, sd, t] = seg.command.map(I16F16::from_bits);
+            let _ = w.command(gait_fixed::Command::new(f, sd, t));
+            let _ = match seg.action {
+                gait_golden::Action::Walk => Ok(()),
+                gait_golden::Action::Start => w.start(),
+                gait_golden::Action::Stop => w.stop(),
+            };
+            for _ in 0..seg.ticks {
+                let clock = w.clock();
+                let planning = w.planning_input().is_some();
+                let out = w.tick();
+                match out.plan {
+                    Some(p) if planning => s.plans.push(format!(
+                        "{} tick {clock}: cycle {}, {}",
+                        sc.name,
+                        p.cycle,
+                        show(p.command)
+                    )),
+                    _ => s.ticks.push(format!(
+                        "{} tick {clock}: {:?}, target {}",
+                        sc.name,
+                        out.sample.phase,
+                        show(w.target())
+                    )),
+                }
+            }
+        }
+    }
+    s
+}
+
+/// The label of the largest value, if the lists line up.
+fn worst(values: &[u64], labels: &[String]) -> String {
+    let i = values
+        .iter()
+        .enumerate()
+        .max_by_key(|(_, v)| **v)
+        .map(|(i, _)| i);
+    match i {
+        Some(i) if values.len() == labels.len() => labels[i].clone(),
+        _ => format!("({} spans timed, {} expected)", values.len(), labels.len()),
+    }
+}
+
+/// The AVR figures.
+#[derive(Debug)]
+pub struct Outcome {
+    /// Every golden vector matched on the ATmega2560.
+    pub bit_exact: bool,
+    /// Scenarios compared.
+    pub vectors: usize,
+    /// Cycles per plan on the ATmega2560.
+    pub plan_cycles: Spread,
+    /// Cycles per tick that does not plan on the ATmega2560.
+    pub tick_cycles: Spread,
+    /// The slowest plan: scenario, tick, command.
+    pub worst_plan: String,
+    /// The slowest tick.
+    pub worst_tick: String,
+    /// Flash of the engine: firmware minus baseline (text + data).
+    pub flash_bytes: i64,
+    /// Static RAM of the engine: firmware minus baseline (data + bss). On
+    /// AVR the validated gait (a static) is copied to RAM at start.
+    pub ram_bytes: i64,
+    /// size_of the walker on the chip.
+    pub walker_bytes: u64,
+    /// size_of the validated gait on the chip.
+    pub gait_bytes: u64,
+    /// Functions of the ATmega2560 firmware that read stack arguments.
+    pub stack_args: Vec<String>,
+    /// The peer comparison on the ATmega1280.
+    pub peer: Peer,
+}
+
+/// Both engines on the peer chip.
+#[derive(Debug, Default)]
+pub struct Peer {
+    /// gait-fixed matched every golden vector there too.
+    pub fixed_bit_exact: bool,
+    /// The reference's lines matched the host's, bit for bit.
+    pub f64_matches_host: bool,
+    /// gait-fixed cycles per plan.
+    pub fixed_plan_cycles: Spread,
+    /// gait-fixed cycles per tick.
+    pub fixed_tick_cycles: Spread,
+    /// gait-f64 cycles per plan.
+    pub f64_plan_cycles: Spread,
+    /// gait-f64 cycles per tick.
+    pub f64_tick_cycles: Spread,
+    /// size_of the reference walker on the chip.
+    pub f64_walker_bytes: u64,
+}
+
+impl Peer {
+    /// Worst-case f64 cycles over worst-case fixed cycles: (plan, tick).
+    pub fn ratio(&self) -> (f64, f64) {
+        let r = |a: &Spread, b: &Spread| a.max as f64 / b.max.max(1) as f64;
+        (
+            r(&self.f64_plan_cycles, &self.fixed_plan_cycles),
+            r(&self.f64_tick_cycles, &self.fixed_tick_cycles),
+        )
+    }
+}
+
+fn dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("targets/avr")
+}
+
+fn run(cmd: &mut Command) -> Result<std::process::Output, String> {
+    cmd.output()
+        .map_err(|e| format!("{:?}: {e}", cmd.get_program()))
+}
+
+/// Builds the firmware for `cpu` with `features`, each build in its own
+/// target directory; returns the ELF.
+fn build(cpu: &str, features: &str) -> Result<PathBuf, String> {
+    let name = if features.is_empty() {
+        cpu.to_string()
+    } else {
+        format!("{cpu}-{}", features.replace(',', "-"))
+    };
+    let target_dir = dir().join("target").join(&name);
+    let out = run(Command::new("cargo")
+        .current_dir(dir())
+        .env_remove("RUSTFLAGS")
+        .args(["+nightly", "build", "--release", "--features", features])
+        .arg("--target-dir")
+        .arg(&target_dir)
+        .arg("--config")
+        .arg(format!("build.rustflags=[\"-C\", \"target-cpu={cpu}\"]")))?;
+    if !out.status.success() {
+        return Err(format!(
+            "avr {name}: build failed\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(target_dir.join("avr-none/release/gait-target-avr.elf"))
+}
+
+/// Builds runner.c against Debian's libsimavr (once per change).
+fn runner() -> Result<PathBuf, String> {
+    let src = dir().join("runner.c");
+    let bin = dir().join("target/avr-runner");
+    let fresh = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    if fresh(&bin).is_none() || fresh(&bin) < fresh(&src) {
+        std::fs::create_dir_all(dir().join("target")).map_err(|e| e.to_string())?;
+        let out = run(Command::new("gcc")
+            .args(["-O2", "-Wall", "-o"])
+            .arg(&bin)
+            .arg(&src)
+            .args(["-I/usr/include/simavr", "-l:libsimavr.so.2"]))?;
+        if !out.status.success() {
+            return Err(format!(
+                "runner.c: {}",
+                String::from_utf8_lossy(&out.stderr)
+            ));
+        }
+    }
+    Ok(bin)
+}
+
+/// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers).
+fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
+    let log = elf.with_extension("markers.txt");
+    let out = run(Command::new("timeout")
+        .arg("900")
+        .arg(runner()?)
+        .arg(elf)
+        .arg(&log)
+        .arg(mcu))?;
+    if !out.status.success() {
+        return Err(format!(
+            "simavr {mcu} {}: {}\n{}",
+            elf.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let text: String = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter(|l| l.starts_with(['#', 'P', 'S', 'E', 'C', 'p', 's', 'e']))
+        .flat_map(|l| [l, "\n"])
+        .collect();
+    let markers = std::fs::read_to_string(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+    Ok((text, Cycles::parse(&markers)?))
+}
+
+/// Lines of `text` with `tag` first letters, and the `C sizes` figures.
+fn split(text: &str, tags: &[char]) -> (String, (u64, u64)) {
+    let mut kept = String::new();
+    let mut sizes = (0, 0);
+    for l in text.lines() {
+        if let Some(rest) = l.strip_prefix("C sizes ") {
+            let v: Vec<u64> = rest.split(' ').filter_map(|x| x.parse().ok()).collect();
+            if let [w, g] = v[..] {
+                sizes = (w, g);
+            }
+        } else if l.starts_with(tags) {
+            kept.push_str(l);
+            kept.push('\n');
+        }
+    }
+    (kept, sizes)
+}
+
+/// (text, data, bss) from binutils-avr's `avr-size`.
+fn sizes(elf: &Path) -> Result<(i64, i64, i64), String> {
+    let out = run(Command::new("avr-size").arg(elf))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let row: Vec<i64> = text
+        .lines()
+        .nth(1)
+        .unwrap_or("")
+        .split_whitespace()
+        .take(3)
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    match row[..] {
+        [t, d, b] => Ok((t, d, b)),
+        _ => Err(format!("avr-size {}: {text}", elf.display())),
+    }
+}
+
+/// The reference's lines as the host computes them.
+fn reference_expected() -> Result<String, String> {
+    struct S(String);
+    impl core::fmt::Write for S {
+        fn write_str(&mut self, s: &str) -> core::fmt::Result {
+            self.0.push_str(s);
+            Ok(())
+        }
+    }
+    let gait = gait_golden::reference::gait().map_err(|e| format!("{e:?}"))?;
+    let mut out = S(String::new());
+    for s in &gait_golden::SCENARIOS {
+        out.0.push_str(&format!("# {}\n", s.name));
+        gait_golden::reference::replay(&gait, s, &mut out).map_err(|e| e.to_string())?;
+    }
+    out.0.push_str("# end\n");
+    Ok(out.0)
+}
+
+/// Functions in `disassembly` (avr-objdump -d) that read above their own
+/// frame and saved registers' base, that is, read stack-passed arguments.
+///
+/// A function's frame is what its prologue reserves below the frame
+/// pointer Y (`in r28, 0x3d` / `in r29, 0x3e`, then `sbiw` or `subi/sbci`);
+/// a load `ldd r, Y+k` with k, plus any `adiw`/`subi-sbci` moving Y, above
+/// that frame reads the caller's outgoing arguments. Adjustment pairs split
+/// by a tail-merged jump are ignored, so the check can miss a read (the
+/// golden vectors remain the gate); it found every one of the nine such
+/// functions of the f64 firmware and none in the fixed one.
+pub fn stack_arg_readers(disassembly: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    let mut name = String::new();
+    let mut body: Vec<(String, String)> = Vec::new();
+    let mut flush = |name: &str, body: &[(String, String)]| {
+        if !name.is_empty() && reads_stack_args(body) {
+            found.push(name.to_string());
+        }
+    };
+    for line in disassembly.lines() {
+        if let Some(label) = line
+            .split_once(" <")
+            .filter(|(addr, rest)| {
+                !addr.is_empty()
+                    && addr.chars().all(|c| c.is_ascii_hexdigit())
+                    && rest.ends_with(">:")
+            })
+            .map(|(_, rest)| rest.trim_end_matches(">:").to_string())
+        {
+            flush(&name, &body);
+            name = label;
+            body.clear();
+            continue;
+        }
+        let mut f = line.split('\t');
+        let (Some(_), Some(op)) = (f.next(), f.next()) else {
+            continue;
+        };
+        let args = f.next().unwrap_or("");
+        let args = args.split(';').next().unwrap_or("").trim();
+        body.push((op.trim().to_string(), args.to_string()));
+    }
+    flush(&name, &body);
+    found
+}
+
+fn imm(s: &str) -> Option<i64> {
+    let s = s.trim();
+    s.strip_prefix("0x")
+        .and_then(|h| i64::from_str_radix(h, 16).ok())
+        .or_else(|| s.parse().ok())
+}
+
+fn operand(args: &str, reg: &str) -> Option<i64> {
+    args.strip_prefix(reg)
+        .and_then(|r| r.strip_prefix(", "))
+        .and_then(imm)
+}
+
+fn reads_stack_args(body: &[(String, String)]) -> bool {
+    let mut k = body.iter().take_while(|(op, _)| op == "push").count();
+    let is = |i: usize, op: &str, args: &str| {
+        body.get(i)
+            .is_some_and(|(o, a)| o == op && a.as_str() == args)
+    };
+    if !(is(k, "in", "r28, 0x3d") && is(k + 1, "in", "r29, 0x3e")) {
+        return false;
+    }
+    k += 2;
+    let mut frame = 0;
+    if let Some((op, a)) = body.get(k) {
+        if op == "sbiw" {
+            frame = operand(a, "r28").unwrap_or(0);
+            k += 1;
+        } else if op == "subi" {
+            if let (Some(lo), Some((_, hi))) = (operand(a, "r28"), body.get(k + 1)) {
+                frame = operand(hi, "r29").map_or(0, |hi| hi << 8 | lo);
+                k += 2;
+            }
+        }
+    }
+    let mut delta = 0i64;
+    let mut i = k;
+    while i < body.len() {
+        let (op, a) = &body[i];
+        match op.as_str() {
+            // Each access far from Y is wrapped in `in r0, 0x3f` .. `out
+            // 0x3f, r0` (SREG saved around the adjustment), and the
+            // epilogue writes Y back to SP: Y is at its base after either.
+            "out" if a == "0x3d, r28" || a == "0x3f, r0" => delta = 0,
+            "adiw" => delta += operand(a, "r28").unwrap_or(0),
+            "sbiw" => delta -= operand(a, "r28").unwrap_or(0),
+            "subi" => {
+                if let (Some(lo), Some(hi)) = (
+                    operand(a, "r28"),
+                    body.get(i + 1)
+                        .and_then(|(o, h)| (o == "sbci").then(|| operand(h, "r29")).flatten()),
+                ) {
+                    let d = hi << 8 | lo;
+                    delta -= if d >= 0x8000 { d - 0x10000 } else { d };
+                    i += 1;
+                }
+            }
+            "ldd" => {
+                let off = a
+                    .split_once("Y+")
+                    .and_then(|(_, k)| k.trim().parse::<i64>().ok());
+                if off.is_some_and(|off| delta + off > frame) {
+                    return true;
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    false
+}
+
+/// Builds and runs everything: the golden run on the ATmega2560 (with its
+/// baseline for sizes) and both engines on the ATmega1280.
+pub fn all() -> Result<Outcome, String> {
+    let (want, vectors) = crate::targets::expected()?;
+    let fixed = build(CHIP, "")?;
+    let baseline = build(CHIP, "baseline")?;
+    let (text, cycles) = simulate(&fixed, CHIP)?;
+    let (got, (walker_bytes, gait_bytes)) = split(&text, &['#', 'P', 'S', 'E']);
+    let (bt, bd, bb) = sizes(&baseline)?;
+    let (t, d, b) = sizes(&fixed)?;
+    let dis = run(Command::new("avr-objdump")
+        .args(["-d", "--no-show-raw-insn"])
+        .arg(&fixed))?;
+    let stack_args = stack_arg_readers(&String::from_utf8_lossy(&dis.stdout));
+    let labels = schedule();
+    let peer_fixed = build(PEER_CHIP, "")?;
+    let (peer_text, peer_cycles) = simulate(&peer_fixed, PEER_CHIP)?;
+    let reference = build(PEER_CHIP, "f64")?;
+    let (ref_text, ref_cycles) = simulate(&reference, PEER_CHIP)?;
+    let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &['#', 'p', 's', 'e']);
+    Ok(Outcome {
+        bit_exact: got == want,
+        vectors,
+        worst_plan: worst(&cycles.plans, &labels.plans),
+        worst_tick: worst(&cycles.ticks, &labels.ticks),
+        plan_cycles: Spread::of(cycles.plans),
+        tick_cycles: Spread::of(cycles.ticks),
+        flash_bytes: (t + d) - (bt + bd),
+        ram_bytes: (d + b) - (bd + bb),
+        walker_bytes,
+        gait_bytes,
+        stack_args,
+        peer: Peer {
+            fixed_bit_exact: split(&peer_text, &['#', 'P', 'S', 'E']).0 == want,
+            f64_matches_host: ref_got == reference_expected()?,
+            fixed_plan_cycles: Spread::of(peer_cycles.plans),
+            fixed_tick_cycles: Spread::of(peer_cycles.ticks),
+            f64_plan_cycles: Spread::of(ref_cycles.plans),
+            f64_tick_cycles: Spread::of(ref_cycles.ticks),
+            f64_walker_bytes,
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn markers_pair_up_and_lose_the_marker_cost() {
+        let c = Cycles::parse("5 100\n6 102\n1 200\n2 1202\n3 1300\n4 1352\n").unwrap();
+        assert_eq!((c.plans, c.ticks), (vec![1000], vec![50]));
+        assert!(Cycles::parse("5 1\n6 3\n2 9\n").is_err());
+        assert!(Cycles::parse("1 1\n2 3\n").is_err());
+    }
+
+    #[test]
+    fn a_read_above_the_frame_is_a_stack_argument() {
+        // Two pushes and a 4-byte frame: Y+1..Y+4 are locals, Y+5.. saved
+        // registers and the return address, then the caller's arguments.
+        let reader = "00000100 <f>:\n 100:\tpush\tr28\n 102:\tpush\tr29\n 104:\tin\tr28, 0x3d\t; 61\n 106:\tin\tr29, 0x3e\t; 62\n 108:\tsbiw\tr28, 0x04\t; 4\n 10a:\tldd\tr24, Y+9\t; 0x09\n 10c:\tret\n";
+        let local = reader.replace("Y+9", "Y+3");
+        let moved = "00000200 <g>:\n 200:\tpush\tr28\n 202:\tin\tr28, 0x3d\t; 61\n 204:\tin\tr29, 0x3e\t; 62\n 206:\tsubi\tr28, 0x80\t; 128\n 208:\tsbci\tr29, 0x00\t; 0\n 20a:\tsubi\tr28, 0xC0\t; 192\n 20c:\tsbci\tr29, 0xFF\t; 255\n 20e:\tldd\tr24, Y+63\t; 0x3f\n 210:\tret\n";
+        assert_eq!(stack_arg_readers(reader), vec!["f".to_string()]);
+        assert!(stack_arg_readers(&local).is_empty());
+        // Frame 128, Y moved up by 64: Y+63 reads offset 127, a local.
+        assert!(stack_arg_readers(moved).is_empty());
+        assert_eq!(
+            stack_arg_readers(&moved.replace(
+                "Y+63",
+                "Y+63\n 212:\tadiw\tr28, 0x02\n 214:\tldd\tr25, Y+63"
+            )),
+            vec!["g".to_string()]
+        );
+    }
+}
