@@ -26,7 +26,9 @@
 //! }
 //! ```
 #![no_std]
-#![forbid(unsafe_code)]
+// Unsafe only for the AVR product's inline assembly (`mac`).
+#![deny(unsafe_code)]
+#![cfg_attr(target_arch = "avr", feature(asm_experimental_arch))]
 
 #[cfg(test)]
 extern crate std;
@@ -38,6 +40,7 @@ mod derive;
 pub mod end_velocity;
 pub mod foot_solve;
 pub mod limits;
+pub mod mac;
 pub mod math;
 pub mod pendulum;
 pub mod plan;

@@ -18,6 +18,7 @@
 //! World positions enter only through additions, which saturate
 //! ([`add`]): the engine works to +-32 km from the origin.
 
+use crate::mac::mac;
 use fixed::types::{I16F16, I2F30};
 
 /// Q16.16 from raw bits.
@@ -48,16 +49,18 @@ impl Acc {
         Acc((a.to_bits() as i64) << 16)
     }
 
-    /// Adds `a * b` (Q16.16 × Q16.16), exactly.
+    /// Adds `a * b` (Q16.16 × Q16.16), exactly ([`crate::mac`]).
     #[must_use]
-    pub const fn mul(self, a: I16F16, b: I16F16) -> Acc {
-        Acc(self.0.wrapping_add(a.to_bits() as i64 * b.to_bits() as i64))
+    #[inline(always)]
+    pub fn mul(self, a: I16F16, b: I16F16) -> Acc {
+        Acc(mac(self.0, a.to_bits(), b.to_bits()))
     }
 
     /// Adds `a * u` (Q16.16 × Q2.30), rounded to Q32.32 (2^-32: 0.00003 LSB).
     #[must_use]
-    pub const fn mul30(self, a: I16F16, u: I2F30) -> Acc {
-        let p = a.to_bits() as i64 * u.to_bits() as i64;
+    #[inline(always)]
+    pub fn mul30(self, a: I16F16, u: I2F30) -> Acc {
+        let p = mac(0, a.to_bits(), u.to_bits());
         Acc(self.0.wrapping_add((p + (1 << 13)) >> 14))
     }
 

@@ -35,7 +35,7 @@ pub fn foot(from: &Pose, to: &Pose, b: I16F16, z: I16F16) -> Foot {
     let d = to.position.minus(from.position);
     let turn = to.yaw.minus(from.yaw);
     // turn (< 2^31 units) times b (<= 1.0 = 2^16): below 2^47.
-    let turned = (i64::from(turn) * i64::from(b.to_bits()) + (1 << 15)) >> 16;
+    let turned = crate::mac::mac(1 << 15, turn, b.to_bits()) >> 16;
     Foot {
         position: Vec2::new(
             add(from.position.x, mul(d.x, b)),

@@ -14,6 +14,7 @@
 //! `sin_cos` measures 11-16 LSB at Q16.16 and is not used for that reason).
 //! sinc x = sin x / x on |x| <= pi/4 by its series to x^8: error below 3e-9.
 
+use crate::mac::{mac, mul_wide, round_high};
 use fixed::types::{I16F16, I2F30};
 
 /// A binary angle: 2^32 units per turn, wrapping.
@@ -35,8 +36,9 @@ const fn recip(n: i64) -> i64 {
 }
 
 fn m30(a: i64, b: i64) -> i64 {
-    // |a|, |b| < 2^31: the product is below 2^62.
-    (a * b + (1 << 29)) >> 30
+    // Every operand is a Q2.30 value or constant below 2^31 in magnitude
+    // (at most pi/2 = 1.69e9 in bits): the casts are exact.
+    mac(1 << 29, a as i32, b as i32) >> 30
 }
 
 /// (sin x, cos x) for x in [0, pi/4], Q2.30 in and out.
@@ -79,7 +81,7 @@ impl Angle {
             return I16F16::from_bits(205_887); // pi to the nearest LSB
         }
         // units * 2pi / 2^32 * 2^16 = units * TWO_PI_Q28 / 2^44.
-        let p = i64::from(units) * TWO_PI_Q28;
+        let p = mac(0, units, TWO_PI_Q28 as i32);
         I16F16::from_bits(((p + (1 << 43)) >> 44) as i32)
     }
 
@@ -138,8 +140,7 @@ pub fn sinc(x: I2F30) -> I2F30 {
 /// validation): rate * units_per_rate, rounded. Validation bounds
 /// |rate * T| <= pi/2, so the product stays below 2^62.
 pub fn turn_units(rate: I16F16, units_per_rate: i64) -> i32 {
-    let p = i64::from(rate.to_bits()).wrapping_mul(units_per_rate);
-    ((p + (1 << 31)) >> 32) as i32
+    round_high(mul_wide(rate.to_bits(), units_per_rate))
 }
 
 #[cfg(test)]

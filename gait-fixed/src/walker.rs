@@ -351,15 +351,26 @@ impl<'g> Walker<'g> {
 
     /// The sample at the clock, then one tick on.
     pub fn tick(&mut self) -> Tick {
-        let from = self.planning_input();
-        let plan = from.map(|from| {
-            let plan = plan_cycle(self.gait, &from, self.target, self.stopping);
-            self.next = Cycle::of(&plan);
-            plan
-        });
-        let sample = self.sample();
-        self.advance();
-        Tick { sample, plan }
+        // Two arms, so that a tick that does not plan builds no plan to
+        // move (on AVR, moving the 150-byte Option<Plan> was a third of a
+        // tick's cycles).
+        match self.planning_input() {
+            Some(from) => {
+                let plan = plan_cycle(self.gait, &from, self.target, self.stopping);
+                self.next = Cycle::of(&plan);
+                let sample = self.sample();
+                self.advance();
+                Tick {
+                    sample,
+                    plan: Some(plan),
+                }
+            }
+            None => {
+                let sample = self.sample();
+                self.advance();
+                Tick { sample, plan: None }
+            }
+        }
     }
 
     fn advance(&mut self) {

@@ -9,6 +9,7 @@
 //! product stays below 2^58.
 
 use crate::command::Command;
+use crate::mac::{mac, mul_wide};
 use crate::math::Acc;
 use crate::trig::{sinc, Angle};
 use crate::vec2::{Unit, Vec2};
@@ -23,13 +24,18 @@ pub fn chord(period: I16F16, yaw: Angle, command: Command, turn: i32) -> Vec2 {
     let half = turn / 2;
     let dir = Unit::of(yaw.offset(half));
     // half turn in radians, Q2.30: units * 2 pi / 2^32 * 2^30.
-    let x = (i64::from(half) * TWO_PI_Q28) >> 30;
+    let x = mac(0, half, TWO_PI_Q28 as i32) >> 30;
     let s = sinc(I2F30::from_bits(x as i32));
     // T sinc in Q30 (i64: up to 4 * 2^30).
-    let k = (i64::from(period.to_bits()) * i64::from(s.to_bits())) >> 16;
+    let k = mac(0, period.to_bits(), s.to_bits()) >> 16;
     let (f, sd) = (command.forward, command.side);
     let vx = Acc::ZERO.mul30(f, dir.cos).mul30(sd, -dir.sin).wide();
     let vy = Acc::ZERO.mul30(f, dir.sin).mul30(sd, dir.cos).wide();
-    let scale = |v: i64| Acc::ZERO.add_wide(((v >> 8) * k) >> 22).round();
+    // |v| <= 2^34 (speeds at most 2 m/s), so v >> 8 fits 32 bits.
+    let scale = |v: i64| {
+        Acc::ZERO
+            .add_wide(mul_wide((v >> 8) as i32, k) >> 22)
+            .round()
+    };
     Vec2::new(scale(vx), scale(vy))
 }

@@ -20,7 +20,8 @@ pub fn stance(yaw_start: Angle, turn: i32, split: YawSplit) -> (Angle, Angle) {
 /// 2^32/(2n) from validation. |turn| <= 2^30 and j fraction < 2^32: the
 /// product is below 2^62.
 pub fn com(yaw_start: Angle, turn: i32, j: u16, fraction: u32) -> Angle {
-    let f = u64::from(j) * u64::from(fraction);
-    let p = i64::from(turn) * (f as i64);
-    yaw_start.offset(((p + (1 << 31)) >> 32) as i32)
+    // j <= 2n < 2^15 and fraction < 2^32: f <= 2^32 fits the i64 factor.
+    let f = crate::mac::mul_wide(i32::from(j), i64::from(fraction));
+    let p = crate::mac::mul_wide(turn, f);
+    yaw_start.offset(crate::mac::round_high(p))
 }

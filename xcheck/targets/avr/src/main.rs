@@ -38,7 +38,15 @@ mod marker {
     pub const TICK_START: u8 = 3;
     /// After it.
     pub const TICK_END: u8 = 4;
+    /// Before `PRODUCTS` calls of the engine's Q16.16 multiply.
+    pub const MUL_START: u8 = 7;
+    /// After them.
+    pub const MUL_END: u8 = 8;
 }
+
+/// Products in the multiply check and its timing.
+#[cfg(not(any(feature = "baseline", feature = "f64")))]
+const PRODUCTS: usize = 64;
 
 struct Uart;
 
@@ -108,6 +116,42 @@ fn run(out: &mut Uart) -> fmt::Result {
     for s in &gait_golden::SCENARIOS {
         timed_fixed(gait, s);
     }
+    products(out)
+}
+
+/// The operands of the product check: edge values, then an LCG (the host
+/// computes the same list, `xcheck::avr::product_operands`).
+#[cfg(not(any(feature = "baseline", feature = "f64")))]
+fn operands() -> [i32; PRODUCTS + 1] {
+    let mut v = [0i32; PRODUCTS + 1];
+    let edges = [i32::MIN, i32::MAX, -1, 1, 0x8000, -0x8000, 0xFFFF, -0x1_0000];
+    let mut x = 0x2545_F491u32;
+    for (k, slot) in v.iter_mut().enumerate() {
+        x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        *slot = edges.get(k).copied().unwrap_or((x as i32) >> (x % 16));
+    }
+    v
+}
+
+/// Writes `M` lines, the 64-bit sums `mac(0, v[k], v[k + 1])` as two
+/// words each, then times `PRODUCTS` Q16.16 multiplies (`math::mul`,
+/// rounded to nearest) between markers.
+#[cfg(not(any(feature = "baseline", feature = "f64")))]
+fn products(out: &mut Uart) -> fmt::Result {
+    use fixed::types::I16F16;
+    let v = core::hint::black_box(operands());
+    for pair in v.windows(2) {
+        let p = gait_fixed::mac::mac(0, pair[0], pair[1]);
+        gait_golden::write_line(out, 'M', &[(p >> 32) as u32, p as u32])?;
+    }
+    let mut sum = I16F16::ZERO;
+    mark(marker::MUL_START);
+    for pair in v.windows(2) {
+        let p = gait_fixed::math::mul(I16F16::from_bits(pair[0]), I16F16::from_bits(pair[1]));
+        sum = sum.wrapping_add(p);
+    }
+    mark(marker::MUL_END);
+    core::hint::black_box(sum);
     Ok(())
 }
 
@@ -156,14 +200,14 @@ fn timed_fixed(gait: &gait_fixed::Gait, s: &gait_golden::Scenario) {
                     mark(marker::PLAN_START);
                     let p = plan_fixed(gait, &from, &target, stopping);
                     mark(marker::PLAN_END);
-                    core::hint::black_box(p);
-                    core::hint::black_box(w.tick());
+                    core::hint::black_box(&p);
+                    core::hint::black_box(&w.tick());
                 }
                 None => {
                     mark(marker::TICK_START);
                     let t = w.tick();
                     mark(marker::TICK_END);
-                    core::hint::black_box(t);
+                    core::hint::black_box(&t);
                 }
             }
         }
@@ -220,7 +264,7 @@ fn timed_f64(gait: &gait_f64::Gait, s: &gait_golden::Scenario, out: &mut Uart) -
                     mark(marker::PLAN_START);
                     let p = plan_f64(gait, &from, &target, stopping);
                     mark(marker::PLAN_END);
-                    core::hint::black_box(p);
+                    core::hint::black_box(&p);
                     w.tick()
                 }
                 None => {
