@@ -5,7 +5,7 @@
 //! All work is in the cycle's local frame (relative to the COM at its
 //! start), then moved to the world with saturating additions.
 //! Per plan: four sine/cosine pairs, one sinc, no division; `cargo xcheck
-//! report --targets` counts 2,616 instructions at most on a Cortex-M3.
+//! report --targets` counts its cycles and instructions on each chip.
 
 use crate::command::Command;
 use crate::config::Gait;
@@ -135,8 +135,8 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let turn = turn_units(command.turn, gait.turn_units_per_rate);
     let (yaw_left, yaw_right) = yaw::stance(from.yaw, turn, c.yaw_split);
     let yaw_end = from.yaw.offset(turn);
-    let across_left = Unit::of(yaw_left).left();
-    let across_right = Unit::of(yaw_right).left();
+    let (heading_left, heading_right) = (Unit::of(yaw_left), Unit::of(yaw_right));
+    let (across_left, across_right) = (heading_left.left(), heading_right.left());
     let offset = Vec2::of_unit(across_right, c.foot_separation / 2);
     let k = &gait.feet;
     let (chord, end_velocity) = if stop {
@@ -174,12 +174,11 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let stances = Stances { left, right };
     let mid = pendulum::at(gait, n, &start, &stances);
     let end = pendulum::at(gait, 2 * n, &start, &stances);
-    let on = |yaw: Angle, stance: Vec2, a: Vec2, b: Vec2| {
-        let h = Unit::of(yaw);
+    let on = |h: Unit, stance: Vec2, a: Vec2, b: Vec2| {
         zmp::on_foot(gait, a.minus(stance), h) && zmp::on_foot(gait, b.minus(stance), h)
     };
-    let ok = on(yaw_left, left, start.position, mid.position)
-        && on(yaw_right, right, mid.position, end.position);
+    let ok = on(heading_left, left, start.position, mid.position)
+        && on(heading_right, right, mid.position, end.position);
     acted.flag(Limits::ZMP, !ok);
     let waypoint = if stop {
         right.plus(offset)

@@ -33,6 +33,43 @@ mod marker {
     pub const TICK_END: u64 = 4;
     pub const EMPTY_START: u64 = 5;
     pub const EMPTY_END: u64 = 6;
+    pub const MUL_START: u64 = 7;
+    pub const MUL_END: u64 = 8;
+}
+
+/// Products the firmware checks and times (its `PRODUCTS`).
+pub const PRODUCTS: usize = 64;
+
+/// The firmware's product operands: edge values, then its LCG.
+pub fn product_operands() -> Vec<i32> {
+    let edges = [
+        i32::MIN,
+        i32::MAX,
+        -1,
+        1,
+        0x8000,
+        -0x8000,
+        0xFFFF,
+        -0x1_0000,
+    ];
+    let mut x = 0x2545_F491u32;
+    (0..=PRODUCTS)
+        .map(|k| {
+            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            edges.get(k).copied().unwrap_or((x as i32) >> (x % 16))
+        })
+        .collect()
+}
+
+/// The `M` lines the firmware must print: each product, exact.
+pub fn product_lines() -> String {
+    let v = product_operands();
+    v.windows(2)
+        .map(|w| {
+            let p = i64::from(w[0]) * i64::from(w[1]);
+            format!("M {:08x} {:08x}\n", (p >> 32) as u32, p as u32)
+        })
+        .collect()
 }
 
 /// Cycle counts of one run.
@@ -42,6 +79,8 @@ pub struct Cycles {
     pub plans: Vec<u64>,
     /// Per tick that does not plan, in order.
     pub ticks: Vec<u64>,
+    /// The span of `PRODUCTS` Q16.16 multiplies, if timed.
+    pub products: Option<u64>,
 }
 
 impl Cycles {
@@ -56,11 +95,18 @@ impl Cycles {
                 return Err(format!("marker log: bad line {line:?}"));
             };
             match (v, open) {
-                (marker::PLAN_START | marker::TICK_START | marker::EMPTY_START, None) => {
+                (
+                    marker::PLAN_START
+                    | marker::TICK_START
+                    | marker::EMPTY_START
+                    | marker::MUL_START,
+                    None,
+                ) => {
                     open = Some((v, at));
                 }
                 (marker::PLAN_END, Some((marker::PLAN_START, t0)))
                 | (marker::TICK_END, Some((marker::TICK_START, t0)))
+                | (marker::MUL_END, Some((marker::MUL_START, t0)))
                 | (marker::EMPTY_END, Some((marker::EMPTY_START, t0))) => {
                     if v == marker::EMPTY_END {
                         empty = Some(at - t0);
@@ -75,10 +121,10 @@ impl Cycles {
         let overhead = empty.ok_or("marker log: no empty span")?;
         for (v, n) in spans {
             let n = n.saturating_sub(overhead);
-            if v == marker::PLAN_END {
-                c.plans.push(n);
-            } else {
-                c.ticks.push(n);
+            match v {
+                marker::PLAN_END => c.plans.push(n),
+                marker::MUL_END => c.products = Some(n),
+                _ => c.ticks.push(n),
             }
         }
         Ok(c)
@@ -157,8 +203,12 @@ fn worst(values: &[u64], labels: &[String]) -> String {
 /// The AVR figures.
 #[derive(Debug)]
 pub struct Outcome {
-    /// Every golden vector matched on the ATmega2560.
+    /// Every golden vector and every checked product matched on the
+    /// ATmega2560.
     pub bit_exact: bool,
+    /// Cycles per Q16.16 multiply (`math::mul`, rounded), averaged over
+    /// `PRODUCTS` calls in a loop (the loop's loads and adds included).
+    pub mul_cycles: f64,
     /// Scenarios compared.
     pub vectors: usize,
     /// Cycles per plan on the ATmega2560.
@@ -478,6 +528,7 @@ pub fn all() -> Result<Outcome, String> {
     let baseline = build(CHIP, "baseline")?;
     let (text, cycles) = simulate(&fixed, CHIP)?;
     let (got, (walker_bytes, gait_bytes)) = split(&text, &['#', 'P', 'S', 'E']);
+    let (products, _) = split(&text, &['M']);
     let (bt, bd, bb) = sizes(&baseline)?;
     let (t, d, b) = sizes(&fixed)?;
     let dis = run(Command::new("avr-objdump")
@@ -491,7 +542,8 @@ pub fn all() -> Result<Outcome, String> {
     let (ref_text, ref_cycles) = simulate(&reference, PEER_CHIP)?;
     let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &['#', 'p', 's', 'e']);
     Ok(Outcome {
-        bit_exact: got == want,
+        bit_exact: got == want && products == product_lines(),
+        mul_cycles: cycles.products.unwrap_or(0) as f64 / PRODUCTS as f64,
         vectors,
         worst_plan: worst(&cycles.plans, &labels.plans),
         worst_tick: worst(&cycles.ticks, &labels.ticks),
@@ -520,8 +572,12 @@ mod tests {
 
     #[test]
     fn markers_pair_up_and_lose_the_marker_cost() {
-        let c = Cycles::parse("5 100\n6 102\n1 200\n2 1202\n3 1300\n4 1352\n").unwrap();
-        assert_eq!((c.plans, c.ticks), (vec![1000], vec![50]));
+        let c =
+            Cycles::parse("5 100\n6 102\n1 200\n2 1202\n3 1300\n4 1352\n7 1400\n8 1502\n").unwrap();
+        assert_eq!(
+            (c.plans, c.ticks, c.products),
+            (vec![1000], vec![50], Some(100))
+        );
         assert!(Cycles::parse("5 1\n6 3\n2 9\n").is_err());
         assert!(Cycles::parse("1 1\n2 3\n").is_err());
     }

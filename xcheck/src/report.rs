@@ -286,6 +286,7 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
         "vectors": o.vectors,
         "plan_cycles": spread(&o.plan_cycles),
         "tick_cycles": spread(&o.tick_cycles),
+        "mul_cycles": o.mul_cycles,
         "worst_plan": o.worst_plan,
         "worst_tick": o.worst_tick,
         "flash_bytes": o.flash_bytes,
@@ -343,7 +344,9 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
     ));
     let _ = write!(
         md,
-        "\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
+        "\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
+        crate::avr::PRODUCTS,
+        o.mul_cycles,
         o.worst_plan,
         o.worst_tick,
         o.flash_bytes,
