@@ -43,6 +43,14 @@ pub fn round_high(p: i64) -> i32 {
     ((p >> 32) as i32).wrapping_add(((p as u32) >> 31) as i32)
 }
 
+/// `p >> 30` for a `p` whose result fits 32 bits (|p| < 2^61), from the
+/// two 32-bit halves: the same bits as the `i64` shift, which LLVM's AVR
+/// backend does one bit at a time.
+#[inline(always)]
+pub fn shr30(p: i64) -> i32 {
+    (((p >> 32) as i32) << 2) | ((p as u32) >> 30) as i32
+}
+
 /// `acc + a * b` from four 16x16 products, for chips without a long multiply.
 #[inline(always)]
 pub fn mac_halves(acc: i64, a: i32, b: i32) -> i64 {
@@ -181,6 +189,8 @@ mod tests {
                 );
                 let p = want >> 2;
                 assert_eq!(i64::from(round_high(p)), (p + (1 << 31)) >> 32, "{p}");
+                let small = want >> 3;
+                assert_eq!(i64::from(shr30(small)), small >> 30, "{small}");
             }
         }
     }

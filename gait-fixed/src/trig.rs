@@ -17,7 +17,7 @@
 //! Q16.16 and is not used for that reason.
 //! sinc x = sin x / x on |x| <= pi/4 by its series to x^8: error below 3e-9.
 
-use crate::mac::{mac, mul_wide, round_high};
+use crate::mac::{mac, mul_wide, round_high, shr30};
 use fixed::types::{I16F16, I2F30};
 
 /// A binary angle: 2^32 units per turn, wrapping.
@@ -41,7 +41,7 @@ const fn recip(n: i64) -> i64 {
 fn m30(a: i64, b: i64) -> i64 {
     // Every operand is a Q2.30 value or constant below 2^31 in magnitude
     // (at most pi/2 = 1.69e9 in bits): the casts are exact.
-    mac(1 << 29, a as i32, b as i32) >> 30
+    i64::from(shr30(mac(1 << 29, a as i32, b as i32)))
 }
 
 /// pi/128 in Q2.60.
@@ -92,9 +92,9 @@ fn sin_cos_quarter(f: u32) -> (i64, i64) {
     let cos_d = ONE_Q30 - (d2 >> 1) + m30(m30(d2, d2), recip(24));
     // |sa|, |ca|, |sin_d|, |cos_d| <= 2^30: each sum below 2^61.
     let (sin_d, cos_d) = (sin_d as i32, cos_d as i32);
-    let s = mac(mac(1 << 29, sa, cos_d), ca, sin_d) >> 30;
-    let c = mac(mac(1 << 29, ca, cos_d), -sa, sin_d) >> 30;
-    (s, c)
+    let s = shr30(mac(mac(1 << 29, sa, cos_d), ca, sin_d));
+    let c = shr30(mac(mac(1 << 29, ca, cos_d), -sa, sin_d));
+    (i64::from(s), i64::from(c))
 }
 
 impl Angle {
