@@ -340,7 +340,7 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
     }
     let text: String = String::from_utf8_lossy(&out.stdout)
         .lines()
-        .filter(|l| l.starts_with(['#', 'P', 'S', 'E', 'C', 'p', 's', 'e']))
+        .filter(|l| l.starts_with(['#', 'P', 'S', 'E', 'M', 'C', 'p', 's', 'e']))
         .flat_map(|l| [l, "\n"])
         .collect();
     let markers = std::fs::read_to_string(&log).map_err(|e| format!("{}: {e}", log.display()))?;
