@@ -219,10 +219,11 @@ pub struct Outcome {
     pub worst_plan: String,
     /// The slowest tick.
     pub worst_tick: String,
-    /// Flash of the engine: firmware minus baseline (text + data).
+    /// Flash of the engine: the `embed` firmware (walks as a robot's
+    /// would) minus the baseline (the same I/O, no engine), text + data.
     pub flash_bytes: i64,
-    /// Static RAM of the engine: firmware minus baseline (data + bss). On
-    /// AVR the validated gait (a static) is copied to RAM at start.
+    /// Static RAM of the engine, the same difference of data + bss. On AVR
+    /// the validated gait (a static) is copied to RAM at start.
     pub ram_bytes: i64,
     /// size_of the walker on the chip.
     pub walker_bytes: u64,
@@ -526,11 +527,12 @@ pub fn all() -> Result<Outcome, String> {
     let (want, vectors) = crate::targets::expected()?;
     let fixed = build(CHIP, "")?;
     let baseline = build(CHIP, "baseline")?;
+    let embed = build(CHIP, "embed")?;
     let (text, cycles) = simulate(&fixed, CHIP)?;
     let (got, (walker_bytes, gait_bytes)) = split(&text, &['#', 'P', 'S', 'E']);
     let (products, _) = split(&text, &['M']);
     let (bt, bd, bb) = sizes(&baseline)?;
-    let (t, d, b) = sizes(&fixed)?;
+    let (t, d, b) = sizes(&embed)?;
     let dis = run(Command::new("avr-objdump")
         .args(["-d", "--no-show-raw-insn"])
         .arg(&fixed))?;

@@ -238,7 +238,7 @@ fn spread(s: &crate::targets::Spread) -> Value {
 /// `targets.*` of report.json and its table.
 fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
     let mut m = Map::new();
-    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM are the firmware's minus a baseline build without the engine (`size`).\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the feet out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for o in all {
         m.insert(
             o.key.into(),

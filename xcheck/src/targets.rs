@@ -79,10 +79,10 @@ pub struct Outcome {
     pub plan_instructions: Spread,
     /// Instructions per tick that does not plan.
     pub tick_instructions: Spread,
-    /// Flash of the engine: firmware minus the baseline firmware (text + data).
+    /// Flash of the engine: the `embed` firmware (walks as a robot's
+    /// would) minus the baseline (the same I/O, no engine), text + data.
     pub flash_bytes: i64,
-    /// RAM of the engine: firmware minus baseline (data + bss); the gait
-    /// is a static in .data.
+    /// RAM of the engine: the same difference of data + bss.
     pub ram_bytes: i64,
     /// size_of the walker state and the validated gait on the chip.
     pub walker_bytes: u64,
@@ -178,8 +178,9 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
     let elf = dir.join(format!("target/{}/release/gait-target-cortex-m", b.target));
     build(&dir, b, &format!("{},baseline", b.feature))?;
     let (bt, bd, bb) = sizes(&elf)?;
-    build(&dir, b, b.feature)?;
+    build(&dir, b, &format!("{},embed", b.feature))?;
     let (t, d, bss) = sizes(&elf)?;
+    build(&dir, b, b.feature)?;
     let nm = run(Command::new("nm").arg(&elf))?;
     let float_symbols = String::from_utf8_lossy(&nm.stdout)
         .lines()

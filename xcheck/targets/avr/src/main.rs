@@ -11,7 +11,10 @@
 //!
 //! Features: `f64` runs the reference engine gait-f64 (soft-float, libm)
 //! instead, the peer to beat, and writes its lines for the host to check;
-//! `baseline` calls no engine (the flash and RAM baseline).
+//! `embed` only walks, as a robot's firmware would (command, start, one
+//! tick per control period, the sample to the servos), and `baseline` does
+//! the same I/O without the engine: their difference is the engine's flash
+//! and RAM.
 #![no_std]
 #![no_main]
 #![feature(asm_experimental_arch)]
@@ -21,9 +24,11 @@ use core::fmt::{self, Write};
 const UCSR0A: *mut u8 = 0xC0 as *mut u8;
 const UCSR0B: *mut u8 = 0xC1 as *mut u8;
 const UDR0: *mut u8 = 0xC6 as *mut u8;
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// General-purpose I/O register 0 (data address 0x3E): the cycle markers.
 const GPIOR0: *mut u8 = 0x3E as *mut u8;
 
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// Marker values, as runner.c logs them and `xcheck::avr` reads them.
 mod marker {
     /// An empty span: its length is the markers' own cost.
@@ -38,14 +43,16 @@ mod marker {
     pub const TICK_START: u8 = 3;
     /// After it.
     pub const TICK_END: u8 = 4;
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
     /// Before `PRODUCTS` calls of the engine's Q16.16 multiply.
     pub const MUL_START: u8 = 7;
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
     /// After them.
     pub const MUL_END: u8 = 8;
 }
 
 /// Products in the multiply check and its timing.
-#[cfg(not(any(feature = "baseline", feature = "f64")))]
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
 const PRODUCTS: usize = 64;
 
 struct Uart;
@@ -63,6 +70,7 @@ impl Write for Uart {
     }
 }
 
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn mark(v: u8) {
     core::sync::atomic::compiler_fence(core::sync::atomic::Ordering::SeqCst);
     // SAFETY: GPIOR0 is a plain register with no side effect on the chip.
@@ -88,14 +96,43 @@ fn halt() -> ! {
     loop {}
 }
 
+/// Where a firmware would send the servo targets.
+#[cfg(any(feature = "baseline", feature = "embed"))]
+fn servos(words: [i32; 6]) {
+    for w in words {
+        for b in w.to_le_bytes() {
+            // SAFETY: GPIOR1 (0x4A), a plain register.
+            unsafe { core::ptr::write_volatile(0x4A as *mut u8, b) };
+        }
+    }
+}
+
 #[cfg(feature = "baseline")]
 fn run(out: &mut Uart) -> fmt::Result {
-    mark(marker::EMPTY_START);
-    mark(marker::EMPTY_END);
+    for k in 0..1000 {
+        servos(core::hint::black_box([k; 6]));
+    }
     out.write_str("# end\n")
 }
 
-#[cfg(not(any(feature = "baseline", feature = "f64")))]
+#[cfg(feature = "embed")]
+fn run(out: &mut Uart) -> fmt::Result {
+    use fixed::types::I16F16;
+    use gait_fixed::{Command, Walker};
+    let mut w = Walker::new(&gait_golden::GAIT);
+    let fwd = core::hint::black_box(I16F16::from_bits(0x2000));
+    if w.command(Command::new(fwd, I16F16::ZERO, I16F16::ZERO)).is_err() || w.start().is_err() {
+        return out.write_str("# refused\n");
+    }
+    for _ in 0..1000 {
+        let s = w.tick().sample;
+        let (l, r) = (s.left, s.right);
+        servos([l.position.x, l.position.y, l.z, r.position.x, r.position.y, r.z].map(I16F16::to_bits));
+    }
+    out.write_str("# end\n")
+}
+
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
 fn run(out: &mut Uart) -> fmt::Result {
     // Validated at compile time: no validation code or stack on the chip.
     let gait = &gait_golden::GAIT;
@@ -121,7 +158,7 @@ fn run(out: &mut Uart) -> fmt::Result {
 
 /// The operands of the product check: edge values, then an LCG (the host
 /// computes the same list, `xcheck::avr::product_operands`).
-#[cfg(not(any(feature = "baseline", feature = "f64")))]
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
 fn operands() -> [i32; PRODUCTS + 1] {
     let mut v = [0i32; PRODUCTS + 1];
     let edges = [i32::MIN, i32::MAX, -1, 1, 0x8000, -0x8000, 0xFFFF, -0x1_0000];
@@ -136,7 +173,7 @@ fn operands() -> [i32; PRODUCTS + 1] {
 /// Writes `M` lines, the 64-bit sums `mac(0, v[k], v[k + 1])` as two
 /// words each, then times `PRODUCTS` Q16.16 multiplies (`math::mul`,
 /// rounded to nearest) between markers.
-#[cfg(not(any(feature = "baseline", feature = "f64")))]
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
 fn products(out: &mut Uart) -> fmt::Result {
     use fixed::types::I16F16;
     let v = core::hint::black_box(operands());
@@ -156,7 +193,7 @@ fn products(out: &mut Uart) -> fmt::Result {
 }
 
 /// Writes `C sizes WALKER GAIT` (bytes on the chip).
-#[cfg(not(feature = "baseline"))]
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn sizes(out: &mut Uart, walker: usize, gait: usize) -> fmt::Result {
     out.write_str("C sizes")?;
     for v in [walker, gait] {
@@ -180,7 +217,7 @@ fn sizes(out: &mut Uart, walker: usize, gait: usize) -> fmt::Result {
 }
 
 /// Replays `s`, each plan and each tick that does not plan between markers.
-#[cfg(not(any(feature = "baseline", feature = "f64")))]
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
 fn timed_fixed(gait: &gait_fixed::Gait, s: &gait_golden::Scenario) {
     use fixed::types::I16F16;
     use gait_fixed::{Command, Walker};
@@ -214,7 +251,7 @@ fn timed_fixed(gait: &gait_fixed::Gait, s: &gait_golden::Scenario) {
     }
 }
 
-#[cfg(not(any(feature = "baseline", feature = "f64")))]
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
 #[inline(never)]
 fn plan_fixed(
     gait: &gait_fixed::Gait,

@@ -57,7 +57,7 @@ fn main() -> ! {
     exit(ok)
 }
 
-#[cfg(not(feature = "baseline"))]
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn run(host: &mut Host) -> fmt::Result {
     // Validated at compile time: no validation code or stack on the chip.
     let gait = &gait_golden::GAIT;
@@ -71,6 +71,7 @@ fn run(host: &mut Host) -> fmt::Result {
     measure(gait, host)
 }
 
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// SysTick, free-running down-counter over its full 24 bits.
 fn systick() -> cortex_m::peripheral::SYST {
     let mut p = cortex_m::Peripherals::take().unwrap_or_else(|| exit(false));
@@ -81,10 +82,12 @@ fn systick() -> cortex_m::peripheral::SYST {
     p.SYST
 }
 
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn elapsed(start: u32) -> u32 {
     start.wrapping_sub(cortex_m::peripheral::SYST::get_current()) & 0x00FF_FFFF
 }
 
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// `n` iterations of a two-instruction loop (subs, bne).
 #[inline(never)]
 fn spin(n: u32) {
@@ -94,6 +97,7 @@ fn spin(n: u32) {
     }
 }
 
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// Counts SysTick ticks per plan and per tick over every golden scenario
 /// and writes them as `C plan N` / `C tick N` lines, after a calibration
 /// line `C calibrate TICKS INSTRUCTIONS` from the loop above (QEMU runs
@@ -143,6 +147,7 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     host.write_str("C end\n")
 }
 
+#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn line(host: &mut Host, what: &str, n: u32, extra: Option<u32>) -> fmt::Result {
     host.write_str("C ")?;
     host.write_str(what)?;
@@ -166,9 +171,32 @@ fn line(host: &mut Host, what: &str, n: u32, extra: Option<u32>) -> fmt::Result 
     host.write_char('\n')
 }
 
-/// The baseline: the same firmware without the engine.
+/// The baseline: the I/O of `embed` without the engine.
 #[cfg(feature = "baseline")]
 fn run(host: &mut Host) -> fmt::Result {
+    for k in 0..1000 {
+        core::hint::black_box([k; 6]);
+    }
+    host.write_str("# end\n")
+}
+
+/// Only walks, as a robot's firmware would: command, start, one tick per
+/// control period, the feet to the servos. Minus the baseline, the
+/// engine's flash and RAM.
+#[cfg(feature = "embed")]
+fn run(host: &mut Host) -> fmt::Result {
+    use fixed::types::I16F16;
+    use gait_fixed::{Command, Walker};
+    let mut w = Walker::new(&gait_golden::GAIT);
+    let fwd = core::hint::black_box(I16F16::from_bits(0x2000));
+    if w.command(Command::new(fwd, I16F16::ZERO, I16F16::ZERO)).is_err() || w.start().is_err() {
+        return host.write_str("# refused\n");
+    }
+    for _ in 0..1000 {
+        let s = w.tick().sample;
+        let (l, r) = (s.left, s.right);
+        core::hint::black_box([l.position.x, l.position.y, l.z, r.position.x, r.position.y, r.z]);
+    }
     host.write_str("# end\n")
 }
 
