@@ -452,25 +452,30 @@ impl<'g> Walker<'g> {
         let first_half = self.step < n;
         let i = usize::from(if first_half { self.step } else { self.step - n });
         let (b, z) = (g.tables.blend[i], g.tables.height[i]);
-        let (stance, left, right, support) = if first_half {
-            let swing = swing::foot(&self.previous_right, &p.right, b, z);
-            (p.left, Foot::ground(&p.left), swing, Support::Left)
-        } else {
-            let landing = p.final_left.unwrap_or(self.next.left);
-            let swing = swing::foot(&p.left, &landing, b, z);
-            (p.right, swing, Foot::ground(&p.right), Support::Right)
-        };
         let com = pendulum::at(g, self.step, &p.start, &p.stances());
-        Sample {
+        let stance = if first_half { &p.left } else { &p.right };
+        // Built in place, field by field: on AVR, moving whole feet and
+        // poses through temporaries cost a memcpy call each.
+        let mut s = Sample {
             tick: self.tick,
             phase: self.phase(),
-            support,
+            support: if first_half { Support::Left } else { Support::Right },
             com,
             yaw: yaw::com(p.yaw_start, p.turn, self.step, g.tick_fraction),
             zmp: stance.position,
             zmp_point_mass: zmp::point_mass(g, com.position, stance.position),
-            left,
-            right,
+            left: Foot::ground(&p.left),
+            right: Foot::ground(&p.right),
+        };
+        if first_half {
+            s.right = swing::foot(&self.previous_right, &p.right, b, z);
+        } else {
+            let landing = match &p.final_left {
+                Some(f) => f,
+                None => &self.next.left,
+            };
+            s.left = swing::foot(&p.left, landing, b, z);
         }
+        s
     }
 }
