@@ -12,13 +12,14 @@
 //! table entry or constant that validation bounds below 2^29 in bits
 //! (w sinh(w T) <= 7,400 at the edge of the envelope), so each product is
 //! below 2^60 and the sum below 2^62: `wrapping_add` cannot wrap, and debug
-//! and release behave the same. A Q16.16 x Q2.30 product is below 2^62
-//! before its shift. The one narrowing, [`Acc::round`], saturates; a plan
+//! and release behave the same. Products with unit-vector components
+//! ([`dot30`], [`mul30`]) are summed exactly in Q2.46 (each below 2^61)
+//! and rounded once from there. The narrowings saturate; a plan
 //! whose values reach the end of the range says so ([`crate::Limits::RANGE`]).
 //! World positions enter only through additions, which saturate
 //! ([`add`]): the engine works to +-32 km from the origin.
 
-use crate::mac::mac;
+use crate::mac::{mac, shr30};
 use fixed::types::{I16F16, I2F30};
 
 /// Q16.16 from raw bits.
@@ -93,9 +94,31 @@ pub fn mul(a: I16F16, b: I16F16) -> I16F16 {
     Acc::ZERO.mul(a, b).round()
 }
 
-/// `a * u` for a Q2.30 factor, rounded to nearest.
+/// `a * u` for a Q2.30 factor (|u| <= 1), rounded once to nearest.
 pub fn mul30(a: I16F16, u: I2F30) -> I16F16 {
-    Acc::ZERO.mul30(a, u).round()
+    narrow30(mac(1 << 29, a.to_bits(), u.to_bits()))
+}
+
+/// `a u + b v` for Q2.30 factors of at most 1 in magnitude (unit-vector
+/// components), rounded once to the nearest Q16.16 (ties up), saturating.
+/// The sum is exact in Q2.46 bits: |a u| <= 2^61 each, below 2^63.
+#[inline(always)]
+pub fn dot30(a: I16F16, u: I2F30, b: I16F16, v: I2F30) -> I16F16 {
+    let s = mac(1 << 29, a.to_bits(), u.to_bits());
+    narrow30(mac(s, b.to_bits(), v.to_bits()))
+}
+
+/// `s >> 30` (the rounding constant already in `s`), saturated to Q16.16:
+/// it fits exactly when the high word is in [-2^29, 2^29).
+fn narrow30(s: i64) -> I16F16 {
+    let hi = (s >> 32) as i32;
+    if hi >= 1 << 29 {
+        I16F16::MAX
+    } else if hi < -(1 << 29) {
+        I16F16::MIN
+    } else {
+        q(shr30(s))
+    }
 }
 
 /// `value` clamped to `[lo, hi]`; the flag says whether it acted.

@@ -1,6 +1,6 @@
 //! A plane vector in the world frame (x forward, y left), Q16.16.
 
-use crate::math::{add, sub, Acc};
+use crate::math::{add, dot30, sub};
 use fixed::types::{I16F16, I2F30};
 
 /// A 2-D vector of Q16.16 components.
@@ -68,14 +68,14 @@ impl Vec2 {
     #[must_use]
     pub fn rotated(self, u: Unit) -> Vec2 {
         Vec2::new(
-            Acc::ZERO.mul30(self.x, u.cos).mul30(self.y, -u.sin).round(),
-            Acc::ZERO.mul30(self.x, u.sin).mul30(self.y, u.cos).round(),
+            dot30(self.x, u.cos, self.y, -u.sin),
+            dot30(self.x, u.sin, self.y, u.cos),
         )
     }
 
     /// The component along `u`.
     pub fn along(self, u: Unit) -> I16F16 {
-        Acc::ZERO.mul30(self.x, u.cos).mul30(self.y, u.sin).round()
+        dot30(self.x, u.cos, self.y, u.sin)
     }
 
     /// `u` scaled by `k`.

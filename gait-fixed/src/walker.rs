@@ -459,7 +459,11 @@ impl<'g> Walker<'g> {
         let mut s = Sample {
             tick: self.tick,
             phase: self.phase(),
-            support: if first_half { Support::Left } else { Support::Right },
+            support: if first_half {
+                Support::Left
+            } else {
+                Support::Right
+            },
             com,
             yaw: yaw::com(p.yaw_start, p.turn, self.step, g.tick_fraction),
             zmp: stance.position,
