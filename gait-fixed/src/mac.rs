@@ -92,7 +92,7 @@ mod imp {
         let [mut c0, mut c1, mut c2, mut c3, mut c4, mut c5, mut c6, mut c7] = acc.to_le_bytes();
         // SAFETY: register-only arithmetic. `mul` writes r1:r0; r0 is the
         // compiler's scratch register and r1 (its zero register) is
-        // cleared again before the end.
+        // cleared again before the end; no operand is r1 (see below).
         unsafe {
             core::arch::asm!(
             "clr {z}",
@@ -136,8 +136,13 @@ mod imp {
             "sub {c4}, {a0}", "sbc {c5}, {a1}", "sbc {c6}, {a2}", "sbc {c7}, {a3}",
             "2:",
             "clr r1",
-            a0 = in(reg) a0, a1 = in(reg) a1, a2 = in(reg) a2, a3 = in(reg) a3,
-            b0 = in(reg) b0, b1 = in(reg) b1, b2 = in(reg) b2, b3 = in(reg) b3,
+            // inout, not in: LLVM gives an input byte it knows is zero the
+            // zero register r1, which the first `mul` overwrites; an
+            // operand the asm may write cannot be r1.
+            a0 = inout(reg) a0 => _, a1 = inout(reg) a1 => _,
+            a2 = inout(reg) a2 => _, a3 = inout(reg) a3 => _,
+            b0 = inout(reg) b0 => _, b1 = inout(reg) b1 => _,
+            b2 = inout(reg) b2 => _, b3 = inout(reg) b3 => _,
             c0 = inout(reg) c0, c1 = inout(reg) c1, c2 = inout(reg) c2, c3 = inout(reg) c3,
             c4 = inout(reg) c4, c5 = inout(reg) c5, c6 = inout(reg) c6, c7 = inout(reg) c7,
             z = out(reg) _,

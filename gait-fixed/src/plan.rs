@@ -174,11 +174,12 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let stances = Stances { left, right };
     let mid = pendulum::at(gait, n, &start, &stances);
     let end = pendulum::at(gait, 2 * n, &start, &stances);
-    let on = |h: Unit, stance: Vec2, a: Vec2, b: Vec2| {
-        zmp::on_foot(gait, a.minus(stance), h) && zmp::on_foot(gait, b.minus(stance), h)
-    };
-    let ok = on(heading_left, left, start.position, mid.position)
-        && on(heading_right, right, mid.position, end.position);
+    // Written out, not a closure: with its 32 bytes of vectors a closure
+    // that stays a call would take stack arguments on AVR (crate::avr).
+    let ok = zmp::on_foot(gait, start.position.minus(left), heading_left)
+        && zmp::on_foot(gait, mid.position.minus(left), heading_left)
+        && zmp::on_foot(gait, mid.position.minus(right), heading_right)
+        && zmp::on_foot(gait, end.position.minus(right), heading_right);
     acted.flag(Limits::ZMP, !ok);
     let waypoint = if stop {
         right.plus(offset)

@@ -27,21 +27,23 @@ pub struct Angle(pub u32);
 /// 2 pi in Q4.28.
 const TWO_PI_Q28: i64 = 1_686_629_713;
 /// pi/2 in Q2.30.
-const HALF_PI_Q30: i64 = 1_686_629_713;
+const HALF_PI_Q30: i32 = 1_686_629_713;
 /// 2^32 / (2 pi), angle units per radian, in Q32.32.
 pub const UNITS_PER_RAD_Q32: i64 = 2_935_890_503_282_001_226;
 
-const ONE_Q30: i64 = 1 << 30;
+const ONE_Q30: i32 = 1 << 30;
 
 /// Reciprocals 1/((2k)(2k+1)) and 1/((2k-1)(2k)) in Q2.30 for Horner.
-const fn recip(n: i64) -> i64 {
+const fn recip(n: i32) -> i32 {
     (ONE_Q30 + n / 2) / n
 }
 
-fn m30(a: i64, b: i64) -> i64 {
-    // Every operand is a Q2.30 value or constant below 2^31 in magnitude
-    // (at most pi/2 = 1.69e9 in bits): the casts are exact.
-    i64::from(shr30(mac(1 << 29, a as i32, b as i32)))
+/// `a b` in Q2.30, rounded; all 32-bit (the sums of this module stay in
+/// i32 too: an `i64` chain of constants and products is where LLVM's AVR
+/// backend miscompiled once this was inlined).
+#[inline(always)]
+fn m30(a: i32, b: i32) -> i32 {
+    shr30(mac(1 << 29, a, b))
 }
 
 /// pi/128 in Q2.60.
@@ -82,19 +84,18 @@ const SINES: [i32; 65] = {
 };
 
 /// (sin, cos) of a fraction `f` < 2^30 of a quarter turn, Q2.30.
-fn sin_cos_quarter(f: u32) -> (i64, i64) {
+fn sin_cos_quarter(f: u32) -> (i32, i32) {
     let k = (f >> 24) as usize; // 0..=63: the table interval
     let (sa, ca) = (SINES[k], SINES[64 - k]);
     // d = r (pi/2) / 2^30 for the remainder r < 2^24: below pi/128.
-    let d = m30(i64::from(f & 0xFF_FFFF), HALF_PI_Q30);
+    let d = m30((f & 0xFF_FFFF) as i32, HALF_PI_Q30);
     let d2 = m30(d, d);
     let sin_d = d - m30(d, m30(d2, recip(6)));
     let cos_d = ONE_Q30 - (d2 >> 1) + m30(m30(d2, d2), recip(24));
     // |sa|, |ca|, |sin_d|, |cos_d| <= 2^30: each sum below 2^61.
-    let (sin_d, cos_d) = (sin_d as i32, cos_d as i32);
     let s = shr30(mac(mac(1 << 29, sa, cos_d), ca, sin_d));
     let c = shr30(mac(mac(1 << 29, ca, cos_d), -sa, sin_d));
-    (i64::from(s), i64::from(c))
+    (s, c)
 }
 
 impl Angle {
@@ -151,20 +152,20 @@ impl Angle {
             2 => (-s, -c),
             _ => (-c, s),
         };
-        (I2F30::from_bits(s as i32), I2F30::from_bits(c as i32))
+        (I2F30::from_bits(s), I2F30::from_bits(c))
     }
 }
 
 /// sin(x)/x for |x| <= pi/4 (Q2.30 in and out).
 pub fn sinc(x: I2F30) -> I2F30 {
-    let x = i64::from(x.to_bits());
+    let x = x.to_bits();
     let x2 = m30(x, x);
     // 1 - x^2/6 (1 - x^2/20 (1 - x^2/42 (1 - x^2/72)))
     let mut s = ONE_Q30 - m30(x2, recip(72));
     s = ONE_Q30 - m30(m30(x2, recip(42)), s);
     s = ONE_Q30 - m30(m30(x2, recip(20)), s);
     s = ONE_Q30 - m30(m30(x2, recip(6)), s);
-    I2F30::from_bits(s as i32)
+    I2F30::from_bits(s)
 }
 
 /// The turn of a rate `rate` (rad/s, Q16.16) over a time whose angle units
@@ -178,6 +179,11 @@ pub fn turn_units(rate: I16F16, units_per_rate: i64) -> i32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The module's product on i64 values that fit 32 bits.
+    fn m30(a: i64, b: i64) -> i64 {
+        i64::from(super::m30(a as i32, b as i32))
+    }
 
     /// sin and cos against exact rational facts: the octant boundaries,
     /// sin^2 + cos^2 = 1, and sin(a + b) = sin a cos b + cos a sin b, each
@@ -266,7 +272,7 @@ mod tests {
     fn sinc_agrees_with_sine() {
         for u in (0..=(1u32 << 29)).step_by(1 << 21) {
             let (s, _) = Angle(u).sin_cos();
-            let x = m30(i64::from(u), HALF_PI_Q30);
+            let x = m30(i64::from(u), i64::from(HALF_PI_Q30));
             let sc = i64::from(sinc(I2F30::from_bits(x as i32)).to_bits());
             assert!((m30(x, sc) - i64::from(s.to_bits())).abs() <= 4, "{u}");
         }

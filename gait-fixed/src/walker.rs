@@ -433,11 +433,14 @@ impl<'g> Walker<'g> {
         let g = self.gait;
         let lat = start::lateral(g, self.step);
         let across = Unit::of(self.stance.right.yaw).left();
-        let at = |d| self.stance.com.plus(Vec2::of_unit(across, d));
+        let com = self.stance.com;
         let mut sample = self.standing_sample();
-        sample.com = ComState::new(at(lat.offset), Vec2::of_unit(across, lat.velocity));
-        sample.zmp = at(lat.zmp);
-        sample.zmp_point_mass = at(lat.zmp_point_mass);
+        sample.com = ComState::new(
+            com.plus(Vec2::of_unit(across, lat.offset)),
+            Vec2::of_unit(across, lat.velocity),
+        );
+        sample.zmp = com.plus(Vec2::of_unit(across, lat.zmp));
+        sample.zmp_point_mass = com.plus(Vec2::of_unit(across, lat.zmp_point_mass));
         if let Some((b, z)) = start::left_swing(g, self.step) {
             sample.left = swing::foot(&self.stance.left, &self.next.left, b, z);
             sample.support = Support::Right;
