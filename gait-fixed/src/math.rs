@@ -89,9 +89,20 @@ impl Acc {
     }
 }
 
-/// `a * b`, rounded to nearest.
+/// `a * b`, rounded to nearest (ties up), saturating: the same bits as
+/// `Acc::ZERO.mul(a, b).round()`, with the rounding constant in the
+/// product's accumulator and the narrowing on the 32-bit halves.
 pub fn mul(a: I16F16, b: I16F16) -> I16F16 {
-    Acc::ZERO.mul(a, b).round()
+    let s = mac(1 << 15, a.to_bits(), b.to_bits());
+    // (s >> 16) fits 32 bits exactly when the high word is in [-2^15, 2^15).
+    let hi = (s >> 32) as i32;
+    if hi >= 1 << 15 {
+        I16F16::MAX
+    } else if hi < -(1 << 15) {
+        I16F16::MIN
+    } else {
+        q((hi << 16) | ((s as u32) >> 16) as i32)
+    }
 }
 
 /// `a * u` for a Q2.30 factor (|u| <= 1), rounded once to nearest.
@@ -157,6 +168,38 @@ mod tests {
             let exact = i64::from(a) * i64::from(b);
             let got = i64::from(mul(q(a), q(b)).to_bits()) << 16;
             assert!((got - exact).abs() <= 1 << 15, "{a} {b}");
+        }
+    }
+
+    /// mul is the accumulator's product and rounding, at the edges and on
+    /// a pseudo-random sample.
+    #[test]
+    fn mul_is_acc_round() {
+        let mut x = 0x0123_4567u32;
+        let edges = [
+            0,
+            1,
+            -1,
+            i32::MAX,
+            i32::MIN,
+            1 << 16,
+            -(1 << 16),
+            0x8000,
+            46_341 << 8,
+        ];
+        let mut v: std::vec::Vec<i32> = edges.to_vec();
+        for _ in 0..3000 {
+            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            v.push((x as i32) >> (x % 24));
+        }
+        for (k, &a) in v.iter().enumerate() {
+            for &b in v.iter().skip(k % 5).step_by(31) {
+                assert_eq!(
+                    mul(q(a), q(b)),
+                    Acc::ZERO.mul(q(a), q(b)).round(),
+                    "{a} {b}"
+                );
+            }
         }
     }
 
