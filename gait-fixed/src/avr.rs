@@ -1,20 +1,30 @@
-//! A constraint from the toolchain: no function takes arguments on the
-//! stack on the ATmega2560.
+//! What the AVR toolchain gets wrong, and how the engine avoids it.
 //!
-//! The ATmega2560 has a 22-bit program counter: `call` pushes a 3-byte
-//! return address. LLVM's AVR backend (rustc nightly 1.97, May 2026) places
-//! a callee's incoming stack arguments as if the return address were
-//! 2 bytes, so a function whose arguments do not all fit the 18 argument
-//! registers (r8-r25) reads each stack argument one byte off. A 7-argument
-//! `u32` function shows it; in this crate it gave stances 256 times too
-//! large. gait-fixed therefore keeps every function that may stay a call
-//! within the registers, counting a reference to a struct of one or two
-//! fields as those fields (LLVM promotes such a reference to values):
-//! per-axis inputs travel as a reference to a struct ([`crate::pendulum`]),
-//! single-caller helpers with wide arguments are `#[inline(always)]`
-//! ([`crate::foot_solve`]), and the foot rectangle comes from the
-//! [`crate::Gait`] ([`crate::zmp::on_foot`]).
+//! rustc nightly 1.97 (May 2026), whose LLVM AVR backend builds the
+//! firmware, miscompiled three patterns in this crate. The golden vectors
+//! caught each one (`cargo xcheck report --targets` replays them on an
+//! ATmega2560 in simavr and compares every line); each is now avoided, and
+//! the firmware is bit-exact at every opt-level (s, z, 2, 3).
 //!
-//! `cargo xcheck report --targets` builds the AVR firmware, lists every
-//! function that reads above its own frame (a stack argument) and fails if
-//! there is one, besides comparing every golden vector bit for bit.
+//! - **Stack arguments on a 3-byte-PC chip.** The ATmega2560's `call`
+//!   pushes a 3-byte return address; LLVM places a callee's incoming stack
+//!   arguments as if it were 2 bytes, so every stack argument is read one
+//!   byte off (a 7-argument `u32` function shows it; here it made stances
+//!   256 times too large). So every function that may stay a call keeps
+//!   its arguments within the 18 argument registers (r8-r25), counting a
+//!   reference to a struct of one or two fields as those fields (LLVM
+//!   promotes such references to values): per-axis inputs travel as a
+//!   reference to a struct ([`crate::pendulum`]), single-caller helpers
+//!   with wide arguments are `#[inline(always)]` ([`crate::foot_solve`]),
+//!   the foot rectangle comes from the [`crate::Gait`]
+//!   ([`crate::zmp::on_foot`]), and no closure takes several vectors
+//!   ([`crate::plan`]). The report lists every function of the firmware
+//!   that reads above its own frame and fails if there is one.
+//! - **A borrow taken for a carry.** `(p + (1 << 31)) >> 32` on an `i64`
+//!   just computed from a product was lowered with `subi`/`sbci` for the
+//!   constant and `adc` for the upper bytes, so 0 came out as 1. Roundings
+//!   of that form are [`crate::mac::round_high`], in 32-bit operations.
+//! - **The zero register as an asm input.** LLVM gave an inline-asm input
+//!   byte it knew to be zero the register r1, which `mul` overwrites.
+//!   The AVR product's inputs are `inout` operands, which cannot be r1
+//!   ([`crate::mac`]).

@@ -275,13 +275,13 @@ impl core::fmt::Display for ConfigError {
 /// [`crate::foot_solve`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FootConstants {
-    /// L = walk_l[0] xe + walk_l[1] ve + walk_l[2] v0 (row 1 of A^-1 B).
+    /// `L = walk_l[0] xe + walk_l[1] ve + walk_l[2] v0` (row 1 of A^-1 B).
     pub walk_l: [I16F16; 3],
-    /// R = walk_r[0] xe + walk_r[1] ve + walk_r[2] L + walk_r[3] v0.
+    /// `R = walk_r[0] xe + walk_r[1] ve + walk_r[2] L + walk_r[3] v0`.
     pub walk_r: [I16F16; 4],
-    /// Stop: L = stop_l[0] delta + stop_l[1] v0.
+    /// Stop: `L = stop_l[0] delta + stop_l[1] v0`.
     pub stop_l: [I16F16; 2],
-    /// Stop: R = stop_r[0] L + stop_r[1] v0 + stop_r[2] delta.
+    /// Stop: `R = stop_r[0] L + stop_r[1] v0 + stop_r[2] delta`.
     pub stop_r: [I16F16; 3],
 }
 

@@ -7,8 +7,8 @@
 //!   calls a generic 64x64 routine (about 830 cycles on the ATmega2560,
 //!   measured in simavr). Here 16 `mul`s accumulate the unsigned product
 //!   straight into the sum's bytes, then two conditional subtractions make
-//!   it signed (a = a_u - 2^32 when a < 0, so a b = a_u b_u - 2^32 (b_u [a<0]
-//!   + a_u [b<0]) modulo 2^64).
+//!   it signed (a = a_u - 2^32 when a < 0, so
+//!   `a b = a_u b_u - 2^32 (b_u [a < 0] + a_u [b < 0])` modulo 2^64).
 //! - ARMv6-M (Cortex-M0: no 32x32->64 multiply; told apart from ARMv7-M by
 //!   its lack of 32-bit atomics) multiplies 16-bit halves with four 32-bit
 //!   `muls` instead of calling `__aeabi_lmul`.
