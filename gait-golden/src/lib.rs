@@ -208,10 +208,20 @@ pub fn plan_words(p: &Plan) -> [u32; 31] {
 /// `core::fmt` formatting: that machinery misbehaves on the ATmega2560
 /// (rust-lang/rust#149223).
 pub fn write_line(out: &mut impl Write, tag: char, words: &[u32]) -> fmt::Result {
+    write_hex(out, tag, words.iter().map(|&w| u64::from(w)), 8)
+}
+
+/// A tag and words of `digits` hex digits each, with `write_char` only.
+pub fn write_hex(
+    out: &mut impl Write,
+    tag: char,
+    words: impl IntoIterator<Item = u64>,
+    digits: u32,
+) -> fmt::Result {
     out.write_char(tag)?;
-    for &w in words {
+    for w in words {
         out.write_char(' ')?;
-        for k in (0..8).rev() {
+        for k in (0..digits).rev() {
             let d = (w >> (4 * k)) & 0xF;
             out.write_char(char::from(b"0123456789abcdef"[d as usize]))?;
         }

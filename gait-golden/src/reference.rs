@@ -61,15 +61,7 @@ pub fn sample_words(s: &Sample) -> [u64; 8] {
 
 /// Writes a tag and 16-digit hex words, with `write_char` only.
 pub fn write_line(out: &mut impl Write, tag: char, words: &[u64]) -> fmt::Result {
-    out.write_char(tag)?;
-    for &w in words {
-        out.write_char(' ')?;
-        for k in (0..16).rev() {
-            let d = (w >> (4 * k)) & 0xF;
-            out.write_char(char::from(b"0123456789abcdef"[d as usize]))?;
-        }
-    }
-    out.write_char('\n')
+    crate::write_hex(out, tag, words.iter().copied(), 16)
 }
 
 /// Replays `scenario` with the reference engine, writing its lines.

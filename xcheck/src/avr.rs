@@ -366,24 +366,6 @@ fn split(text: &str, tags: &[char]) -> (String, (u64, u64)) {
     (kept, sizes)
 }
 
-/// (text, data, bss) from binutils-avr's `avr-size`.
-fn sizes(elf: &Path) -> Result<(i64, i64, i64), String> {
-    let out = run(Command::new("avr-size").arg(elf))?;
-    let text = String::from_utf8_lossy(&out.stdout);
-    let row: Vec<i64> = text
-        .lines()
-        .nth(1)
-        .unwrap_or("")
-        .split_whitespace()
-        .take(3)
-        .filter_map(|v| v.parse().ok())
-        .collect();
-    match row[..] {
-        [t, d, b] => Ok((t, d, b)),
-        _ => Err(format!("avr-size {}: {text}", elf.display())),
-    }
-}
-
 /// The reference's lines as the host computes them.
 fn reference_expected() -> Result<String, String> {
     struct S(String);
@@ -531,8 +513,8 @@ pub fn all() -> Result<Outcome, String> {
     let (text, cycles) = simulate(&fixed, CHIP)?;
     let (got, (walker_bytes, gait_bytes)) = split(&text, &['#', 'P', 'S', 'E']);
     let (products, _) = split(&text, &['M']);
-    let (bt, bd, bb) = sizes(&baseline)?;
-    let (t, d, b) = sizes(&embed)?;
+    let (bt, bd, bb) = crate::targets::sizes("avr-size", &baseline)?;
+    let (t, d, b) = crate::targets::sizes("avr-size", &embed)?;
     let dis = run(Command::new("avr-objdump")
         .args(["-d", "--no-show-raw-insn"])
         .arg(&fixed))?;

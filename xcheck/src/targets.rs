@@ -90,9 +90,10 @@ pub struct Outcome {
     pub gait_bytes: u64,
 }
 
-/// (text, data, bss) of an ELF from binutils' `size`.
-fn sizes(elf: &Path) -> Result<(i64, i64, i64), String> {
-    let out = run(Command::new("size").arg(elf))?;
+/// (text, data, bss) of an ELF from a binutils `size` (`size` or
+/// `avr-size`).
+pub fn sizes(tool: &str, elf: &Path) -> Result<(i64, i64, i64), String> {
+    let out = run(Command::new(tool).arg(elf))?;
     let text = String::from_utf8_lossy(&out.stdout);
     let row: Vec<i64> = text
         .lines()
@@ -104,7 +105,7 @@ fn sizes(elf: &Path) -> Result<(i64, i64, i64), String> {
         .collect();
     match row[..] {
         [t, d, b] => Ok((t, d, b)),
-        _ => Err(format!("size {}: {text}", elf.display())),
+        _ => Err(format!("{tool} {}: {text}", elf.display())),
     }
 }
 
@@ -177,9 +178,9 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
     let dir = root().join("xcheck/targets/cortex-m");
     let elf = dir.join(format!("target/{}/release/gait-target-cortex-m", b.target));
     build(&dir, b, &format!("{},baseline", b.feature))?;
-    let (bt, bd, bb) = sizes(&elf)?;
+    let (bt, bd, bb) = sizes("size", &elf)?;
     build(&dir, b, &format!("{},embed", b.feature))?;
-    let (t, d, bss) = sizes(&elf)?;
+    let (t, d, bss) = sizes("size", &elf)?;
     build(&dir, b, b.feature)?;
     let nm = run(Command::new("nm").arg(&elf))?;
     let float_symbols = String::from_utf8_lossy(&nm.stdout)
