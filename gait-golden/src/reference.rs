@@ -8,9 +8,41 @@ use crate::{Action, Scenario, Segment};
 use core::fmt::{self, Write};
 use gait_f64::{Command, Config, Gait, Plan, Sample, Walker};
 
-/// The golden configuration for the reference engine.
+/// The golden configuration for the reference engine: the fixed one's
+/// values exactly, so that both engines walk the same scenario (Drake's
+/// decimal limits, 0.05 m/s per cycle say, are not Q16.16 numbers; with
+/// them the f64 walker needed one more cycle to stop).
 pub fn gait() -> Result<Gait, gait_f64::ConfigError> {
-    Config::drake().validate()
+    config(&crate::GAIT).validate()
+}
+
+/// The f64 configuration with exactly the values of a validated fixed one
+/// (Q16.16 bits / 2^16); the tick is the one the fixed tables use, T/(2n).
+pub fn config(g: &gait_fixed::Gait) -> Config {
+    let f = |v: fixed::types::I16F16| f64::from(v.to_bits()) / 65536.0;
+    let c = g.config();
+    Config {
+        com_height: f(c.com_height),
+        gravity: f(c.gravity),
+        omega_factor: f(c.omega_factor),
+        cycle_time: f(c.cycle_time),
+        tick: f(c.cycle_time) / f64::from(g.ticks_per_cycle()),
+        foot_separation: f(c.foot_separation),
+        step_height: f(c.step_height),
+        yaw_split: match c.yaw_split {
+            gait_fixed::YawSplit::Quarter => gait_f64::YawSplit::Quarter,
+            gait_fixed::YawSplit::Half => gait_f64::YawSplit::Half,
+        },
+        foot_length: f(c.foot_length),
+        foot_width: f(c.foot_width),
+        min_foot_gap: f(c.min_foot_gap),
+        max_forward: f(c.max_forward),
+        max_side: f(c.max_side),
+        max_turn: f(c.max_turn),
+        max_forward_change: f(c.max_forward_change),
+        max_side_change: f(c.max_side_change),
+        max_turn_change: f(c.max_turn_change),
+    }
 }
 
 /// A segment's command in f64 (Q16.16 bits / 2^16, exact).

@@ -554,6 +554,32 @@ pub fn all() -> Result<Outcome, String> {
 mod tests {
     use super::*;
 
+    /// The peer walks the same scenarios: its plans fall on the same ticks
+    /// as the fixed engine's golden plans, so the two are timed on the
+    /// same work.
+    #[test]
+    fn the_reference_plans_when_the_fixed_engine_does() {
+        let plan_ticks = |text: &str, plan: char, sample: char| {
+            let (mut ticks, mut t) = (Vec::new(), 0);
+            for l in text.lines() {
+                if l.starts_with('#') {
+                    t = 0;
+                    ticks.push(u32::MAX);
+                } else if l.starts_with(plan) {
+                    ticks.push(t);
+                } else if l.starts_with(sample) {
+                    t += 1;
+                }
+            }
+            ticks
+        };
+        let (fixed, _) = crate::targets::expected().unwrap();
+        let reference = reference_expected().unwrap();
+        let a = plan_ticks(&fixed, 'P', 'S');
+        assert!(a.len() > 100);
+        assert_eq!(a, plan_ticks(&reference, 'p', 's'));
+    }
+
     #[test]
     fn markers_pair_up_and_lose_the_marker_cost() {
         let c =

@@ -165,27 +165,5 @@ pub fn config_q(c: &r::Config) -> x::Config {
 /// The f64 configuration with exactly the values of a validated fixed
 /// one; the tick is the one the fixed tables use, T / (2n).
 pub fn config(g: &x::Gait) -> r::Config {
-    let c = g.config();
-    r::Config {
-        com_height: f(c.com_height),
-        gravity: f(c.gravity),
-        omega_factor: f(c.omega_factor),
-        cycle_time: f(c.cycle_time),
-        tick: f(c.cycle_time) / f64::from(g.ticks_per_cycle()),
-        foot_separation: f(c.foot_separation),
-        step_height: f(c.step_height),
-        yaw_split: match c.yaw_split {
-            x::YawSplit::Quarter => r::YawSplit::Quarter,
-            x::YawSplit::Half => r::YawSplit::Half,
-        },
-        foot_length: f(c.foot_length),
-        foot_width: f(c.foot_width),
-        min_foot_gap: f(c.min_foot_gap),
-        max_forward: f(c.max_forward),
-        max_side: f(c.max_side),
-        max_turn: f(c.max_turn),
-        max_forward_change: f(c.max_forward_change),
-        max_side_change: f(c.max_side_change),
-        max_turn_change: f(c.max_turn_change),
-    }
+    gait_golden::reference::config(g)
 }
