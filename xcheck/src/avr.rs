@@ -348,6 +348,75 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
     Ok((text, Cycles::parse(&markers)?))
 }
 
+/// Cycles per function inside plans and ticks of the ATmega2560 firmware,
+/// largest first: `(function, plan cycles, tick cycles)`, from runner.c's
+/// per-address counts and the ELF's symbols (`avr-nm`).
+pub fn profile() -> Result<Vec<(String, u64, u64)>, String> {
+    let elf = build(CHIP, "")?;
+    let path = elf.with_extension("profile.txt");
+    let out = run(Command::new(runner()?)
+        .env("AVR_PROFILE", &path)
+        .arg(&elf)
+        .arg(elf.with_extension("markers.txt"))
+        .arg(CHIP))?;
+    if !out.status.success() {
+        return Err(format!("simavr: {}", out.status));
+    }
+    let nm = run(Command::new("avr-nm").args(["-C", "-S"]).arg(&elf))?;
+    let mut symbols: Vec<(u64, u64, String)> = String::from_utf8_lossy(&nm.stdout)
+        .lines()
+        .filter_map(|l| {
+            let mut f = l.splitn(4, ' ');
+            let (a, s, t, n) = (f.next()?, f.next()?, f.next()?, f.next()?);
+            let a = u64::from_str_radix(a, 16).ok()?;
+            let s = u64::from_str_radix(s, 16).ok()?;
+            let name = format!("{:#}", rustc_demangle::demangle(n));
+            matches!(t, "t" | "T" | "w" | "W").then_some((a, s, name))
+        })
+        .collect();
+    symbols.sort();
+    let counts = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut per: std::collections::BTreeMap<String, (u64, u64)> = Default::default();
+    for line in counts.lines() {
+        let f: Vec<&str> = line.split(' ').collect();
+        let (Some(a), Some(p), Some(t)) = (
+            f.first().and_then(|a| u64::from_str_radix(a, 16).ok()),
+            f.get(1).and_then(|v| v.parse::<u64>().ok()),
+            f.get(2).and_then(|v| v.parse::<u64>().ok()),
+        ) else {
+            continue;
+        };
+        let i = symbols.partition_point(|s| s.0 <= a);
+        let name = match i.checked_sub(1).map(|i| &symbols[i]) {
+            Some((start, size, n)) if a < start + size => n.clone(),
+            _ => format!("{a:#x}"),
+        };
+        let e = per.entry(name).or_default();
+        e.0 += p;
+        e.1 += t;
+    }
+    let mut v: Vec<(String, u64, u64)> = per.into_iter().map(|(n, (p, t))| (n, p, t)).collect();
+    v.sort_by_key(|r| std::cmp::Reverse(r.1 + r.2));
+    Ok(v)
+}
+
+/// The `profile` command: prints the functions that take the most cycles
+/// in plans and in ticks, with their share.
+pub fn profile_command(rows: usize) -> Result<(), String> {
+    let v = profile()?;
+    let (plans, ticks) = v.iter().fold((0, 0), |(p, t), r| (p + r.1, t + r.2));
+    for (label, total, pick) in [("plan", plans, 1usize), ("tick", ticks, 2usize)] {
+        println!("{label}: {total} cycles over the golden scenarios' timed {label}s on the {CHIP}");
+        let mut rows_sorted: Vec<&(String, u64, u64)> = v.iter().collect();
+        rows_sorted.sort_by_key(|r| std::cmp::Reverse(if pick == 1 { r.1 } else { r.2 }));
+        for r in rows_sorted.iter().take(rows) {
+            let n = if pick == 1 { r.1 } else { r.2 };
+            println!("  {:5.1}%  {}", 100.0 * n as f64 / total.max(1) as f64, r.0);
+        }
+    }
+    Ok(())
+}
+
 /// Lines of `text` with `tag` first letters, and the `C sizes` figures.
 fn split(text: &str, tags: &[char]) -> (String, (u64, u64)) {
     let mut kept = String::new();

@@ -41,6 +41,13 @@ enum Cmd {
         #[arg(long)]
         seconds: Option<u64>,
     },
+    /// Where the AVR firmware's cycles go: per function, inside plans and
+    /// ticks (simavr, counted per program address).
+    Profile {
+        /// Functions to list per kind.
+        #[arg(long, default_value_t = 15)]
+        rows: usize,
+    },
     /// Run every check CI runs: format, lints, tests, fuzz, report, targets.
     Ci,
 }
@@ -57,6 +64,7 @@ fn main() -> ExitCode {
         Cmd::Fuzz { seconds } => {
             xcheck::fuzz::command(seconds.unwrap_or_else(xcheck::fuzz::seconds_from_env))
         }
+        Cmd::Profile { rows } => xcheck::avr::profile_command(rows),
         Cmd::Ci => xcheck::ci::run(),
     };
     match result {

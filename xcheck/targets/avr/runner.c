@@ -5,6 +5,11 @@
  * Each write the firmware makes to GPIOR0 (data address 0x3E) is logged
  * to the file named by the second argument as "<value> <cycle>": the
  * simulator's own cycle counter, so marked spans are exact cycle counts.
+ *
+ * With AVR_PROFILE=FILE in the environment it also counts, for each
+ * program address, the cycles spent there inside plan spans (markers 1..2)
+ * and tick spans (3..4), and writes "<address> <plan> <tick>" lines to
+ * FILE at the end: `cargo xcheck profile` sums them per function.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +18,9 @@
 #include <simavr/avr_uart.h>
 
 static FILE *markers;
+static int span; /* 1 in a plan, 2 in a tick, 0 elsewhere */
+#define WORDS (1u << 17) /* 256 KiB of flash in 16-bit words */
+static unsigned long long *profile[2];
 
 static void uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
 {
@@ -26,6 +34,7 @@ static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param
 	(void)addr;
 	(void)param;
 	fprintf(markers, "%u %llu\n", v, (unsigned long long)avr->cycle);
+	span = v == 1 ? 1 : v == 3 ? 2 : 0;
 }
 
 int main(int argc, char **argv)
@@ -60,10 +69,35 @@ int main(int argc, char **argv)
 	avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
 	avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), uart_out, NULL);
 	avr_register_io_write(avr, 0x3E, marker, NULL);
+	const char *profile_path = getenv("AVR_PROFILE");
+	if (profile_path) {
+		profile[0] = calloc(WORDS, sizeof **profile);
+		profile[1] = calloc(WORDS, sizeof **profile);
+		if (!profile[0] || !profile[1]) {
+			fprintf(stderr, "out of memory\n");
+			return 2;
+		}
+	}
 	int state;
 	do {
+		uint32_t pc = avr->pc;
+		avr_cycle_count_t before = avr->cycle;
+		int in = span;
 		state = avr_run(avr);
+		if (profile_path && in)
+			profile[in - 1][(pc >> 1) % WORDS] += avr->cycle - before;
 	} while (state != cpu_Done && state != cpu_Crashed);
+	if (profile_path) {
+		FILE *out = fopen(profile_path, "w");
+		if (!out) {
+			perror(profile_path);
+			return 2;
+		}
+		for (uint32_t w = 0; w < WORDS; w++)
+			if (profile[0][w] || profile[1][w])
+				fprintf(out, "%x %llu %llu\n", w * 2, profile[0][w], profile[1][w]);
+		fclose(out);
+	}
 	fflush(stdout);
 	fclose(markers);
 	if (state == cpu_Crashed) {
