@@ -1,7 +1,8 @@
 //! What the AVR toolchain gets wrong, and how the engine avoids it.
 //!
 //! rustc nightly 1.97 (May 2026), whose LLVM AVR backend builds the
-//! firmware, miscompiled three patterns in this crate. The golden vectors
+//! firmware, got three things wrong in this crate (two miscompiles and a
+//! trap of inline assembly). The golden vectors
 //! caught each one (`cargo xcheck report --targets` replays them on an
 //! ATmega2560 in simavr and compares every line); each is now avoided, and
 //! the firmware is bit-exact at every opt-level (s, z, 2, 3).
@@ -25,6 +26,7 @@
 //!   constant and `adc` for the upper bytes, so 0 came out as 1. Roundings
 //!   of that form are [`crate::mac::round_high`], in 32-bit operations.
 //! - **The zero register as an asm input.** LLVM gave an inline-asm input
-//!   byte it knew to be zero the register r1, which `mul` overwrites.
+//!   byte it knew to be zero the register r1, which `mul` overwrites
+//!   (r1 cannot be declared clobbered).
 //!   The AVR product's inputs are `inout` operands, which cannot be r1
 //!   ([`crate::mac`]).
