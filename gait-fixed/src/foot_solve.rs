@@ -5,7 +5,7 @@
 //! x0 terms of B (2.3.12)-(2.3.13) vanish and row 1 of A^-1 B is
 //! L = m11 xe + m12 ve - (m11 k2 + m12 k1) v0, k1 = c^2 + s^2, k2 = 2cs/w.
 //! The right stance follows from the divergent component xi = x + v/w (see
-//! `gait-f64`'s `foot_solve`): R = xi_e/(1 - e) - e L - e^2 v0 / (w(1 - e)),
+//! the reference engine's `foot_solve`): R = xi_e/(1 - e) - e L - e^2 v0 / (w(1 - e)),
 //! e = c + s, for the L actually placed; for the stop,
 //! R = (1 - e) L + e v0 / w - delta / e.
 //! Local coordinates keep every product small (the bound of
@@ -16,7 +16,7 @@
 //! ([`crate::avr`]). Method: constants from validation, one exact sum of
 //! products per component, one rounding. Error: 1/2 LSB of rounding and
 //! 1/2 LSB of each constant times the local inputs (well below 1 m) for L;
-//! R follows the rounded L with gain e, so against the f64 reference it
+//! R follows the rounded L with gain e, so against the reference engine it
 //! differs by up to e/2 LSB more (`cargo xcheck report`: stances 4.3 LSB at
 //! most for Drake, e = 3.2).
 

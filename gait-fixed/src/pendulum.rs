@@ -9,7 +9,7 @@
 //! v = (L - R) w S_i + (x0 - L) w S_j + v0 C_j.
 //! Method: three exact products per component, one rounding ([`Acc`]).
 //! Error, for given stances: 1/2 LSB of rounding plus the tables' 1/2 LSB
-//! times the offsets from the stances (well below 1 m). Against the f64
+//! times the offsets from the stances (well below 1 m). Against the
 //! reference, which places its stances without rounding, `cargo xcheck
 //! report` measures the COM per cycle (3.7 LSB at most for Drake).
 

@@ -12,9 +12,10 @@
 //! sin d = d (1 - d^2/6) and cos d = 1 - d^2/2 + d^4/24 (truncation below
 //! 1e-10). Ten products in all ([`crate::mac`], exact), each sum rounded
 //! once. Error: at most 2.5 units of 2^-30 (2.3e-9; 2.2 seen), 0.0002 LSB
-//! of Q16.16, measured by the tests below against the exact identities and
-//! in `xcheck`, where the `cordic` crate's `sin_cos` measures 11-16 LSB at
-//! Q16.16 and is not used for that reason.
+//! of Q16.16, measured by the tests below against the exact identities, by
+//! `gait-fixed/tests/trig.rs` against the host's sine, and in `xcheck`,
+//! where the `cordic` crate's `sin_cos` measures 11-16 LSB at Q16.16 and is
+//! not used for that reason.
 //! sinc x = sin x / x on |x| <= pi/4 by its series to x^8: error below 3e-9.
 
 use crate::mac::{mac, mul_wide, round_high, shr30};
@@ -215,41 +216,6 @@ mod tests {
             );
             assert!((m30(sa, sa) + m30(ca, ca) - one).abs() <= 8);
             assert!((m30(sa, cb) + m30(ca, sb) - i64::from(sab.to_bits())).abs() <= 8);
-        }
-    }
-
-    /// The table against the platform's sine: every entry correctly
-    /// rounded (within 1/2 unit of 2^-30 plus f64's own error).
-    #[test]
-    fn sine_table_is_correctly_rounded() {
-        for (k, &v) in SINES.iter().enumerate() {
-            let exact = (k as f64 * core::f64::consts::PI / 128.0).sin() * (1u64 << 30) as f64;
-            assert!(
-                (f64::from(v) - exact).abs() <= 0.5 + 1e-6,
-                "{k}: {v} vs {exact}"
-            );
-        }
-    }
-
-    /// sin and cos against the platform's, over the whole circle: within
-    /// 2.5 units of 2^-30.
-    #[test]
-    fn sine_and_cosine_within_two_units() {
-        let mut a = 0x9e37_79b9u32;
-        for i in 0..20_000u32 {
-            a = a.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            let u = if i < 64 { i << 24 } else { a };
-            let (s, c) = Angle(u).sin_cos();
-            let x = f64::from(u) / 4_294_967_296.0 * 2.0 * core::f64::consts::PI;
-            let k = (1u64 << 30) as f64;
-            assert!(
-                (f64::from(s.to_bits()) - x.sin() * k).abs() <= 2.5,
-                "sin {u:#x}"
-            );
-            assert!(
-                (f64::from(c.to_bits()) - x.cos() * k).abs() <= 2.5,
-                "cos {u:#x}"
-            );
         }
     }
 

@@ -1,5 +1,5 @@
 //! The walker: start, command, stop, and a sample at every control tick,
-//! as `gait-f64`'s `walker`. A tick is table reads and products; a plan
+//! as the reference engine's `walker`. A tick is table reads and products; a plan
 //! runs at the first tick of each cycle.
 
 use crate::command::Command;
@@ -268,7 +268,7 @@ impl<'g> Walker<'g> {
         self.tick
     }
 
-    /// Sets the command to head for (see `gait_f64::Walker::command`).
+    /// Sets the command to head for (as the reference engine's `Walker::command`).
     /// Q16.16 commands are always finite, so this never fails; it returns a
     /// `Result` to keep the two engines' interfaces alike.
     pub fn command(&mut self, command: Command) -> Result<(), WalkError> {
