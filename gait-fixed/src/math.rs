@@ -19,7 +19,7 @@
 //! World positions enter only through additions, which saturate
 //! ([`add`]): the engine works to +-32 km from the origin.
 
-use crate::mac::{mac, shr30};
+use crate::mac::mac;
 use fixed::types::{I16F16, I2F30};
 
 /// Q16.16 from raw bits.
@@ -93,21 +93,12 @@ impl Acc {
 /// `Acc::ZERO.mul(a, b).round()`, with the rounding constant in the
 /// product's accumulator and the narrowing on the 32-bit halves.
 pub fn mul(a: I16F16, b: I16F16) -> I16F16 {
-    let s = mac(1 << 15, a.to_bits(), b.to_bits());
-    // (s >> 16) fits 32 bits exactly when the high word is in [-2^15, 2^15).
-    let hi = (s >> 32) as i32;
-    if hi >= 1 << 15 {
-        I16F16::MAX
-    } else if hi < -(1 << 15) {
-        I16F16::MIN
-    } else {
-        q((hi << 16) | ((s as u32) >> 16) as i32)
-    }
+    narrow::<16>(mac(1 << 15, a.to_bits(), b.to_bits()))
 }
 
 /// `a * u` for a Q2.30 factor (|u| <= 1), rounded once to nearest.
 pub fn mul30(a: I16F16, u: I2F30) -> I16F16 {
-    narrow30(mac(1 << 29, a.to_bits(), u.to_bits()))
+    narrow::<30>(mac(1 << 29, a.to_bits(), u.to_bits()))
 }
 
 /// `a u + b v` for Q2.30 factors of at most 1 in magnitude (unit-vector
@@ -116,19 +107,21 @@ pub fn mul30(a: I16F16, u: I2F30) -> I16F16 {
 #[inline(always)]
 pub fn dot30(a: I16F16, u: I2F30, b: I16F16, v: I2F30) -> I16F16 {
     let s = mac(1 << 29, a.to_bits(), u.to_bits());
-    narrow30(mac(s, b.to_bits(), v.to_bits()))
+    narrow::<30>(mac(s, b.to_bits(), v.to_bits()))
 }
 
-/// `s >> 30` (the rounding constant already in `s`), saturated to Q16.16:
-/// it fits exactly when the high word is in [-2^29, 2^29).
-fn narrow30(s: i64) -> I16F16 {
-    let hi = (s >> 32) as i32;
-    if hi >= 1 << 29 {
+/// `s >> K` (the rounding constant already in `s`) saturated to Q16.16,
+/// on the 32-bit halves: it fits exactly when the high word is in
+/// [-2^(K-1), 2^(K-1)), and is then (high << (32 - K)) | (low >> K).
+#[inline(always)]
+fn narrow<const K: u32>(s: i64) -> I16F16 {
+    let (hi, lo) = ((s >> 32) as i32, s as u32);
+    if hi >= 1 << (K - 1) {
         I16F16::MAX
-    } else if hi < -(1 << 29) {
+    } else if hi < -(1 << (K - 1)) {
         I16F16::MIN
     } else {
-        q(shr30(s))
+        q((hi << (32 - K)) | (lo >> K) as i32)
     }
 }
 
