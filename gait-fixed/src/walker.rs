@@ -352,8 +352,8 @@ impl<'g> Walker<'g> {
     /// The sample at the clock, then one tick on.
     pub fn tick(&mut self) -> Tick {
         // Two arms, so that a tick that does not plan builds no plan to
-        // move (on AVR, moving the 150-byte Option<Plan> was a third of a
-        // tick's cycles).
+        // move: on AVR, copying the 132-byte Option<Plan> made memcpy 36%
+        // of a tick (the ATmega2560 tick median fell 10,009 -> 6,499 cycles).
         match self.planning_input() {
             Some(from) => {
                 let plan = plan_cycle(self.gait, &from, self.target, self.stopping);
