@@ -4,7 +4,7 @@
 //! Every constant the planner and the tick use is derived here once, in the
 //! 60-fractional-bit arithmetic of [`crate::wide`], and rounded to Q16.16:
 //! each is within 1/2 LSB of its exact value for these inputs (the tests of
-//! `xcheck` check them against the f64 reference). The plan and the tick then
+//! `xcheck` check them against the reference engine). The plan and the tick then
 //! need no division, no square root and no hyperbolic function.
 
 use crate::math::q;
@@ -28,7 +28,7 @@ pub enum YawSplit {
 }
 
 /// Plain configuration values, Q16.16 in SI units. Same fields and
-/// defaults as `gait_f64::Config`, rounded to Q16.16.
+/// defaults as the reference engine's `Config`, rounded to Q16.16.
 ///
 /// ```
 /// let gait = gait_fixed::Config::drake().validate().unwrap();
@@ -63,7 +63,7 @@ impl Default for Config {
 }
 
 impl Config {
-    /// The Drake robot of the paper, with a 25 ms tick (see `gait-f64`).
+    /// The Drake robot of the paper, with a 25 ms tick (as in the reference engine).
     pub const fn drake() -> Self {
         Config {
             com_height: const { I16F16::lit("0.225") },
@@ -160,7 +160,7 @@ pub enum Field {
 }
 
 impl Field {
-    /// The accepted range, inclusive: the same numbers as `gait-f64`.
+    /// The accepted range, inclusive: the same numbers as the reference engine.
     pub const fn range(self) -> (I16F16, I16F16) {
         match self {
             Field::ComHeight => (const { I16F16::lit("0.05") }, const { I16F16::lit("2") }),
@@ -205,7 +205,7 @@ impl Field {
     }
 }
 
-/// Why a configuration value was rejected (as in `gait-f64`; Q16.16 values
+/// Why a configuration value was rejected (as in the reference engine; Q16.16 values
 /// are always finite, so there is no `NotFinite`).
 #[non_exhaustive]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

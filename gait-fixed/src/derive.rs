@@ -1,5 +1,5 @@
 //! Everything [`crate::Config::validate`] derives, in the Q67.60 arithmetic
-//! of [`crate::wide`]: the same formulas as `gait-f64`'s `config`,
+//! of [`crate::wide`]: the same formulas as the reference engine's `config`,
 //! `foot_solve`, `end_velocity` and `start` modules, evaluated once, as
 //! `const fn`s so that a firmware can validate at compile time.
 
@@ -108,7 +108,7 @@ const fn fill_tables(t: &mut Tables, omega: W, period: W, n: i64, h: W) -> Optio
     Some(())
 }
 
-/// The lateral start curve (see `gait-f64`'s `start` module): the free
+/// The lateral start curve (see the reference engine's `start` module): the free
 /// pendulum on the right foot reaching the midpoint with the steady speed
 /// at T, and the elliptic arc joining it at T_m.
 #[derive(Clone, Copy)]
@@ -281,7 +281,7 @@ pub(crate) const fn derive(c: Config) -> Result<Gait, ConfigError> {
     if !W::ZERO.lt(start.b) || !start.merge.lt(lift) {
         return Err(ConfigError::new(CycleTime, Reason::StartCurveInfeasible));
     }
-    // The ellipse's ZMP is largest at 0 or T_m (see gait-f64's start).
+    // The ellipse's ZMP is largest at 0 or T_m (see the reference engine's start).
     let w2 = t!(omega.mul(omega), CycleTime);
     let hull = t!(d.half().add(w(c.foot_width).half()), FootWidth);
     let (y0, _, a0) = t!(start.ellipse(W::ZERO), CycleTime);

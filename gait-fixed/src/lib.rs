@@ -1,5 +1,5 @@
 //! The gait engine for FPU-less microcontrollers: the linear inverted
-//! pendulum planner of the f64 reference `gait-f64`, in Q16.16 fixed point.
+//! pendulum planner of the workspace's reference engine, in Q16.16 fixed point.
 //!
 //! `no_std`, no allocation, no floating point, no panics, and the same
 //! bits on every target: all arithmetic is on integers of fixed width

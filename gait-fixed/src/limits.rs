@@ -1,5 +1,5 @@
 //! The limits a real robot needs, applied to each plan and reported in it:
-//! the same continuous clamps and the same ZMP check as `gait-f64`'s
+//! the same continuous clamps and the same ZMP check as the reference engine's
 //! `limits` module (which also derives the reachable command envelope).
 //! Clamps on Q16.16 values are exact, so both engines agree on them bit
 //! for bit whenever their inputs agree.
@@ -9,7 +9,7 @@ use crate::config::Gait;
 use crate::math::clamp;
 use fixed::types::I16F16;
 
-/// The set of limits that acted on a plan (the bits of `gait-f64`'s).
+/// The set of limits that acted on a plan (the bits of the reference engine's).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Limits(u16);
 

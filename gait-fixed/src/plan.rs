@@ -1,4 +1,4 @@
-//! The plan of one gait cycle (sec. 2.1-2.3), as in `gait-f64`'s `plan`:
+//! The plan of one gait cycle (sec. 2.1-2.3), as in the reference engine's `plan`:
 //! made at the start of cycle k for cycle k+1 from the command then and the
 //! COM state predicted for the end of cycle k.
 //!
@@ -122,7 +122,7 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16) -> bool
 }
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a
-/// stop when `stopping`), as `gait_f64::plan_cycle` does.
+/// stop when `stopping`), as the reference engine's `plan_cycle` does.
 pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: bool) -> Plan {
     let c = &gait.config;
     let mut acted = Limits::NONE;

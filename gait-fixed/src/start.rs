@@ -1,6 +1,6 @@
 //! The start step (sec. 2.5), on the tick grid.
 //!
-//! The curve is `gait-f64`'s (see its `start` module): an elliptic arc in
+//! The curve is the reference engine's (see its `start` module): an elliptic arc in
 //! double support joining, at T_m, the free pendulum on the right foot that
 //! swings back through the midpoint with the steady lateral speed at T; the
 //! left foot lifts at 3T/4. Validation evaluates it at every tick in the

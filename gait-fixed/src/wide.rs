@@ -15,7 +15,7 @@
 //! iteration on integers; division by long division in 15-bit chunks.
 //! Error: the tests hold exp, cosh^2 - sinh^2, sqrt and division to
 //! 4,096 units of 2^-60 or better; the tables built from them are within
-//! 1/2 LSB of f64 (`gait-fixed/tests/reference.rs`).
+//! 1/2 LSB of the reference engine's (`gait-fixed/tests/reference.rs`).
 //! Overflow: every operation is checked and returns `None` past the `i128`
 //! range; validation turns that into an error instead of wrapping.
 
