@@ -74,17 +74,22 @@ pub struct Outcome {
     pub ticks: usize,
     /// Plans made.
     pub plans: usize,
+    /// Plans in which the foot-gap limit acted (in either engine).
+    pub gap_plans: usize,
     /// The first tick at which the engines disagreed on a discrete fact
     /// (phase, support, whether a plan was made or a request refused).
     pub desync: Option<String>,
     /// The tick from which the free-running comparison was cut off: the
-    /// second of two consecutive plans in which the foot-gap limit moved a
-    /// stance (in either engine). A limit that acts once is made up for by
-    /// the next plan; one that keeps acting keeps the feet from where the
-    /// pendulum needs them, the divergent component then grows by
-    /// e^(wT/2) a step, and both engines diverge from any nearby walk, each
-    /// other included: past that point the figure would measure the
-    /// instability, not the arithmetic.
+    /// first plan in which the foot-gap limit moved a stance (in either
+    /// engine). The limit is a clamp: a plan that hits it no longer
+    /// corrects the COM's divergent component, and the two engines' small
+    /// differences leave it amplified (a case of 2,000: 2 LSB of end state
+    /// became 12 after one gap plan and 30 LSB of stance in the next).
+    /// Past it the figure measures how the clamp amplifies any difference
+    /// between two walks, not the arithmetic: cut there, 20,000 Drake
+    /// cases stayed within 11 LSB of stance; cut only where the limit acted
+    /// in two consecutive plans, 1,000 cases reached 35 LSB and 20,000
+    /// reached 44. Walks without a cut: [`drift`].
     pub cut: Option<usize>,
 }
 
@@ -116,7 +121,7 @@ pub fn run_scaled(
 ) -> Result<Outcome, String> {
     let pair = Pair::new(case.config)?;
     let (mut pc, mut fr) = (Errors::default(), Errors::default());
-    let out = run_pair(&pair, case, &mut pc, &mut fr)?;
+    let out = run_pair(&pair, case, &mut pc, &mut fr, true)?;
     let k = |q| {
         if normalize {
             amplification(&pair, q)
@@ -140,6 +145,7 @@ fn run_pair(
     case: &Case,
     per_cycle: &mut Errors,
     free: &mut Errors,
+    cut_at_gap: bool,
 ) -> Result<Outcome, String> {
     let mut wx = x::Walker::new(&pair.fixed);
     let mut wr = r::Walker::new(&pair.reference);
@@ -147,7 +153,7 @@ fn run_pair(
     let mut inputs = Vec::new();
     let (mut sx, mut sr, mut px, mut pr) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let desc = case.describe();
-    let (mut gapped, mut cut_plans) = (false, 0);
+    let mut cut_plans = 0;
     for (k, st) in case.steps.iter().enumerate() {
         let cx = st.command();
         let _ = wx.command(cx);
@@ -182,11 +188,11 @@ fn run_pair(
             if let (Some(p), Some(q)) = (tx.plan, tr.plan) {
                 let gap = p.limits.contains(x::Limits::FOOT_GAP)
                     || q.limits.contains(r::Limits::FOOT_GAP);
-                if out.cut.is_none() && gap && gapped {
+                out.gap_plans += usize::from(gap);
+                if gap && cut_at_gap && out.cut.is_none() {
                     out.cut = Some(sx.len());
                     cut_plans = px.len();
                 }
-                gapped = gap;
                 if let Some(i) = input {
                     inputs.push((i, p));
                 }
@@ -355,9 +361,11 @@ pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> V
 /// The free-running drift over a long walk: the largest distance between
 /// the two engines' COM over `cycles` cycles of the Drake robot walking
 /// random commands that change every few cycles (forward up to 0.25 m/s,
-/// side 0.02 m/s, turn 0.3 rad/s), where the foot-gap limit never acts
-/// twice in a row, so that the whole walk is compared.
-pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors), String> {
+/// side 0.02 m/s, turn 0.3 rad/s), compared over the whole walk, the
+/// plans in which the foot-gap limit acts included (unlike [`run`]'s
+/// cases): it acts now and then in such a walk (returned as the third
+/// value), and the drift says what that does to a long walk.
+pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), String> {
     let config = x::Config::drake();
     let mut rng = Rng::new(seed);
     let per = u32::from(
@@ -383,14 +391,12 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors), String> {
         left -= n;
     }
     let case = Case { config, steps };
+    let pair = Pair::new(case.config)?;
     let mut per_cycle = Errors::default();
     let mut free = Errors::default();
-    let out = run(&case, &mut per_cycle, &mut free)?;
+    let out = run_pair(&pair, &case, &mut per_cycle, &mut free, false)?;
     if let Some(d) = out.desync {
         return Err(format!("drift walk desynchronised: {d}"));
     }
-    if let Some(t) = out.cut {
-        return Err(format!("drift walk left the envelope at tick {t}"));
-    }
-    Ok((free.get(Quantity::ComPosition).max(), free))
+    Ok((free.get(Quantity::ComPosition).max(), free, out.gap_plans))
 }

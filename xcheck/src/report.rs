@@ -57,8 +57,9 @@ pub struct Report {
     pub drake: ClassFigures,
     /// Envelope cases.
     pub envelope: ClassFigures,
-    /// Drift (m) and its cycles.
-    pub drift: (f64, u32),
+    /// Drift (m), its cycles and the plans among them in which the
+    /// foot-gap limit acted.
+    pub drift: (f64, u32, usize),
     /// The budget it was held to.
     pub budget: Budget,
 }
@@ -86,13 +87,13 @@ impl Report {
         let envelope = class(cases_per_class, 2_000_000, false, &bar)?;
         bar.set_message("drift");
         let cycles = budget.drift.cycles;
-        let (drift, _) = cases::drift(cycles, 7)?;
+        let (drift, _, gaps) = cases::drift(cycles, 7)?;
         bar.inc(1);
         bar.finish_and_clear();
         Ok(Report {
             drake,
             envelope,
-            drift: (drift, cycles),
+            drift: (drift, cycles, gaps),
             budget,
         })
     }
@@ -148,7 +149,7 @@ impl Report {
         let _ = writeln!(s, "# gait-fixed against gait-f64\n");
         let _ = writeln!(
             s,
-            "{} cases per class ({} and {} free-running comparisons cut at a sustained foot-gap limit); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s). The envelope's figures are divided by each configuration's amplification g = e^(wT/2)^2 (w g for velocities; see xcheck/src/cases.rs): they are LSB per unit of g.\n",
+            "{} cases per class ({} and {} free-running comparisons cut at the first foot-gap plan); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s). The envelope's figures are divided by each configuration's amplification g = e^(wT/2)^2 (w g for velocities; see xcheck/src/cases.rs): they are LSB per unit of g.\n",
             self.drake.cases, self.drake.cut, self.envelope.cut
         );
         let _ = writeln!(s, "| class | kind | quantity | max | max LSB | p99 LSB | mean LSB | budget LSB | result | worst case |");
@@ -176,11 +177,11 @@ impl Report {
                 );
             }
         }
-        let (d, c) = self.drift;
+        let (d, c, gaps) = self.drift;
         let ok = d <= self.budget.drift.max_m;
         let _ = writeln!(
             s,
-            "\nDrift: the Drake robot's COM in the two engines differs by at most {:.4} mm over {c} cycles (budget {:.3} mm): {}.",
+            "\nDrift: the Drake robot's COM in the two engines differs by at most {:.4} mm over {c} cycles, {gaps} of them foot-gap plans (budget {:.3} mm): {}.",
             d * 1000.0,
             self.budget.drift.max_m * 1000.0,
             if ok { "pass" } else { "FAIL" }
@@ -217,7 +218,7 @@ impl Report {
                 "drake": { "per_cycle": stat(&self.drake.per_cycle), "free_running": stat(&self.drake.free_running), "cases": self.drake.cases },
                 "envelope": { "per_cycle": stat(&self.envelope.per_cycle), "free_running": stat(&self.envelope.free_running), "cases": self.envelope.cases },
             },
-            "drift": { "cycles": self.drift.1, "max_m": self.drift.0, "budget_m": self.budget.drift.max_m },
+            "drift": { "cycles": self.drift.1, "gap_plans": self.drift.2, "max_m": self.drift.0, "budget_m": self.budget.drift.max_m },
             "pass": self.passes(),
         })
     }
