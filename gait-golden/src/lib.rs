@@ -10,6 +10,7 @@
 //! these lines; equal text means equal bits.
 #![no_std]
 
+pub mod products;
 #[cfg(feature = "f64")]
 pub mod reference;
 

@@ -37,39 +37,25 @@ mod marker {
     pub const MUL_END: u64 = 8;
 }
 
-/// Products the firmware checks and times (its `PRODUCTS`).
-pub const PRODUCTS: usize = 64;
+/// Q16.16 multiplies the firmware times.
+pub const PRODUCTS: usize = gait_golden::products::TIMED;
 
-/// The firmware's product operands: edge values, then its LCG.
-pub fn product_operands() -> Vec<i32> {
-    let edges = [
-        i32::MIN,
-        i32::MAX,
-        -1,
-        1,
-        0x8000,
-        -0x8000,
-        0xFFFF,
-        -0x1_0000,
-    ];
-    let mut x = 0x2545_F491u32;
-    (0..=PRODUCTS)
-        .map(|k| {
-            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            edges.get(k).copied().unwrap_or((x as i32) >> (x % 16))
-        })
-        .collect()
-}
-
-/// The `M` lines the firmware must print: each product, exact.
+/// The `M` lines the firmware must print: each sum of
+/// `gait_golden::products`, computed here with the `i64` product.
 pub fn product_lines() -> String {
-    let v = product_operands();
-    v.windows(2)
-        .map(|w| {
-            let p = i64::from(w[0]) * i64::from(w[1]);
-            format!("M {:08x} {:08x}\n", (p >> 32) as u32, p as u32)
-        })
-        .collect()
+    use gait_golden::products::{edge_accumulator, timed_operands, EDGES};
+    let line = |p: i64| format!("M {:08x} {:08x}\n", (p >> 32) as u32, p as u32);
+    let edges = EDGES.iter().flat_map(|&a| {
+        EDGES
+            .iter()
+            .map(move |&b| edge_accumulator(a, b).wrapping_add(i64::from(a) * i64::from(b)))
+    });
+    let timed = timed_operands();
+    let timed: Vec<i64> = timed
+        .windows(2)
+        .map(|w| i64::from(w[0]) * i64::from(w[1]))
+        .collect();
+    edges.chain(timed).map(line).collect()
 }
 
 /// Cycle counts of one run.

@@ -44,16 +44,13 @@ mod marker {
     /// After it.
     pub const TICK_END: u8 = 4;
     #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
-    /// Before `PRODUCTS` calls of the engine's Q16.16 multiply.
+    /// Before `gait_golden::products::TIMED` calls of the engine's Q16.16
+    /// multiply.
     pub const MUL_START: u8 = 7;
     #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
     /// After them.
     pub const MUL_END: u8 = 8;
 }
-
-/// Products in the multiply check and its timing.
-#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
-const PRODUCTS: usize = 64;
 
 struct Uart;
 
@@ -121,13 +118,26 @@ fn run(out: &mut Uart) -> fmt::Result {
     use gait_fixed::{Command, Walker};
     let mut w = Walker::new(&gait_golden::GAIT);
     let fwd = core::hint::black_box(I16F16::from_bits(0x2000));
-    if w.command(Command::new(fwd, I16F16::ZERO, I16F16::ZERO)).is_err() || w.start().is_err() {
+    if w.command(Command::new(fwd, I16F16::ZERO, I16F16::ZERO))
+        .is_err()
+        || w.start().is_err()
+    {
         return out.write_str("# refused\n");
     }
     for _ in 0..1000 {
         let s = w.tick().sample;
         let (l, r) = (s.left, s.right);
-        servos([l.position.x, l.position.y, l.z, r.position.x, r.position.y, r.z].map(I16F16::to_bits));
+        servos(
+            [
+                l.position.x,
+                l.position.y,
+                l.z,
+                r.position.x,
+                r.position.y,
+                r.z,
+            ]
+            .map(I16F16::to_bits),
+        );
     }
     out.write_str("# end\n")
 }
@@ -156,27 +166,22 @@ fn run(out: &mut Uart) -> fmt::Result {
     products(out)
 }
 
-/// The operands of the product check: edge values, then an LCG (the host
-/// computes the same list, `xcheck::avr::product_operands`).
-#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
-fn operands() -> [i32; PRODUCTS + 1] {
-    let mut v = [0i32; PRODUCTS + 1];
-    let edges = [i32::MIN, i32::MAX, -1, 1, 0x8000, -0x8000, 0xFFFF, -0x1_0000];
-    let mut x = 0x2545_F491u32;
-    for (k, slot) in v.iter_mut().enumerate() {
-        x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-        *slot = edges.get(k).copied().unwrap_or((x as i32) >> (x % 16));
-    }
-    v
-}
-
-/// Writes `M` lines, the 64-bit sums `mac(0, v[k], v[k + 1])` as two
-/// words each, then times `PRODUCTS` Q16.16 multiplies (`math::mul`,
-/// rounded to nearest) between markers.
+/// Writes `M` lines, the 64-bit sums of `mac` over the operands of
+/// `gait_golden::products` (every pair of edges on its accumulator, then
+/// each timed pair on 0) as two words each, then times `TIMED` Q16.16
+/// multiplies (`math::mul`, rounded to nearest) between markers.
 #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
 fn products(out: &mut Uart) -> fmt::Result {
     use fixed::types::I16F16;
-    let v = core::hint::black_box(operands());
+    use gait_golden::products::{edge_accumulator, timed_operands, EDGES};
+    let edges = core::hint::black_box(EDGES);
+    for &a in &edges {
+        for &b in &edges {
+            let p = gait_fixed::mac::mac(edge_accumulator(a, b), a, b);
+            gait_golden::write_line(out, 'M', &[(p >> 32) as u32, p as u32])?;
+        }
+    }
+    let v = core::hint::black_box(timed_operands());
     for pair in v.windows(2) {
         let p = gait_fixed::mac::mac(0, pair[0], pair[1]);
         gait_golden::write_line(out, 'M', &[(p >> 32) as u32, p as u32])?;
