@@ -34,17 +34,13 @@ impl ComState {
     }
 }
 
-/// One axis of a cycle: start position and velocity, left and right stance.
-/// Passed by reference (see [`crate::avr`]).
-struct Axis {
-    x0: I16F16,
-    v0: I16F16,
-    l: I16F16,
-    r: I16F16,
-}
-
-fn axis(g: &Gait, j: usize, a: &Axis) -> (I16F16, I16F16) {
-    let Axis { x0, v0, l, r } = *a;
+/// One axis (`y`: the y axis) of [`at`]. The state and stances come by
+/// reference and the axis as a flag: no copy of them is built for the
+/// call, and no argument goes on the stack (see [`crate::avr`]).
+fn axis(g: &Gait, j: usize, start: &ComState, stances: &Stances, y: bool) -> (I16F16, I16F16) {
+    let pick = |v: &Vec2| if y { v.y } else { v.x };
+    let (x0, v0) = (pick(&start.position), pick(&start.velocity));
+    let (l, r) = (pick(&stances.left), pick(&stances.right));
     let t = &g.tables;
     let n = usize::from(g.ticks_per_step);
     let off = sub(x0, l);
@@ -88,26 +84,7 @@ pub struct Stances {
 /// `stances`. `j` past 2n reads as 2n.
 pub fn at(g: &Gait, j: u16, start: &ComState, stances: &Stances) -> ComState {
     let j = usize::from(j.min(g.ticks_per_cycle()));
-    let (p, v, f) = (start.position, start.velocity, stances);
-    let (px, vx) = axis(
-        g,
-        j,
-        &Axis {
-            x0: p.x,
-            v0: v.x,
-            l: f.left.x,
-            r: f.right.x,
-        },
-    );
-    let (py, vy) = axis(
-        g,
-        j,
-        &Axis {
-            x0: p.y,
-            v0: v.y,
-            l: f.left.y,
-            r: f.right.y,
-        },
-    );
+    let (px, vx) = axis(g, j, start, stances, false);
+    let (py, vy) = axis(g, j, start, stances, true);
     ComState::new(Vec2::new(px, py), Vec2::new(vx, vy))
 }
