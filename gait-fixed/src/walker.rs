@@ -103,9 +103,9 @@ impl core::fmt::Display for WalkError {
 }
 
 /// What the walker keeps of a plan: what its ticks and the next plan need.
-/// The plan's mid and end states are recomputed when needed (the same 12
-/// products `plan_cycle` used, so the same bits), its waypoint and end
-/// velocity are not kept: this keeps the walker under 256 bytes.
+/// The plan's mid state, waypoint and end velocity are not kept, and its
+/// end state only once, for the cycle the next plan starts from
+/// (`Walker::end`): this keeps the walker under 256 bytes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct Cycle {
     cycle: u32,
@@ -132,11 +132,6 @@ impl Cycle {
         }
     }
 
-    /// The COM state at the cycle's end (2.3.3)-(2.3.4).
-    fn end(&self, g: &Gait) -> ComState {
-        pendulum::at(g, g.ticks_per_cycle(), &self.start, &self.stances())
-    }
-
     fn stances(&self) -> Stances {
         Stances {
             left: self.left.position,
@@ -144,11 +139,11 @@ impl Cycle {
         }
     }
 
-    /// As [`Plan::successor`].
-    fn successor(&self, g: &Gait) -> CycleStart {
+    /// As [`Plan::successor`], from the cycle's end state `end`.
+    fn successor(&self, end: ComState) -> CycleStart {
         CycleStart {
             cycle: self.cycle.wrapping_add(1),
-            state: self.end(g),
+            state: end,
             yaw: self.yaw_start.offset(self.turn),
             command: self.command,
             right: self.right,
@@ -192,8 +187,17 @@ pub struct Walker<'g> {
     mode: Mode,
     stopping: bool,
     stance: Stance,
-    current: Cycle,
-    next: Cycle,
+    /// The cycle being walked and the one planned to follow it, as
+    /// `cycles[now]` and the other: a new cycle begins by flipping `now`,
+    /// not by copying the 84-byte cycle (on AVR that copy was 1,400 cycles
+    /// of the tick that ends a cycle).
+    cycles: [Cycle; 2],
+    now: bool,
+    /// The end state (2.3.3)-(2.3.4) of the last cycle planned: the next
+    /// plan's start, or the stance a stop ends in. Kept from the plan
+    /// rather than recomputed from the cycle (12 products per plan, 1,000
+    /// cycles of the tick that ends a stop on AVR).
+    end: ComState,
     previous_right: Pose,
     target: Command,
 }
@@ -236,10 +240,30 @@ impl<'g> Walker<'g> {
                 right,
                 com: position,
             },
-            current: idle,
-            next: idle,
+            cycles: [idle, idle],
+            now: false,
+            end: idle.start,
             previous_right: right,
             target: Command::ZERO,
+        }
+    }
+
+    /// The cycle being walked.
+    fn current(&self) -> &Cycle {
+        if self.now {
+            &self.cycles[1]
+        } else {
+            &self.cycles[0]
+        }
+    }
+
+    /// The cycle planned to follow it (planned at the current cycle's
+    /// first tick; before that, an older one).
+    fn next(&self) -> &Cycle {
+        if self.now {
+            &self.cycles[0]
+        } else {
+            &self.cycles[1]
         }
     }
 
@@ -310,9 +334,10 @@ impl<'g> Walker<'g> {
         let next_fresh = self.step > 0;
         match self.mode {
             Mode::Standing => false,
-            Mode::Starting => next_fresh && self.next.final_left.is_some(),
+            Mode::Starting => next_fresh && self.next().final_left.is_some(),
             Mode::Cycling => {
-                self.current.final_left.is_some() || (next_fresh && self.next.final_left.is_some())
+                self.current().final_left.is_some()
+                    || (next_fresh && self.next().final_left.is_some())
             }
         }
     }
@@ -321,7 +346,7 @@ impl<'g> Walker<'g> {
         let heading = self.stance.right.yaw;
         let across = Unit::of(heading).left();
         CycleStart {
-            cycle: self.current.cycle.wrapping_add(1),
+            cycle: self.current().cycle.wrapping_add(1),
             state: ComState::new(
                 self.stance.com,
                 Vec2::of_unit(across, self.gait.lateral_speed),
@@ -337,8 +362,8 @@ impl<'g> Walker<'g> {
     pub fn planning_input(&self) -> Option<CycleStart> {
         match self.mode {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
-            Mode::Cycling if self.step == 0 && self.current.final_left.is_none() => {
-                Some(self.current.successor(self.gait))
+            Mode::Cycling if self.step == 0 && self.current().final_left.is_none() => {
+                Some(self.current().successor(self.end))
             }
             _ => None,
         }
@@ -354,23 +379,41 @@ impl<'g> Walker<'g> {
         // Two arms, so that a tick that does not plan builds no plan to
         // move: on AVR, copying the 132-byte Option<Plan> made memcpy 36%
         // of a tick (the ATmega2560 tick median fell 10,009 -> 6,499 cycles).
+        // The sample is built in the Tick returned: bound to a local first,
+        // it was copied out (a 74-byte memcpy, 19% of the AVR ticks).
         match self.planning_input() {
             Some(from) => {
-                let plan = plan_cycle(self.gait, &from, self.target, self.stopping);
-                self.next = Cycle::of(&plan);
-                let sample = self.sample();
-                self.advance();
-                Tick {
-                    sample,
+                let plan = self.plan_next(&from);
+                let tick = Tick {
+                    sample: self.sample(),
                     plan: Some(plan),
-                }
+                };
+                self.advance();
+                tick
             }
             None => {
-                let sample = self.sample();
+                let tick = Tick {
+                    sample: self.sample(),
+                    plan: None,
+                };
                 self.advance();
-                Tick { sample, plan: None }
+                tick
             }
         }
+    }
+
+    /// Plans the cycle after the current one and keeps it as the next.
+    #[inline(never)]
+    fn plan_next(&mut self, from: &CycleStart) -> Plan {
+        let plan = plan_cycle(self.gait, from, self.target, self.stopping);
+        let next = Cycle::of(&plan);
+        self.end = plan.end;
+        if self.now {
+            self.cycles[0] = next;
+        } else {
+            self.cycles[1] = next;
+        }
+        plan
     }
 
     fn advance(&mut self) {
@@ -383,25 +426,25 @@ impl<'g> Walker<'g> {
             return;
         }
         self.step = 0;
-        match (self.mode, self.current.final_left) {
+        match (self.mode, self.current().final_left) {
             (Mode::Starting, _) => {
                 self.previous_right = self.stance.right;
-                self.current = self.next;
+                self.now = !self.now;
                 self.mode = Mode::Cycling;
             }
             (_, Some(left)) => {
                 self.stance = Stance {
                     left,
-                    right: self.current.right,
-                    com: self.current.end(self.gait).position,
+                    right: self.current().right,
+                    com: self.end.position,
                 };
                 self.mode = Mode::Standing;
                 self.stopping = false;
                 self.target = Command::ZERO;
             }
             _ => {
-                self.previous_right = self.current.right;
-                self.current = self.next;
+                self.previous_right = self.current().right;
+                self.now = !self.now;
             }
         }
     }
@@ -442,7 +485,7 @@ impl<'g> Walker<'g> {
         sample.zmp = com.plus(Vec2::of_unit(across, lat.zmp));
         sample.zmp_point_mass = com.plus(Vec2::of_unit(across, lat.zmp_point_mass));
         if let Some((b, z)) = start::left_swing(g, self.step) {
-            sample.left = swing::foot(&self.stance.left, &self.next.left, b, z);
+            sample.left = swing::foot(&self.stance.left, &self.next().left, b, z);
             sample.support = Support::Right;
         }
         sample
@@ -451,7 +494,7 @@ impl<'g> Walker<'g> {
     fn cycle_sample(&self) -> Sample {
         let g = self.gait;
         let n = g.ticks_per_step;
-        let p = &self.current;
+        let p = self.current();
         let first_half = self.step < n;
         let i = usize::from(if first_half { self.step } else { self.step - n });
         let (b, z) = (g.tables.blend[i], g.tables.height[i]);
@@ -479,10 +522,15 @@ impl<'g> Walker<'g> {
         } else {
             let landing = match &p.final_left {
                 Some(f) => f,
-                None => &self.next.left,
+                None => &self.next().left,
             };
             s.left = swing::foot(&p.left, landing, b, z);
         }
         s
     }
 }
+
+// The walker's state fits 256 bytes on every target (the budget for
+// a chip with a few KB of RAM): 248 bytes with 4-byte pointers, measured on
+// the chips by `cargo xcheck report --targets`.
+const _: () = assert!(core::mem::size_of::<Walker<'static>>() <= 256);
