@@ -35,6 +35,8 @@ mod marker {
     pub const EMPTY_END: u64 = 6;
     pub const MUL_START: u64 = 7;
     pub const MUL_END: u64 = 8;
+    pub const PLANNING_TICK_START: u64 = 9;
+    pub const PLANNING_TICK_END: u64 = 10;
 }
 
 /// Q16.16 multiplies the firmware times.
@@ -65,6 +67,9 @@ pub struct Cycles {
     pub plans: Vec<u64>,
     /// Per tick that does not plan, in order.
     pub ticks: Vec<u64>,
+    /// Per whole tick that plans (`Walker::tick`), in order; the fixed
+    /// firmware only.
+    pub planning_ticks: Vec<u64>,
     /// The span of `PRODUCTS` Q16.16 multiplies, if timed.
     pub products: Option<u64>,
 }
@@ -85,7 +90,8 @@ impl Cycles {
                     marker::PLAN_START
                     | marker::TICK_START
                     | marker::EMPTY_START
-                    | marker::MUL_START,
+                    | marker::MUL_START
+                    | marker::PLANNING_TICK_START,
                     None,
                 ) => {
                     open = Some((v, at));
@@ -93,6 +99,7 @@ impl Cycles {
                 (marker::PLAN_END, Some((marker::PLAN_START, t0)))
                 | (marker::TICK_END, Some((marker::TICK_START, t0)))
                 | (marker::MUL_END, Some((marker::MUL_START, t0)))
+                | (marker::PLANNING_TICK_END, Some((marker::PLANNING_TICK_START, t0)))
                 | (marker::EMPTY_END, Some((marker::EMPTY_START, t0))) => {
                     if v == marker::EMPTY_END {
                         empty = Some(at - t0);
@@ -110,6 +117,7 @@ impl Cycles {
             match v {
                 marker::PLAN_END => c.plans.push(n),
                 marker::MUL_END => c.products = Some(n),
+                marker::PLANNING_TICK_END => c.planning_ticks.push(n),
                 _ => c.ticks.push(n),
             }
         }
@@ -201,6 +209,9 @@ pub struct Outcome {
     pub plan_cycles: Spread,
     /// Cycles per tick that does not plan on the ATmega2560.
     pub tick_cycles: Spread,
+    /// Cycles per whole tick that plans (`Walker::tick`: planning input,
+    /// plan, sample, step on) on the ATmega2560.
+    pub planning_tick_cycles: Spread,
     /// The slowest plan: scenario, tick, command.
     pub worst_plan: String,
     /// The slowest tick.
@@ -588,6 +599,7 @@ pub fn all() -> Result<Outcome, String> {
         worst_tick: worst(&cycles.ticks, &labels.ticks),
         plan_cycles: Spread::of(cycles.plans),
         tick_cycles: Spread::of(cycles.ticks),
+        planning_tick_cycles: Spread::of(cycles.planning_ticks),
         flash_bytes: (t + d) - (bt + bd),
         ram_bytes: (d + b) - (bd + bb),
         walker_bytes,
@@ -637,11 +649,13 @@ mod tests {
 
     #[test]
     fn markers_pair_up_and_lose_the_marker_cost() {
-        let c =
-            Cycles::parse("5 100\n6 102\n1 200\n2 1202\n3 1300\n4 1352\n7 1400\n8 1502\n").unwrap();
+        let c = Cycles::parse(
+            "5 100\n6 102\n1 200\n2 1202\n9 1210\n10 2412\n3 3000\n4 3052\n7 3100\n8 3202\n",
+        )
+        .unwrap();
         assert_eq!(
-            (c.plans, c.ticks, c.products),
-            (vec![1000], vec![50], Some(100))
+            (c.plans, c.ticks, c.planning_ticks, c.products),
+            (vec![1000], vec![50], vec![1200], Some(100))
         );
         assert!(Cycles::parse("5 1\n6 3\n2 9\n").is_err());
         assert!(Cycles::parse("1 1\n2 3\n").is_err());

@@ -239,7 +239,7 @@ fn spread(s: &crate::targets::Spread) -> Value {
 /// `targets.*` of report.json and its table.
 fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
     let mut m = Map::new();
-    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the feet out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the feet out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\nA plan is `plan_cycle` alone; a tick is a `Walker::tick` that does not plan; a planning tick is a whole `Walker::tick` that plans (planning input, plan, sample, step on: the longest call a robot's control loop makes).\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | planning tick instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for o in all {
         m.insert(
             o.key.into(),
@@ -248,6 +248,7 @@ fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
                 "vectors": o.vectors,
                 "plan_instructions": spread(&o.plan_instructions),
                 "tick_instructions": spread(&o.tick_instructions),
+                "planning_tick_instructions": spread(&o.planning_tick_instructions),
                 "flash_bytes": o.flash_bytes,
                 "ram_bytes": o.ram_bytes,
                 "walker_bytes": o.walker_bytes,
@@ -255,10 +256,14 @@ fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
                 "float_symbols": o.float_symbols,
             }),
         );
-        let (p, t) = (&o.plan_instructions, &o.tick_instructions);
+        let (p, t, pt) = (
+            &o.plan_instructions,
+            &o.tick_instructions,
+            &o.planning_tick_instructions,
+        );
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} / {} / {} | {} / {} / {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} | {} | {} | {} |",
             o.key,
             o.bit_exact,
             o.vectors,
@@ -268,6 +273,9 @@ fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
             t.min,
             t.median,
             t.max,
+            pt.min,
+            pt.median,
+            pt.max,
             o.flash_bytes,
             o.ram_bytes,
             o.walker_bytes,
@@ -287,6 +295,7 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
         "vectors": o.vectors,
         "plan_cycles": spread(&o.plan_cycles),
         "tick_cycles": spread(&o.tick_cycles),
+        "planning_tick_cycles": spread(&o.planning_tick_cycles),
         "mul_cycles": o.mul_cycles,
         "worst_plan": o.worst_plan,
         "worst_tick": o.worst_tick,
@@ -345,7 +354,11 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
     ));
     let _ = write!(
         md,
-        "\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
+        "\nA whole tick that plans (`Walker::tick`: planning input, plan, sample, step on) on the {}: {} / {} / {} cycles (min / median / max).\n\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
+        crate::avr::CHIP,
+        o.planning_tick_cycles.min,
+        o.planning_tick_cycles.median,
+        o.planning_tick_cycles.max,
         crate::avr::PRODUCTS,
         o.mul_cycles,
         o.worst_plan,
@@ -379,10 +392,11 @@ pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
         md.push_str(&table);
         let avr = crate::avr::all()?;
         println!(
-            "targets: avr bit_exact={} plan {:?} tick {:?} cycles; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
+            "targets: avr bit_exact={} plan {:?} tick {:?} planning tick {:?} cycles; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
             avr.bit_exact,
             avr.plan_cycles,
             avr.tick_cycles,
+            avr.planning_tick_cycles,
             crate::avr::PEER_CHIP,
             avr.peer.f64_plan_cycles,
             avr.peer.f64_tick_cycles,

@@ -79,6 +79,9 @@ pub struct Outcome {
     pub plan_instructions: Spread,
     /// Instructions per tick that does not plan.
     pub tick_instructions: Spread,
+    /// Instructions per whole tick that plans (`Walker::tick`: planning
+    /// input, plan, sample, step on).
+    pub planning_tick_instructions: Spread,
     /// Flash of the engine: the `embed` firmware (walks as a robot's
     /// would) minus the baseline (the same I/O, no engine), text + data.
     pub flash_bytes: i64,
@@ -209,7 +212,7 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
     let (want, vectors) = expected()?;
     let text = String::from_utf8_lossy(&q.stdout);
     let mut got = String::new();
-    let (mut plans, mut ticks) = (Vec::new(), Vec::new());
+    let (mut plans, mut ticks, mut planning) = (Vec::new(), Vec::new(), Vec::new());
     let (mut calibration, mut on_chip) = ((0u64, 1u64), (0, 0));
     for l in text.lines() {
         let f: Vec<&str> = l.split(' ').collect();
@@ -219,6 +222,7 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
             (Some("C"), Some("sizes")) => on_chip = (num(2), num(3)),
             (Some("C"), Some("plan")) => plans.push(num(2)),
             (Some("C"), Some("tick")) => ticks.push(num(2)),
+            (Some("C"), Some("planning-tick")) => planning.push(num(2)),
             (Some("C"), _) => {}
             _ => {
                 got.push_str(l);
@@ -243,6 +247,7 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
         float_symbols,
         plan_instructions: to_instr(plans),
         tick_instructions: to_instr(ticks),
+        planning_tick_instructions: to_instr(planning),
         flash_bytes: (t + d) - (bt + bd),
         ram_bytes: (d + bss) - (bd + bb),
         walker_bytes: on_chip.0,
@@ -256,13 +261,14 @@ pub fn cortex_m_all() -> Result<Vec<Outcome>, String> {
     for b in &BOARDS {
         let o = board(b)?;
         println!(
-            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} instructions, engine flash {} B, RAM {} B, walker {} B",
+            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} instructions, engine flash {} B, RAM {} B, walker {} B",
             o.key,
             o.bit_exact,
             o.vectors,
             o.float_symbols.len(),
             o.plan_instructions,
             o.tick_instructions,
+            o.planning_tick_instructions,
             o.flash_bytes,
             o.ram_bytes,
             o.walker_bytes

@@ -44,6 +44,13 @@ mod marker {
     /// After it.
     pub const TICK_END: u8 = 4;
     #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+    /// Before a whole tick that plans (`Walker::tick`: the plan, the
+    /// sample and the step on).
+    pub const PLANNING_TICK_START: u8 = 9;
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+    /// After it.
+    pub const PLANNING_TICK_END: u8 = 10;
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
     /// Before `gait_golden::products::TIMED` calls of the engine's Q16.16
     /// multiply.
     pub const MUL_START: u8 = 7;
@@ -243,7 +250,10 @@ fn timed_fixed(gait: &gait_fixed::Gait, s: &gait_golden::Scenario) {
                     let p = plan_fixed(gait, &from, &target, stopping);
                     mark(marker::PLAN_END);
                     core::hint::black_box(&p);
-                    core::hint::black_box(&w.tick());
+                    mark(marker::PLANNING_TICK_START);
+                    let t = w.tick();
+                    mark(marker::PLANNING_TICK_END);
+                    core::hint::black_box(&t);
                 }
                 None => {
                     mark(marker::TICK_START);

@@ -35,14 +35,21 @@ impl Write for Host {
 
 impl Host {
     fn flush(&mut self) -> fmt::Result {
-        let r = self.out.write_all(&self.buf[..self.len]).map_err(|_| fmt::Error);
+        let r = self
+            .out
+            .write_all(&self.buf[..self.len])
+            .map_err(|_| fmt::Error);
         self.len = 0;
         r
     }
 }
 
 fn exit(ok: bool) -> ! {
-    debug::exit(if ok { debug::EXIT_SUCCESS } else { debug::EXIT_FAILURE });
+    debug::exit(if ok {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
     loop {
         cortex_m::asm::nop();
     }
@@ -51,7 +58,11 @@ fn exit(ok: bool) -> ! {
 #[entry]
 fn main() -> ! {
     let Ok(out) = hio::hstdout() else { exit(false) };
-    let mut host = Host { out, buf: [0; 320], len: 0 };
+    let mut host = Host {
+        out,
+        buf: [0; 320],
+        len: 0,
+    };
     let ok = run(&mut host).is_ok();
     let _ = host.flush();
     exit(ok)
@@ -75,7 +86,8 @@ fn run(host: &mut Host) -> fmt::Result {
 /// SysTick, free-running down-counter over its full 24 bits.
 fn systick() -> cortex_m::peripheral::SYST {
     let mut p = cortex_m::Peripherals::take().unwrap_or_else(|| exit(false));
-    p.SYST.set_clock_source(cortex_m::peripheral::syst::SystClkSource::Core);
+    p.SYST
+        .set_clock_source(cortex_m::peripheral::syst::SystClkSource::Core);
     p.SYST.set_reload(0x00FF_FFFF);
     p.SYST.clear_current();
     p.SYST.enable_counter();
@@ -113,7 +125,12 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     let b = elapsed(t);
     line(host, "calibrate", b.wrapping_sub(a), Some(4000))?;
     let walker = core::mem::size_of::<gait_fixed::Walker>() as u32;
-    line(host, "sizes", walker, Some(core::mem::size_of::<gait_fixed::Gait>() as u32))?;
+    line(
+        host,
+        "sizes",
+        walker,
+        Some(core::mem::size_of::<gait_fixed::Gait>() as u32),
+    )?;
     for s in &gait_golden::SCENARIOS {
         let mut w = gait_fixed::Walker::new(gait);
         for seg in s.segments {
@@ -140,6 +157,8 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
                 core::hint::black_box(out);
                 if planning.is_none() {
                     line(host, "tick", n, None)?;
+                } else {
+                    line(host, "planning-tick", n, None)?;
                 }
             }
         }
@@ -189,13 +208,23 @@ fn run(host: &mut Host) -> fmt::Result {
     use gait_fixed::{Command, Walker};
     let mut w = Walker::new(&gait_golden::GAIT);
     let fwd = core::hint::black_box(I16F16::from_bits(0x2000));
-    if w.command(Command::new(fwd, I16F16::ZERO, I16F16::ZERO)).is_err() || w.start().is_err() {
+    if w.command(Command::new(fwd, I16F16::ZERO, I16F16::ZERO))
+        .is_err()
+        || w.start().is_err()
+    {
         return host.write_str("# refused\n");
     }
     for _ in 0..1000 {
         let s = w.tick().sample;
         let (l, r) = (s.left, s.right);
-        core::hint::black_box([l.position.x, l.position.y, l.z, r.position.x, r.position.y, r.z]);
+        core::hint::black_box([
+            l.position.x,
+            l.position.y,
+            l.z,
+            r.position.x,
+            r.position.y,
+            r.z,
+        ]);
     }
     host.write_str("# end\n")
 }
