@@ -7,12 +7,12 @@
 use crate::command::Command;
 use crate::config::Gait;
 use crate::math::{add, mul};
-use crate::trig::Angle;
 use crate::vec2::{Unit, Vec2};
 
-/// The end velocity in the world frame.
-pub fn world(gait: &Gait, command: Command, yaw_end: Angle) -> Vec2 {
+/// The end velocity in the world frame; `end` is the unit vector of the
+/// yaw at the cycle's end.
+pub fn world(gait: &Gait, command: Command, end: Unit) -> Vec2 {
     let forward = mul(gait.forward_gain, command.forward);
     let lateral = add(gait.lateral_speed, command.side);
-    Vec2::new(forward, lateral).rotated(Unit::of(yaw_end))
+    Vec2::new(forward, lateral).rotated(end)
 }

@@ -4,8 +4,9 @@
 //!
 //! All work is in the cycle's local frame (relative to the COM at its
 //! start), then moved to the world with saturating additions.
-//! Per plan: four sine/cosine pairs, one sinc, no division; `cargo xcheck
-//! report --targets` counts its cycles and instructions on each chip.
+//! Per plan: four sine/cosine pairs (one when the cycle does not turn),
+//! one sinc, no division; `cargo xcheck report --targets` counts its
+//! cycles and instructions on each chip.
 
 use crate::command::Command;
 use crate::config::Gait;
@@ -135,16 +136,34 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let turn = turn_units(command.turn, gait.turn_units_per_rate);
     let (yaw_left, yaw_right) = yaw::stance(from.yaw, turn, c.yaw_split);
     let yaw_end = from.yaw.offset(turn);
-    let (heading_left, heading_right) = (Unit::of(yaw_left), Unit::of(yaw_right));
+    // The four headings share their sine and cosine where they are the
+    // same angle (the same bits: a unit vector is a function of its
+    // angle): both stances with the Half split, all four when the cycle
+    // does not turn.
+    let heading_left = Unit::of(yaw_left);
+    let heading_right = if yaw_right == yaw_left {
+        heading_left
+    } else {
+        Unit::of(yaw_right)
+    };
     let (across_left, across_right) = (heading_left.left(), heading_right.left());
     let offset = Vec2::of_unit(across_right, c.foot_separation / 2);
     let k = &gait.feet;
     let (chord, end_velocity) = if stop {
         (Vec2::ZERO, Vec2::ZERO)
     } else {
+        // Without a turn, the chord and the end share the stances' heading.
+        let (dir, end) = if turn == 0 {
+            (heading_left, heading_left)
+        } else {
+            (
+                Unit::of(waypoint::chord_yaw(from.yaw, turn)),
+                Unit::of(yaw_end),
+            )
+        };
         (
-            waypoint::chord(c.cycle_time, from.yaw, command, turn),
-            end_velocity::world(gait, command, yaw_end),
+            waypoint::chord(c.cycle_time, dir, command, turn),
+            end_velocity::world(gait, command, end),
         )
     };
     let local_left = if stop {

@@ -18,11 +18,19 @@ use fixed::types::{I16F16, I2F30};
 /// 2 pi in Q4.28, for angle units to radians in Q2.30.
 const TWO_PI_Q28: i64 = 1_686_629_713;
 
-/// The displacement of the COM over one cycle of `period` from heading
-/// `yaw` with `command`, whose turn is `turn` angle units.
-pub fn chord(period: I16F16, yaw: Angle, command: Command, turn: i32) -> Vec2 {
+/// The heading of the chord from heading `yaw` over a turn of `turn`
+/// angle units: a1 + theta/2.
+pub fn chord_yaw(yaw: Angle, turn: i32) -> Angle {
+    yaw.offset(turn / 2)
+}
+
+/// The displacement of the COM over one cycle of `period` with `command`,
+/// whose turn is `turn` angle units, along `dir`, the unit vector of
+/// [`chord_yaw`]. Always inlined (one caller): its 28 bytes of arguments
+/// would not fit AVR's argument registers ([`crate::avr`]).
+#[inline(always)]
+pub fn chord(period: I16F16, dir: Unit, command: Command, turn: i32) -> Vec2 {
     let half = turn / 2;
-    let dir = Unit::of(yaw.offset(half));
     // half turn in radians, Q2.30: units * 2 pi / 2^32 * 2^30.
     let x = mac(0, half, TWO_PI_Q28 as i32) >> 30;
     let s = sinc(I2F30::from_bits(x as i32));
