@@ -37,10 +37,17 @@ impl ComState {
 /// One axis (`y`: the y axis) of [`at`]. The state and stances come by
 /// reference and the axis as a flag: no copy of them is built for the
 /// call, and no argument goes on the stack (see [`crate::avr`]).
-fn axis(g: &Gait, j: usize, start: &ComState, stances: &Stances, y: bool) -> (I16F16, I16F16) {
+fn axis(
+    g: &Gait,
+    j: usize,
+    start: &ComState,
+    left: &Vec2,
+    right: &Vec2,
+    y: bool,
+) -> (I16F16, I16F16) {
     let pick = |v: &Vec2| if y { v.y } else { v.x };
     let (x0, v0) = (pick(&start.position), pick(&start.velocity));
-    let (l, r) = (pick(&stances.left), pick(&stances.right));
+    let (l, r) = (pick(left), pick(right));
     let t = &g.tables;
     let n = usize::from(g.ticks_per_step);
     let off = sub(x0, l);
@@ -71,20 +78,14 @@ fn axis(g: &Gait, j: usize, start: &ComState, stances: &Stances, y: bool) -> (I1
     }
 }
 
-/// The stances of a cycle: left (first step), right (second step).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct Stances {
-    /// Left stance position.
-    pub left: Vec2,
-    /// Right stance position.
-    pub right: Vec2,
-}
-
-/// The COM at tick `j` (0..=2n) of a cycle that starts at `start` on
-/// `stances`. `j` past 2n reads as 2n.
-pub fn at(g: &Gait, j: u16, start: &ComState, stances: &Stances) -> ComState {
+/// The COM at tick `j` (0..=2n) of a cycle that starts at `start` on the
+/// stances `left` (first step) and `right` (second step). `j` past 2n
+/// reads as 2n. The stances come as two references, not a struct: the
+/// walker keeps them inside its feet's poses, and a struct would be a copy
+/// per tick.
+pub fn at(g: &Gait, j: u16, start: &ComState, left: &Vec2, right: &Vec2) -> ComState {
     let j = usize::from(j.min(g.ticks_per_cycle()));
-    let (px, vx) = axis(g, j, start, stances, false);
-    let (py, vy) = axis(g, j, start, stances, true);
+    let (px, vx) = axis(g, j, start, left, right, false);
+    let (py, vy) = axis(g, j, start, left, right, true);
     ComState::new(Vec2::new(px, py), Vec2::new(vx, vy))
 }

@@ -11,7 +11,7 @@
 use crate::command::Command;
 use crate::config::Gait;
 use crate::limits::{self, Limits};
-use crate::pendulum::{self, ComState, Stances};
+use crate::pendulum::{self, ComState};
 use crate::trig::{turn_units, Angle};
 use crate::vec2::{Unit, Vec2};
 use crate::{end_velocity, foot_solve, waypoint, yaw, zmp};
@@ -190,9 +190,8 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     );
     let right = mirrored.negated();
     let n = gait.ticks_per_step;
-    let stances = Stances { left, right };
-    let mid = pendulum::at(gait, n, &start, &stances);
-    let end = pendulum::at(gait, 2 * n, &start, &stances);
+    let mid = pendulum::at(gait, n, &start, &left, &right);
+    let end = pendulum::at(gait, 2 * n, &start, &left, &right);
     // Written out, not a closure: with its 32 bytes of vectors a closure
     // that stays a call would take stack arguments on AVR (crate::avr).
     let ok = zmp::on_foot(gait, start.position.minus(left), heading_left)

@@ -4,7 +4,7 @@
 
 use crate::command::Command;
 use crate::config::Gait;
-use crate::pendulum::{self, ComState, Stances};
+use crate::pendulum::{self, ComState};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
 use crate::swing::{self, Foot};
 use crate::trig::Angle;
@@ -129,13 +129,6 @@ impl Cycle {
             left: p.left,
             right: p.right,
             final_left: p.final_left,
-        }
-    }
-
-    fn stances(&self) -> Stances {
-        Stances {
-            left: self.left.position,
-            right: self.right.position,
         }
     }
 
@@ -498,7 +491,7 @@ impl<'g> Walker<'g> {
         let first_half = self.step < n;
         let i = usize::from(if first_half { self.step } else { self.step - n });
         let (b, z) = (g.tables.blend[i], g.tables.height[i]);
-        let com = pendulum::at(g, self.step, &p.start, &p.stances());
+        let com = pendulum::at(g, self.step, &p.start, &p.left.position, &p.right.position);
         let stance = if first_half { &p.left } else { &p.right };
         // Built in place, field by field: on AVR, moving whole feet and
         // poses through temporaries cost a memcpy call each.

@@ -65,9 +65,9 @@ fn math(c: &mut Criterion) {
     });
     let g = gait_fixed::Config::drake().validate().unwrap();
     let s = gait_fixed::ComState::default();
-    let f = gait_fixed::pendulum::Stances::default();
+    let f = gait_fixed::Vec2::default();
     c.bench_function("pendulum::at (tables)", |b| {
-        b.iter(|| gait_fixed::pendulum::at(&g, black_box(13), &s, &f))
+        b.iter(|| gait_fixed::pendulum::at(&g, black_box(13), &s, &f, &f))
     });
 }
 

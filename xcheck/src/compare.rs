@@ -255,11 +255,13 @@ pub fn cycle(
     for j in 0..2 * n {
         let first = j < n;
         let i = if first { j } else { j - n };
-        let stances = x::pendulum::Stances {
-            left: px.left.position,
-            right: px.right.position,
-        };
-        let comx = convert::com(x::pendulum::at(g, j, &px.start, &stances));
+        let comx = convert::com(x::pendulum::at(
+            g,
+            j,
+            &px.start,
+            &px.left.position,
+            &px.right.position,
+        ));
         let t = f64::from(i) * rg.tick();
         let (base, stance) = if first {
             (pr.start, pr.left)
