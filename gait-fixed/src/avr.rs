@@ -1,7 +1,7 @@
 //! What the AVR toolchain gets wrong, and how the engine avoids it.
 //!
 //! rustc nightly 1.97 (May 2026), whose LLVM AVR backend builds the
-//! firmware, got three things wrong in this crate (two miscompiles and a
+//! firmware, got four things wrong in this crate (three miscompiles and a
 //! trap of inline assembly). The golden vectors
 //! caught each one (`cargo xcheck report --targets` replays them on an
 //! ATmega2560 in simavr and compares every line); each is now avoided, and
@@ -14,8 +14,8 @@
 //!   256 times too large). So every function that may stay a call keeps
 //!   its arguments within the 18 argument registers (r8-r25), counting a
 //!   reference to a struct of one or two fields as those fields (LLVM
-//!   promotes such references to values): per-axis inputs travel as a
-//!   reference to a struct ([`crate::pendulum`]), single-caller helpers
+//!   promotes such references to values): the state and stances reach
+//!   [`crate::pendulum`] by reference, single-caller helpers
 //!   with wide arguments are `#[inline(always)]` ([`crate::foot_solve`]),
 //!   the foot rectangle comes from the [`crate::Gait`]
 //!   ([`crate::zmp::on_foot`]), and no closure takes several vectors
@@ -30,3 +30,8 @@
 //!   (r1 cannot be declared clobbered).
 //!   The AVR product's inputs are `inout` operands, which cannot be r1
 //!   ([`crate::mac`]).
+//! - **The magnitude of an i64.** In the foot check, `d.unsigned_abs() <= r`
+//!   on an exact sum of two products came out false for points on the foot
+//!   (110 of 169 golden plans flagged their ZMP off the foot; the host and
+//!   both Cortex-M builds were right). The check is `d + r <= 2r` in `u64`
+//!   ([`crate::zmp::on_foot`]): no negation, no selection.

@@ -32,6 +32,30 @@ const fn q16(x: W) -> Option<I16F16> {
     x.to_q16()
 }
 
+/// The largest |d| of an exact Q16.16 x Q2.30 sum (d 2^-46 metres along
+/// one side of the foot) with share |d| within half of `side`:
+/// 2 share_bits |d| / 2^62 <= side_bits / 2^16, i.e.
+/// |d| <= side_bits 2^45 / share_bits, floored (d is an integer), and 2^62
+/// at most, which no such sum reaches (no limit: also when the share is 0,
+/// the point-mass ZMP then being the stance); with twice that.
+const fn zmp_reach(side: I16F16, share: I16F16) -> (u64, u64) {
+    let (side, share) = (side.to_bits() as i128, share.to_bits() as i128);
+    let most = 1i128 << 62;
+    let reach = if share <= 0 {
+        most
+    } else {
+        (side << 45) / share
+    };
+    let reach = if reach > most {
+        most
+    } else if reach < 0 {
+        0
+    } else {
+        reach
+    };
+    (reach as u64, 2 * reach as u64)
+}
+
 /// The foot-solve constants (2.3.5)-(2.3.14) in the local frame, see
 /// [`crate::foot_solve`].
 const fn foot_constants(omega: W, ch: W, sh: W) -> Option<FootConstants> {
@@ -293,6 +317,7 @@ pub(crate) const fn derive(c: Config) -> Result<Gait, ConfigError> {
 
     let f = w(c.omega_factor);
     let f2 = t!(f.mul(f), OmegaFactor);
+    let share = t!(q16(t!(one.sub(f2), OmegaFactor)), OmegaFactor);
     let units_per_rate =
         (c.cycle_time.to_bits() as i128 * crate::trig::UNITS_PER_RAD_Q32 as i128 + (1 << 31)) >> 32;
     Ok(Gait {
@@ -306,7 +331,11 @@ pub(crate) const fn derive(c: Config) -> Result<Gait, ConfigError> {
         turn_units_per_rate: units_per_rate as i64,
         forward_gain: t!(q16(forward_gain), CycleTime),
         lateral_speed: t!(q16(lateral_speed), FootSeparation),
-        point_mass_share: t!(q16(t!(one.sub(f2), OmegaFactor)), OmegaFactor),
+        point_mass_share: share,
+        zmp_reach: [
+            zmp_reach(c.foot_length, share),
+            zmp_reach(c.foot_width, share),
+        ],
         factor_sq: t!(q16(f2), OmegaFactor),
         spacing: I16F16::from_bits(spacing),
         start_lift: ((3 * n + 1) / 2) as u16,

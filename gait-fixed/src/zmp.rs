@@ -2,6 +2,9 @@
 //!
 //! On a stance the model ZMP is the foot; the point-mass ZMP is
 //! p + (1 - f^2)(x - p). Method: one product per component. Error: 1/2 LSB.
+//! The foot check compares the exact offset along and across the foot
+//! (two products each, not rounded) with limits from validation: no
+//! rounding at all, so it errs only by the stored share and unit vectors.
 
 use crate::config::Gait;
 use crate::math::{add, mul};
@@ -20,11 +23,13 @@ pub fn point_mass(gait: &Gait, com: Vec2, stance: Vec2) -> Vec2 {
 
 /// Whether the point-mass ZMP of a COM at `offset` from a stance foot of
 /// `gait` whose heading is `heading` lies on that foot:
-/// |share * offset| within half the foot's length and width.
+/// |share * offset| within half the foot's length and width, compared
+/// exactly (`Gait::zmp_reach`).
 pub fn on_foot(gait: &Gait, offset: Vec2, heading: Unit) -> bool {
-    let share = gait.point_mass_share;
-    let (length, width) = (gait.config.foot_length, gait.config.foot_width);
-    let along = mul(share, offset.along(heading)).saturating_abs();
-    let across = mul(share, offset.along(heading.left())).saturating_abs();
-    along.saturating_mul_int(2) <= length && across.saturating_mul_int(2) <= width
+    // -r <= d <= r as one unsigned compare, d + r <= 2r: no negation (for
+    // |d|, LLVM's AVR code picked the wrong value: the golden vectors
+    // caught it), and |d| < 2^62 with r <= 2^62 cannot wrap.
+    let within = |d: i64, (r, span): (u64, u64)| (d as u64).wrapping_add(r) <= span;
+    let [length, width] = gait.zmp_reach;
+    within(offset.along_exact(heading), length) && within(offset.along_exact(heading.left()), width)
 }
