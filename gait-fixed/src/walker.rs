@@ -108,7 +108,6 @@ impl core::fmt::Display for WalkError {
 /// (`Walker::end`): this keeps the walker under 256 bytes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 struct Cycle {
-    cycle: u32,
     command: Command,
     start: ComState,
     yaw_start: Angle,
@@ -121,7 +120,6 @@ struct Cycle {
 impl Cycle {
     fn of(p: &Plan) -> Cycle {
         Cycle {
-            cycle: p.cycle,
             command: p.command,
             start: p.start,
             yaw_start: p.yaw_start,
@@ -132,11 +130,12 @@ impl Cycle {
         }
     }
 
-    /// As [`Plan::successor`], from the cycle's end state `end`.
-    fn successor(&self, end: ComState) -> CycleStart {
+    /// As [`Plan::successor`], for cycle number `cycle` from the cycle's
+    /// end state `end`.
+    fn successor(&self, cycle: u32, end: &ComState) -> CycleStart {
         CycleStart {
-            cycle: self.cycle.wrapping_add(1),
-            state: end,
+            cycle,
+            state: *end,
             yaw: self.yaw_start.offset(self.turn),
             command: self.command,
             right: self.right,
@@ -186,6 +185,13 @@ pub struct Walker<'g> {
     /// of the tick that ends a cycle).
     cycles: [Cycle; 2],
     now: bool,
+    /// The number of the cycle being walked (`cycles[now]`); the next is
+    /// one more.
+    cycle: u32,
+    /// Left of the right foot's heading while starting: set by
+    /// [`Walker::start`], so that no start tick needs a sine and cosine
+    /// (one was the slowest tick on AVR).
+    start_across: Unit,
     /// The end state (2.3.3)-(2.3.4) of the last cycle planned: the next
     /// plan's start, or the stance a stop ends in. Kept from the plan
     /// rather than recomputed from the cycle (12 products per plan, 1,000
@@ -203,7 +209,8 @@ impl<'g> Walker<'g> {
 
     /// A walker standing with its COM above `position`, heading `heading`.
     pub fn standing_at(gait: &'g Gait, position: Vec2, heading: Angle) -> Self {
-        let across = Vec2::of_unit(Unit::of(heading).left(), gait.config.foot_separation / 2);
+        let left_of = Unit::of(heading).left();
+        let across = Vec2::of_unit(left_of, gait.config.foot_separation / 2);
         let left = Pose {
             position: position.plus(across),
             yaw: heading,
@@ -213,7 +220,6 @@ impl<'g> Walker<'g> {
             yaw: heading,
         };
         let idle = Cycle {
-            cycle: 0,
             command: Command::ZERO,
             start: ComState::new(position, Vec2::ZERO),
             yaw_start: heading,
@@ -235,6 +241,8 @@ impl<'g> Walker<'g> {
             },
             cycles: [idle, idle],
             now: false,
+            cycle: 0,
+            start_across: left_of,
             end: idle.start,
             previous_right: right,
             target: Command::ZERO,
@@ -300,6 +308,7 @@ impl<'g> Walker<'g> {
             Mode::Standing => {
                 self.mode = Mode::Starting;
                 self.step = 0;
+                self.start_across = Unit::of(self.stance.right.yaw).left();
                 Ok(())
             }
             _ if !self.stopping => Err(WalkError::AlreadyMoving),
@@ -337,9 +346,9 @@ impl<'g> Walker<'g> {
 
     fn start_successor(&self) -> CycleStart {
         let heading = self.stance.right.yaw;
-        let across = Unit::of(heading).left();
+        let across = self.start_across;
         CycleStart {
-            cycle: self.current().cycle.wrapping_add(1),
+            cycle: self.cycle.wrapping_add(1),
             state: ComState::new(
                 self.stance.com,
                 Vec2::of_unit(across, self.gait.lateral_speed),
@@ -355,9 +364,10 @@ impl<'g> Walker<'g> {
     pub fn planning_input(&self) -> Option<CycleStart> {
         match self.mode {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
-            Mode::Cycling if self.step == 0 && self.current().final_left.is_none() => {
-                Some(self.current().successor(self.end))
-            }
+            Mode::Cycling if self.step == 0 && self.current().final_left.is_none() => Some(
+                self.current()
+                    .successor(self.cycle.wrapping_add(1), &self.end),
+            ),
             _ => None,
         }
     }
@@ -423,6 +433,7 @@ impl<'g> Walker<'g> {
             (Mode::Starting, _) => {
                 self.previous_right = self.stance.right;
                 self.now = !self.now;
+                self.cycle = self.cycle.wrapping_add(1);
                 self.mode = Mode::Cycling;
             }
             (_, Some(left)) => {
@@ -438,6 +449,7 @@ impl<'g> Walker<'g> {
             _ => {
                 self.previous_right = self.current().right;
                 self.now = !self.now;
+                self.cycle = self.cycle.wrapping_add(1);
             }
         }
     }
@@ -468,7 +480,7 @@ impl<'g> Walker<'g> {
     fn start_sample(&self) -> Sample {
         let g = self.gait;
         let lat = start::lateral(g, self.step);
-        let across = Unit::of(self.stance.right.yaw).left();
+        let across = self.start_across;
         let com = self.stance.com;
         let mut sample = self.standing_sample();
         sample.com = ComState::new(
@@ -524,6 +536,6 @@ impl<'g> Walker<'g> {
 }
 
 // The walker's state fits 256 bytes on every target (the budget for
-// a chip with a few KB of RAM): 248 bytes with 4-byte pointers, measured on
+// a chip with a few KB of RAM): 252 bytes with 4-byte pointers, measured on
 // the chips by `cargo xcheck report --targets`.
 const _: () = assert!(core::mem::size_of::<Walker<'static>>() <= 256);
