@@ -33,15 +33,17 @@ const fn q16(x: W) -> Option<I16F16> {
 }
 
 /// The largest |d| of an exact Q16.16 x Q2.30 sum (d 2^-46 metres along
-/// one side of the foot) with share |d| within half of `side`:
-/// 2 share_bits |d| / 2^62 <= side_bits / 2^16, i.e.
-/// |d| <= side_bits 2^45 / share_bits, floored (d is an integer), and 2^62
-/// at most, which no such sum reaches (no limit: also when the share is 0,
-/// the point-mass ZMP then being the stance); with twice that.
+/// one side of the foot) with |share d| within half of `side`:
+/// 2 |share_bits| |d| / 2^62 <= side_bits / 2^16, i.e.
+/// |d| <= side_bits 2^45 / |share_bits|, floored (d is an integer), and
+/// 2^62 at most, which no such sum reaches (no limit: also when the share
+/// is 0, the point-mass ZMP then being the stance); with twice that. The
+/// share is negative for omega factors above 1.
 const fn zmp_reach(side: I16F16, share: I16F16) -> (u64, u64) {
-    let (side, share) = (side.to_bits() as i128, share.to_bits() as i128);
+    let side = side.to_bits() as i128;
+    let share = (share.to_bits() as i128).abs();
     let most = 1i128 << 62;
-    let reach = if share <= 0 {
+    let reach = if share == 0 {
         most
     } else {
         (side << 45) / share

@@ -7,15 +7,16 @@ use gait_fixed::vec2::Unit;
 use gait_fixed::{zmp, Angle, Config, Vec2};
 
 /// Heading 0 (unit vector exactly (1, 0)): on the foot iff
-/// 2 share |x| <= length and 2 share |y| <= width, in exact integers. The
+/// 2 |share x| <= length and 2 |share y| <= width, in exact integers. The
 /// offsets step across each edge one LSB at a time.
 #[test]
 fn on_the_axes_the_edge_is_exact() {
-    for f in ["0.5", "0.7", "0.93", "1"] {
+    // Shares 0.75, 0.51, 0.135, 0 and, above 1, -0.44 and -1.25.
+    for f in ["0.5", "0.7", "0.93", "1", "1.2", "1.5"] {
         let mut c = Config::drake();
         c.omega_factor = I16F16::from_str(f).unwrap();
         let g = c.validate().unwrap();
-        let share = i128::from(g.point_mass_share().to_bits());
+        let share = i128::from(g.point_mass_share().to_bits()).abs();
         let (l, w) = (
             i128::from(c.foot_length.to_bits()),
             i128::from(c.foot_width.to_bits()),
