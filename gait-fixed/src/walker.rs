@@ -181,8 +181,8 @@ pub struct Walker<'g> {
     stance: Stance,
     /// The cycle being walked and the one planned to follow it, as
     /// `cycles[now]` and the other: a new cycle begins by flipping `now`,
-    /// not by copying the 84-byte cycle (on AVR that copy was 1,400 cycles
-    /// of the tick that ends a cycle).
+    /// not by copying the 76-byte cycle (on AVR the ticks that ended a
+    /// cycle were about 1,400 cycles slower than the others).
     cycles: [Cycle; 2],
     now: bool,
     /// The number of the cycle being walked (`cycles[now]`); the next is
