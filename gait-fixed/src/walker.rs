@@ -194,8 +194,8 @@ pub struct Walker<'g> {
     start_across: Unit,
     /// The end state (2.3.3)-(2.3.4) of the last cycle planned: the next
     /// plan's start, or the stance a stop ends in. Kept from the plan
-    /// rather than recomputed from the cycle (12 products per plan, 1,000
-    /// cycles of the tick that ends a stop on AVR).
+    /// rather than recomputed from the cycle: 12 products per plan, and
+    /// the tick that ended a stop was the slowest on AVR.
     end: ComState,
     previous_right: Pose,
     target: Command,
