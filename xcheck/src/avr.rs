@@ -345,10 +345,11 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
     Ok((text, Cycles::parse(&markers)?))
 }
 
-/// Cycles per function inside plans and ticks of the ATmega2560 firmware,
-/// largest first: `(function, plan cycles, tick cycles)`, from runner.c's
-/// per-address counts and the ELF's symbols (`avr-nm`).
-pub fn profile() -> Result<Vec<(String, u64, u64)>, String> {
+/// Cycles per function inside plans, ticks and planning ticks of the
+/// ATmega2560 firmware, largest first: `(function, [plan, tick, planning
+/// tick] cycles)`, from runner.c's per-address counts and the ELF's
+/// symbols (`avr-nm`).
+pub fn profile() -> Result<Vec<(String, [u64; 3])>, String> {
     let elf = build(CHIP, "")?;
     let path = elf.with_extension("profile.txt");
     let out = run(Command::new(runner()?)
@@ -373,42 +374,47 @@ pub fn profile() -> Result<Vec<(String, u64, u64)>, String> {
         .collect();
     symbols.sort();
     let counts = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut per: std::collections::BTreeMap<String, (u64, u64)> = Default::default();
+    let mut per: std::collections::BTreeMap<String, [u64; 3]> = Default::default();
     for line in counts.lines() {
-        let f: Vec<&str> = line.split(' ').collect();
-        let (Some(a), Some(p), Some(t)) = (
-            f.first().and_then(|a| u64::from_str_radix(a, 16).ok()),
-            f.get(1).and_then(|v| v.parse::<u64>().ok()),
-            f.get(2).and_then(|v| v.parse::<u64>().ok()),
-        ) else {
+        let mut f = line.split(' ');
+        let Some(a) = f.next().and_then(|a| u64::from_str_radix(a, 16).ok()) else {
             continue;
         };
+        let mut n = [0u64; 3];
+        for slot in &mut n {
+            *slot = f.next().and_then(|v| v.parse().ok()).unwrap_or(0);
+        }
         let i = symbols.partition_point(|s| s.0 <= a);
         let name = match i.checked_sub(1).map(|i| &symbols[i]) {
             Some((start, size, n)) if a < start + size => n.clone(),
             _ => format!("{a:#x}"),
         };
         let e = per.entry(name).or_default();
-        e.0 += p;
-        e.1 += t;
+        for (e, n) in e.iter_mut().zip(n) {
+            *e += n;
+        }
     }
-    let mut v: Vec<(String, u64, u64)> = per.into_iter().map(|(n, (p, t))| (n, p, t)).collect();
-    v.sort_by_key(|r| std::cmp::Reverse(r.1 + r.2));
+    let mut v: Vec<(String, [u64; 3])> = per.into_iter().collect();
+    v.sort_by_key(|r| std::cmp::Reverse(r.1.iter().sum::<u64>()));
     Ok(v)
 }
 
 /// The `profile` command: prints the functions that take the most cycles
-/// in plans and in ticks, with their share.
+/// in plans (`plan_cycle` alone), ticks that do not plan and whole ticks
+/// that plan, with their share.
 pub fn profile_command(rows: usize) -> Result<(), String> {
     let v = profile()?;
-    let (plans, ticks) = v.iter().fold((0, 0), |(p, t), r| (p + r.1, t + r.2));
-    for (label, total, pick) in [("plan", plans, 1usize), ("tick", ticks, 2usize)] {
-        println!("{label}: {total} cycles over the golden scenarios' timed {label}s on the {CHIP}");
-        let mut rows_sorted: Vec<&(String, u64, u64)> = v.iter().collect();
-        rows_sorted.sort_by_key(|r| std::cmp::Reverse(if pick == 1 { r.1 } else { r.2 }));
-        for r in rows_sorted.iter().take(rows) {
-            let n = if pick == 1 { r.1 } else { r.2 };
-            println!("  {:5.1}%  {}", 100.0 * n as f64 / total.max(1) as f64, r.0);
+    for (k, label) in ["plans", "ticks", "planning ticks"].iter().enumerate() {
+        let total: u64 = v.iter().map(|r| r.1[k]).sum();
+        println!("{label}: {total} cycles over the golden scenarios' timed {label} on the {CHIP}");
+        let mut sorted: Vec<&(String, [u64; 3])> = v.iter().collect();
+        sorted.sort_by_key(|r| std::cmp::Reverse(r.1[k]));
+        for r in sorted.iter().take(rows) {
+            println!(
+                "  {:5.1}%  {}",
+                100.0 * r.1[k] as f64 / total.max(1) as f64,
+                r.0
+            );
         }
     }
     Ok(())

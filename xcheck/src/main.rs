@@ -41,8 +41,8 @@ enum Cmd {
         #[arg(long)]
         seconds: Option<u64>,
     },
-    /// Where the AVR firmware's cycles go: per function, inside plans and
-    /// ticks (simavr, counted per program address).
+    /// Where the AVR firmware's cycles go: per function, inside plans,
+    /// ticks and planning ticks (simavr, counted per program address).
     Profile {
         /// Functions to list per kind.
         #[arg(long, default_value_t = 15)]

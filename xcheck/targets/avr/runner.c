@@ -7,9 +7,10 @@
  * simulator's own cycle counter, so marked spans are exact cycle counts.
  *
  * With AVR_PROFILE=FILE in the environment it also counts, for each
- * program address, the cycles spent there inside plan spans (markers 1..2)
- * and tick spans (3..4), and writes "<address> <plan> <tick>" lines to
- * FILE at the end: `cargo xcheck profile` sums them per function.
+ * program address, the cycles spent there inside plan spans (markers 1..2),
+ * tick spans (3..4) and planning-tick spans (9..10), and writes
+ * "<address> <plan> <tick> <planning tick>" lines to FILE at the end:
+ * `cargo xcheck profile` sums them per function.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,9 +19,10 @@
 #include <simavr/avr_uart.h>
 
 static FILE *markers;
-static int span; /* 1 in a plan, 2 in a tick, 0 elsewhere */
+static int span; /* 1 in a plan, 2 in a tick, 3 in a planning tick, 0 elsewhere */
 #define WORDS (1u << 17) /* 256 KiB of flash in 16-bit words */
-static unsigned long long *profile[2];
+#define SPANS 3
+static unsigned long long *profile[SPANS];
 
 static void uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
 {
@@ -34,7 +36,7 @@ static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param
 	(void)addr;
 	(void)param;
 	fprintf(markers, "%u %llu\n", v, (unsigned long long)avr->cycle);
-	span = v == 1 ? 1 : v == 3 ? 2 : 0;
+	span = v == 1 ? 1 : v == 3 ? 2 : v == 9 ? 3 : 0;
 }
 
 int main(int argc, char **argv)
@@ -71,11 +73,12 @@ int main(int argc, char **argv)
 	avr_register_io_write(avr, 0x3E, marker, NULL);
 	const char *profile_path = getenv("AVR_PROFILE");
 	if (profile_path) {
-		profile[0] = calloc(WORDS, sizeof **profile);
-		profile[1] = calloc(WORDS, sizeof **profile);
-		if (!profile[0] || !profile[1]) {
-			fprintf(stderr, "out of memory\n");
-			return 2;
+		for (int k = 0; k < SPANS; k++) {
+			profile[k] = calloc(WORDS, sizeof **profile);
+			if (!profile[k]) {
+				fprintf(stderr, "out of memory\n");
+				return 2;
+			}
 		}
 	}
 	int state;
@@ -94,8 +97,9 @@ int main(int argc, char **argv)
 			return 2;
 		}
 		for (uint32_t w = 0; w < WORDS; w++)
-			if (profile[0][w] || profile[1][w])
-				fprintf(out, "%x %llu %llu\n", w * 2, profile[0][w], profile[1][w]);
+			if (profile[0][w] || profile[1][w] || profile[2][w])
+				fprintf(out, "%x %llu %llu %llu\n", w * 2, profile[0][w],
+					profile[1][w], profile[2][w]);
 		fclose(out);
 	}
 	fflush(stdout);
