@@ -262,6 +262,38 @@ pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write
     Ok(())
 }
 
+/// What the firmware's `embed` build does, as a robot's firmware would:
+/// commands 0.125 m/s forward, starts, then ticks `ticks` times handing
+/// each tick's feet (left x, y, z, right x, y, z, Q16.16 bits) to `feet`.
+/// False if the walker refused the command or the start. Its flash minus
+/// a baseline with the same output is the engine's flash on each chip.
+pub fn walk_forward(gait: &gait_fixed::Gait, ticks: u32, mut feet: impl FnMut([i32; 6])) -> bool {
+    let mut w = Walker::new(gait);
+    let forward = core::hint::black_box(I16F16::from_bits(0x2000));
+    if w.command(Command::new(forward, I16F16::ZERO, I16F16::ZERO))
+        .is_err()
+        || w.start().is_err()
+    {
+        return false;
+    }
+    for _ in 0..ticks {
+        let s = w.tick().sample;
+        let (l, r) = (s.left, s.right);
+        feet(
+            [
+                l.position.x,
+                l.position.y,
+                l.z,
+                r.position.x,
+                r.position.y,
+                r.z,
+            ]
+            .map(I16F16::to_bits),
+        );
+    }
+    true
+}
+
 /// The configuration every golden scenario runs.
 pub const fn config() -> Config {
     Config::drake()

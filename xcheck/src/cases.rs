@@ -83,7 +83,7 @@ pub struct Outcome {
     /// first plan in which the foot-gap limit moved a stance (in either
     /// engine). The limit is a clamp: a plan that hits it no longer
     /// corrects the COM's divergent component, and the two engines' small
-    /// differences leave it amplified (a case of 2,000: 2 LSB of end state
+    /// differences leave it amplified (in a case found among 2,000: 2 LSB of end state
     /// became 12 after one gap plan and 30 LSB of stance in the next).
     /// Past it the figure measures how the clamp amplifies any difference
     /// between two walks, not the arithmetic: cut there, 20,000 Drake

@@ -121,30 +121,8 @@ fn run(out: &mut Uart) -> fmt::Result {
 
 #[cfg(feature = "embed")]
 fn run(out: &mut Uart) -> fmt::Result {
-    use fixed::types::I16F16;
-    use gait_fixed::{Command, Walker};
-    let mut w = Walker::new(&gait_golden::GAIT);
-    let fwd = core::hint::black_box(I16F16::from_bits(0x2000));
-    if w.command(Command::new(fwd, I16F16::ZERO, I16F16::ZERO))
-        .is_err()
-        || w.start().is_err()
-    {
+    if !gait_golden::walk_forward(&gait_golden::GAIT, 1000, servos) {
         return out.write_str("# refused\n");
-    }
-    for _ in 0..1000 {
-        let s = w.tick().sample;
-        let (l, r) = (s.left, s.right);
-        servos(
-            [
-                l.position.x,
-                l.position.y,
-                l.z,
-                r.position.x,
-                r.position.y,
-                r.z,
-            ]
-            .map(I16F16::to_bits),
-        );
     }
     out.write_str("# end\n")
 }
