@@ -9,7 +9,9 @@
 //! v = (L - R) w S_i + (x0 - L) w S_j + v0 C_j.
 //! Method: three exact products per component, one rounding ([`Acc`]).
 //! Error, for given stances: 1/2 LSB of rounding plus the tables' 1/2 LSB
-//! times the offsets from the stances (well below 1 m). Against the
+//! times the offsets from the stances (well below 1 m on a walkable plan;
+//! a plan flagged ZMP can put a stance 29 m away, and 14 LSB of COM came
+//! of it in the report's validated class). Against the
 //! reference, which places its stances without rounding, `cargo xcheck
 //! report` measures the COM per cycle (3.7 LSB at most for Drake).
 

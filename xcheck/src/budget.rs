@@ -35,6 +35,8 @@ pub struct Budget {
     pub drake: Class,
     /// Configurations across the envelope.
     pub envelope: Class,
+    /// Configurations across all that validation accepts.
+    pub validated: Class,
     /// The long-walk drift.
     pub drift: Drift,
 }
@@ -51,6 +53,8 @@ impl Budget {
             ("drake.free_running", &b.drake.free_running),
             ("envelope.per_cycle", &b.envelope.per_cycle),
             ("envelope.free_running", &b.envelope.free_running),
+            ("validated.per_cycle", &b.validated.per_cycle),
+            ("validated.free_running", &b.validated.free_running),
         ] {
             for q in Quantity::ALL {
                 if !limits.contains_key(q.key()) {

@@ -51,8 +51,23 @@ impl Case {
     pub fn describe(&self) -> String {
         let c = &self.config;
         let mut s = format!(
-            "H={} f={} T={} tick={} D={} split={:?};",
-            c.com_height, c.omega_factor, c.cycle_time, c.tick, c.foot_separation, c.yaw_split
+            "H={} g={} f={} T={} tick={} D={} split={:?} foot={}x{} gap={} max=({},{},{}) change=({},{},{});",
+            c.com_height,
+            c.gravity,
+            c.omega_factor,
+            c.cycle_time,
+            c.tick,
+            c.foot_separation,
+            c.yaw_split,
+            c.foot_length,
+            c.foot_width,
+            c.min_foot_gap,
+            c.max_forward,
+            c.max_side,
+            c.max_turn,
+            c.max_forward_change,
+            c.max_side_change,
+            c.max_turn_change
         );
         for st in &self.steps {
             let [f, sd, t] = st.command.map(I16F16::from_bits);
@@ -76,12 +91,16 @@ pub struct Outcome {
     pub plans: usize,
     /// Plans in which the foot-gap limit acted (in either engine).
     pub gap_plans: usize,
+    /// Plans whose point-mass ZMP left a foot (in either engine): plans
+    /// the robot cannot walk. [`Measure::Walkable`] compares none of them.
+    pub unwalkable_plans: usize,
     /// The first tick at which the engines disagreed on a discrete fact
     /// (phase, support, whether a plan was made or a request refused).
     pub desync: Option<String>,
     /// The tick from which the free-running comparison was cut off: the
     /// first plan in which the foot-gap limit moved a stance (in either
-    /// engine). The limit is a clamp: a plan that hits it no longer
+    /// engine), or with [`Measure::Walkable`] the first the robot cannot
+    /// walk. The limit is a clamp: a plan that hits it no longer
     /// corrects the COM's divergent component, and the two engines' small
     /// differences leave it amplified (in a case found among 2,000: 2 LSB of end state
     /// became 12 after one gap plan and 30 LSB of stance in the next).
@@ -93,45 +112,96 @@ pub struct Outcome {
     pub cut: Option<usize>,
 }
 
-/// How much a configuration amplifies the rounding of a stance: g =
-/// e^(wT/2)^2 for positions (a stance rounds by 1/2 LSB, the next stance
-/// moves by e times that, the COM by up to e^2/2 times it between them) and
-/// w g for velocities; yaws are not amplified. The envelope's figures are
-/// these errors divided by g ("LSB per unit of amplification"), so one
-/// budget holds across configurations whose pendulum grows 1.1 or 20 times
-/// a step.
+/// How much a configuration amplifies the rounding of a stance: the
+/// larger of two gains, for positions (w times it for velocities; yaws
+/// are not amplified):
+/// - e^(wT/2)^2: a stance rounds by 1/2 LSB, the next stance moves by
+///   e = e^(wT/2) times that, the COM by up to e^2/2 times it between them;
+///   it rules when the pendulum diverges fast (Drake: e^2 = 10);
+/// - the foot solve's conditioning: the stances' gains on the rounded
+///   inputs the fixed engine solves from, |m11| + |m12| for the left
+///   stance (on the chord and the end velocity, (2.3.14)) and
+///   1/|1 - e| (1 + 1/w) + e times that for the right
+///   (`gait_f64::foot_solve`). It grows as 1/(wT/2)^2 when the pendulum
+///   barely moves in a step (about 120 at wT/2 = 0.1, the smallest
+///   validation accepts), where a tenth of an LSB of waypoint moves a
+///   foot by 10 LSB in either engine.
+///
+/// The envelope's and validated configurations' figures are these errors
+/// divided by the gain ("LSB per unit of amplification"), so one budget
+/// holds across configurations whose pendulum grows 1.1 or 20 times a
+/// step.
 pub fn amplification(pair: &Pair, q: Quantity) -> f64 {
-    let g = &pair.fixed;
-    let e = convert::f(g.cosh()) + convert::f(g.sinh());
+    let g = &pair.reference;
+    let e = g.cosh() + g.sinh();
+    let w = g.omega();
+    let m = &g.feet().walk;
+    let left = m[0][0].abs() + m[0][1].abs();
+    let right = (1.0 + 1.0 / w) / (1.0 - e).abs() + e * left;
+    let gain = (e * e).max(right);
     match q {
         Quantity::FootYaw | Quantity::ComYaw => 1.0,
-        Quantity::ComVelocity | Quantity::EndVelocity => e * e * convert::f(g.omega()),
-        _ => e * e,
+        Quantity::ComVelocity | Quantity::EndVelocity => gain * w,
+        _ => gain,
     }
 }
 
+/// How a case's errors are measured.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Measure {
+    /// In LSB, over every plan (the Drake class).
+    Absolute,
+    /// Divided by the configuration's [`amplification`], over every plan
+    /// (the envelope class).
+    Scaled,
+    /// Divided by the [`amplification`], over the plans both engines
+    /// find walkable (the point-mass ZMP on the feet), the free-running
+    /// comparison cut at the first that is not (the validated class). A
+    /// configuration at the edge of what validation accepts mostly plans
+    /// cycles it cannot walk: stances metres from the COM, where each
+    /// table's 1/2 LSB multiplies the offset (14 LSB of COM at a 29 m
+    /// offset); their figures say nothing about a walk.
+    Walkable,
+}
+
 /// Runs `case` on both engines, adding per-cycle errors to `per_cycle`
-/// and free-running errors to `free`; with `normalize`, each divided by the
-/// configuration's [`amplification`].
+/// and free-running errors to `free`, measured as `measure` says.
+pub fn run_measured(
+    case: &Case,
+    per_cycle: &mut Errors,
+    free: &mut Errors,
+    measure: Measure,
+) -> Result<Outcome, String> {
+    let pair = Pair::new(case.config)?;
+    let (mut pc, mut fr) = (Errors::default(), Errors::default());
+    let walkable = measure == Measure::Walkable;
+    let out = run_pair(&pair, case, &mut pc, &mut fr, true, walkable)?;
+    let k = |q| {
+        if measure == Measure::Absolute {
+            1.0
+        } else {
+            amplification(&pair, q)
+        }
+    };
+    per_cycle.merge(&pc.scaled(k));
+    free.merge(&fr.scaled(k));
+    Ok(out)
+}
+
+/// [`run_measured`] with [`Measure::Scaled`] when `normalize`, else
+/// [`Measure::Absolute`].
 pub fn run_scaled(
     case: &Case,
     per_cycle: &mut Errors,
     free: &mut Errors,
     normalize: bool,
 ) -> Result<Outcome, String> {
-    let pair = Pair::new(case.config)?;
-    let (mut pc, mut fr) = (Errors::default(), Errors::default());
-    let out = run_pair(&pair, case, &mut pc, &mut fr, true)?;
-    let k = |q| {
-        if normalize {
-            amplification(&pair, q)
-        } else {
-            1.0
-        }
+    let measure = if normalize {
+        Measure::Scaled
+    } else {
+        Measure::Absolute
     };
-    per_cycle.merge(&pc.scaled(k));
-    free.merge(&fr.scaled(k));
-    Ok(out)
+    run_measured(case, per_cycle, free, measure)
 }
 
 /// Runs `case` on both engines, adding per-cycle errors to `per_cycle`
@@ -146,6 +216,7 @@ fn run_pair(
     per_cycle: &mut Errors,
     free: &mut Errors,
     cut_at_gap: bool,
+    walkable_only: bool,
 ) -> Result<Outcome, String> {
     let mut wx = x::Walker::new(&pair.fixed);
     let mut wr = r::Walker::new(&pair.reference);
@@ -189,7 +260,11 @@ fn run_pair(
                 let gap = p.limits.contains(x::Limits::FOOT_GAP)
                     || q.limits.contains(r::Limits::FOOT_GAP);
                 out.gap_plans += usize::from(gap);
-                if gap && cut_at_gap && out.cut.is_none() {
+                let unwalkable =
+                    p.limits.contains(x::Limits::ZMP) || q.limits.contains(r::Limits::ZMP);
+                out.unwalkable_plans += usize::from(unwalkable);
+                let cut = (gap && cut_at_gap) || (unwalkable && walkable_only);
+                if cut && out.cut.is_none() {
                     out.cut = Some(sx.len());
                     cut_plans = px.len();
                 }
@@ -211,7 +286,16 @@ fn run_pair(
             .map(|n| n.1.left)
             .unwrap_or(p.left);
         let at = || format!("cycle {} of: {desc}", p.cycle);
-        compare::cycle(pair, cs, *target, *stopping, next_left, per_cycle, &at);
+        compare::cycle(
+            pair,
+            cs,
+            *target,
+            *stopping,
+            next_left,
+            walkable_only,
+            per_cycle,
+            &at,
+        );
     }
     if out.desync.is_none() {
         let ticks = out.cut.unwrap_or(sx.len());
@@ -328,6 +412,49 @@ pub fn config(rng: &mut Rng) -> x::Config {
     }
 }
 
+/// A random configuration across everything validation accepts
+/// (`gait_fixed::Field::range` and the checks between fields): COM height
+/// 0.05-2 m and cycle time 0.1-4 s drawn log-uniformly, gravity 1-30
+/// m/s^2, omega factor 0.1-1.5, 2-32 ticks a step, feet 0.02-0.5 m apart,
+/// both yaw splits, speed and change limits from nothing to the largest
+/// accepted. Retries until both engines accept it.
+pub fn config_validated(rng: &mut Rng) -> x::Config {
+    let log = |rng: &mut Rng, lo: f64, hi: f64| rng.range(f64::ln(lo), f64::ln(hi)).exp();
+    loop {
+        let q = convert::q;
+        let t = log(rng, 0.1, 4.0);
+        let n = rng.int(2, u64::from(x::config::MAX_TICKS_PER_STEP)) as f64;
+        let d = rng.range(0.02, 0.5);
+        let width = rng.range(0.01, d.min(0.3));
+        let c = x::Config {
+            com_height: q(log(rng, 0.05, 2.0)),
+            gravity: q(rng.range(1.0, 30.0)),
+            omega_factor: q(rng.range(0.1, 1.5)),
+            cycle_time: q(t),
+            tick: q(t / 2.0 / n),
+            foot_separation: q(d),
+            step_height: q(rng.range(0.0, 0.2)),
+            yaw_split: if rng.int(0, 1) == 0 {
+                x::YawSplit::Quarter
+            } else {
+                x::YawSplit::Half
+            },
+            foot_length: q(rng.range(0.01, 0.5)),
+            foot_width: q(width),
+            min_foot_gap: q(rng.range(0.0, (d - width).min(0.2))),
+            max_forward: q(rng.range(0.0, 2.0)),
+            max_side: q(rng.range(0.0, 1.0)),
+            max_turn: q(rng.range(0.0, (std::f64::consts::FRAC_PI_2 / t).min(4.0))),
+            max_forward_change: q(rng.range(0.001, 2.0)),
+            max_side_change: q(rng.range(0.001, 1.0)),
+            max_turn_change: q(rng.range(0.001, 4.0)),
+        };
+        if Pair::new(c).is_ok() {
+            return c;
+        }
+    }
+}
+
 /// A random command sequence of `len` steps: commands up to twice the
 /// limits, starts and stops at random ticks (mid-start and mid-stop too).
 pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> Vec<Step> {
@@ -394,7 +521,7 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), String> {
     let pair = Pair::new(case.config)?;
     let mut per_cycle = Errors::default();
     let mut free = Errors::default();
-    let out = run_pair(&pair, &case, &mut per_cycle, &mut free, false)?;
+    let out = run_pair(&pair, &case, &mut per_cycle, &mut free, false, false)?;
     if let Some(d) = out.desync {
         return Err(format!("drift walk desynchronised: {d}"));
     }

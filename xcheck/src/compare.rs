@@ -37,11 +37,15 @@ pub enum Quantity {
     EndVelocity,
     /// COM yaw at the ticks (rad).
     ComYaw,
+    /// Where the engines' limit flags differ: how far the deciding
+    /// quantity was from its limit (m), computed in f64 ([`limit_edge`]).
+    /// Flags that differ away from an edge count as 1 m.
+    LimitEdge,
 }
 
 impl Quantity {
     /// Every quantity.
-    pub const ALL: [Quantity; 9] = [
+    pub const ALL: [Quantity; 10] = [
         Quantity::FootPosition,
         Quantity::FootYaw,
         Quantity::ComPosition,
@@ -51,6 +55,7 @@ impl Quantity {
         Quantity::Waypoint,
         Quantity::EndVelocity,
         Quantity::ComYaw,
+        Quantity::LimitEdge,
     ];
 
     /// The key in `report.json` and `budget.toml`.
@@ -65,6 +70,7 @@ impl Quantity {
             Quantity::Waypoint => "waypoint",
             Quantity::EndVelocity => "end_velocity",
             Quantity::ComYaw => "com_yaw",
+            Quantity::LimitEdge => "limit_edge",
         }
     }
 
@@ -204,13 +210,16 @@ impl Pair {
 /// Compares one plan made by both engines from the fixed engine's start
 /// `from`, and every tick of the cycle (the swing of its second half heads
 /// for `next_left`, `previous_right` is where the first half's swing
-/// starts).
+/// starts). With `walkable_only`, a plan whose point-mass ZMP leaves a
+/// foot in either engine adds no errors.
+#[allow(clippy::too_many_arguments)]
 pub fn cycle(
     pair: &Pair,
     from: &x::CycleStart,
     target: x::Command,
     stopping: bool,
     next_left: x::Pose,
+    walkable_only: bool,
     errors: &mut Errors,
     at: &dyn Fn() -> String,
 ) -> x::Plan {
@@ -223,6 +232,24 @@ pub fn cycle(
         stopping,
     );
     let cx = convert::plan(px);
+    if let Some(m) = limit_edge(&pair.reference, from, &px, &pr) {
+        errors.add(Quantity::LimitEdge, m, || {
+            format!(
+                "limits {:?} vs {} ({}), {}",
+                px.limits,
+                pr.limits,
+                if m >= 1.0 {
+                    "not at an edge"
+                } else {
+                    "at an edge"
+                },
+                at()
+            )
+        });
+    }
+    if walkable_only && (px.limits.contains(x::Limits::ZMP) || pr.limits.contains(r::Limits::ZMP)) {
+        return px;
+    }
     let e = errors;
     e.add(
         Quantity::FootPosition,
@@ -309,6 +336,52 @@ pub fn cycle(
         e.add(Quantity::ComYaw, dyaw(yx, yr), at);
     }
     px
+}
+
+/// When the two plans' limit flags differ, how close to its limit the
+/// decision was (m, in f64), else `None`. The command limits clamp the
+/// same Q16.16 values in both engines, so they must agree: a difference
+/// there is 1 m. The foot-gap flag: the smaller margin gap - spacing of
+/// the two stances of the plan that did not move a foot (its stances are
+/// the unclamped ones). The ZMP flag: the reference plan's smallest
+/// distance of the point-mass ZMP from a foot edge, inside or out.
+pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan) -> Option<f64> {
+    const COMMAND: u16 = 0x3F;
+    let (bx, br) = (px.limits.bits(), pr.limits.bits());
+    let differ = |flag: u16| (bx & flag) != (br & flag);
+    let mut edge: Option<f64> = None;
+    let mut worst = |m: f64| edge = Some(edge.map_or(m, |e| e.max(m)));
+    if differ(COMMAND) {
+        worst(1.0);
+    }
+    if differ(r::Limits::FOOT_GAP.bits()) {
+        let p = if px.limits.contains(x::Limits::FOOT_GAP) {
+            *pr
+        } else {
+            convert::plan(*px)
+        };
+        let spacing = g.min_foot_spacing();
+        let behind = convert::vec2(from.right.position);
+        let gap_left = (p.left.position - behind).dot(r::Vec2::left_of(p.left.yaw));
+        let gap_right = (p.left.position - p.right.position).dot(r::Vec2::left_of(p.right.yaw));
+        worst((gap_left.min(gap_right) - spacing).abs());
+    }
+    if differ(r::Limits::ZMP.bits()) {
+        let c = g.config();
+        let k = 1.0 - c.omega_factor * c.omega_factor;
+        let margin = |d: r::Vec2, yaw: f64| {
+            let along = c.foot_length / 2.0 - (k * d.dot(r::Vec2::heading(yaw))).abs();
+            let across = c.foot_width / 2.0 - (k * d.dot(r::Vec2::left_of(yaw))).abs();
+            along.min(across)
+        };
+        let (l, rt) = (pr.left, pr.right);
+        let m = margin(pr.start.position - l.position, l.yaw)
+            .min(margin(pr.mid.position - l.position, l.yaw))
+            .min(margin(pr.mid.position - rt.position, rt.yaw))
+            .min(margin(pr.end.position - rt.position, rt.yaw));
+        worst(m.abs());
+    }
+    edge
 }
 
 fn swing_r(from: &r::Pose, to: &r::Pose, s: f64, h: f64) -> r::Foot {

@@ -6,7 +6,7 @@
 //! so a run is reproducible; the drift walk is 1,000 cycles.
 
 use crate::budget::{self, Budget, Limits};
-use crate::cases::{self, Case, Rng};
+use crate::cases::{self, Case, Measure, Rng};
 use crate::compare::{Errors, Quantity, LSB};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
@@ -24,23 +24,42 @@ pub struct ClassFigures {
     pub cases: usize,
     /// Cases whose free-running comparison was cut.
     pub cut: usize,
+    /// Plans made, and those of them the robot cannot walk (the ZMP off a
+    /// foot in either engine).
+    pub plans: (usize, usize),
     /// Disagreements on discrete facts (must be none).
     pub desyncs: Vec<String>,
 }
 
-/// Runs `n` cases of one class; `drake` keeps the Drake configuration.
-pub fn class(n: usize, seed: u64, drake: bool, bar: &ProgressBar) -> Result<ClassFigures, String> {
+/// The classes of cases.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Class {
+    /// The Drake configuration, every plan, in LSB.
+    Drake,
+    /// Random configurations across the documented envelope
+    /// ([`cases::config`]), every plan, per unit of amplification.
+    Envelope,
+    /// Random configurations across all that validation accepts
+    /// ([`cases::config_validated`]), the walkable plans, per unit of
+    /// amplification ([`cases::Measure::Walkable`]).
+    Validated,
+}
+
+/// Runs `n` cases of one class.
+pub fn class(n: usize, seed: u64, which: Class, bar: &ProgressBar) -> Result<ClassFigures, String> {
     let mut f = ClassFigures::default();
     for i in 0..n {
         let mut rng = Rng::new(seed + i as u64);
-        let config = if drake {
-            gait_fixed::Config::drake()
-        } else {
-            cases::config(&mut rng)
+        let (config, measure) = match which {
+            Class::Drake => (gait_fixed::Config::drake(), Measure::Absolute),
+            Class::Envelope => (cases::config(&mut rng), Measure::Scaled),
+            Class::Validated => (cases::config_validated(&mut rng), Measure::Walkable),
         };
         let steps = cases::steps(&mut rng, &config, 12, 120);
         let case = Case { config, steps };
-        let out = cases::run_scaled(&case, &mut f.per_cycle, &mut f.free_running, !drake)?;
+        let out = cases::run_measured(&case, &mut f.per_cycle, &mut f.free_running, measure)?;
+        f.plans.0 += out.plans;
+        f.plans.1 += out.unwalkable_plans;
         if let Some(d) = out.desync {
             f.desyncs.push(format!("{d} in {}", case.describe()));
         }
@@ -57,6 +76,8 @@ pub struct Report {
     pub drake: ClassFigures,
     /// Envelope cases.
     pub envelope: ClassFigures,
+    /// Cases across every validated configuration.
+    pub validated: ClassFigures,
     /// Drift (m), its cycles and the plans among them in which the
     /// foot-gap limit acted.
     pub drift: (f64, u32, usize),
@@ -75,16 +96,18 @@ impl Report {
     /// Runs it.
     pub fn run(cases_per_class: usize) -> Result<Report, String> {
         let budget = Budget::load()?;
-        let bar = ProgressBar::new(2 * cases_per_class as u64 + 1);
+        let bar = ProgressBar::new(3 * cases_per_class as u64 + 1);
         bar.set_style(
             ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} {elapsed}")
                 .map_err(|e| e.to_string())?
                 .progress_chars("=> "),
         );
         bar.set_message("drake");
-        let drake = class(cases_per_class, 1_000, true, &bar)?;
+        let drake = class(cases_per_class, 1_000, Class::Drake, &bar)?;
         bar.set_message("envelope");
-        let envelope = class(cases_per_class, 2_000_000, false, &bar)?;
+        let envelope = class(cases_per_class, 2_000_000, Class::Envelope, &bar)?;
+        bar.set_message("validated");
+        let validated = class(cases_per_class, 3_000_000, Class::Validated, &bar)?;
         bar.set_message("drift");
         let cycles = budget.drift.cycles;
         let (drift, _, gaps) = cases::drift(cycles, 7)?;
@@ -93,6 +116,7 @@ impl Report {
         Ok(Report {
             drake,
             envelope,
+            validated,
             drift: (drift, cycles, gaps),
             budget,
         })
@@ -106,10 +130,13 @@ impl Report {
             check(&self.drake.free_running, &b.drake.free_running),
             check(&self.envelope.per_cycle, &b.envelope.per_cycle),
             check(&self.envelope.free_running, &b.envelope.free_running),
+            check(&self.validated.per_cycle, &b.validated.per_cycle),
+            check(&self.validated.free_running, &b.validated.free_running),
         ];
         all.iter().flatten().all(|(_, ok)| *ok)
             && self.drake.desyncs.is_empty()
             && self.envelope.desyncs.is_empty()
+            && self.validated.desyncs.is_empty()
             && self.drift.0 <= b.drift.max_m
     }
 
@@ -140,6 +167,18 @@ impl Report {
                 &self.envelope.free_running,
                 &b.envelope.free_running,
             ),
+            (
+                "validated",
+                "per cycle",
+                &self.validated.per_cycle,
+                &b.validated.per_cycle,
+            ),
+            (
+                "validated",
+                "free-running",
+                &self.validated.free_running,
+                &b.validated.free_running,
+            ),
         ]
     }
 
@@ -149,8 +188,13 @@ impl Report {
         let _ = writeln!(s, "# gait-fixed against gait-f64\n");
         let _ = writeln!(
             s,
-            "{} cases per class ({} and {} free-running comparisons cut at the first foot-gap plan); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s). The envelope's figures are divided by each configuration's amplification g = e^(wT/2)^2 (w g for velocities; see xcheck/src/cases.rs): they are LSB per unit of g.\n",
-            self.drake.cases, self.drake.cut, self.envelope.cut
+            "{} cases per class ({}, {} and {} free-running comparisons cut at the first foot-gap plan); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s). The envelope's and validated figures are divided by each configuration's amplification g, the larger of e^(wT/2)^2 and the foot solve's conditioning (w g for velocities; see `amplification` in xcheck/src/cases.rs): they are LSB per unit of g. The validated class draws configurations across everything validation accepts and compares only the plans both engines find walkable (the point-mass ZMP on the feet; free-running cut at the first that is not): {} of its {} plans were, the rest not.\n",
+            self.drake.cases,
+            self.drake.cut,
+            self.envelope.cut,
+            self.validated.cut,
+            self.validated.plans.0 - self.validated.plans.1,
+            self.validated.plans.0
         );
         let _ = writeln!(s, "| class | kind | quantity | max | max LSB | p99 LSB | mean LSB | budget LSB | result | worst case |");
         let _ = writeln!(
@@ -186,7 +230,13 @@ impl Report {
             self.budget.drift.max_m * 1000.0,
             if ok { "pass" } else { "FAIL" }
         );
-        for d in self.drake.desyncs.iter().chain(&self.envelope.desyncs) {
+        for d in self
+            .drake
+            .desyncs
+            .iter()
+            .chain(&self.envelope.desyncs)
+            .chain(&self.validated.desyncs)
+        {
             let _ = writeln!(s, "\nDESYNC: {d}");
         }
         s
@@ -212,11 +262,12 @@ impl Report {
             Value::Object(m)
         };
         json!({
-            "cases": self.drake.cases + self.envelope.cases,
+            "cases": self.drake.cases + self.envelope.cases + self.validated.cases,
             "errors": stat(&self.drake.per_cycle),
             "classes": {
                 "drake": { "per_cycle": stat(&self.drake.per_cycle), "free_running": stat(&self.drake.free_running), "cases": self.drake.cases },
                 "envelope": { "per_cycle": stat(&self.envelope.per_cycle), "free_running": stat(&self.envelope.free_running), "cases": self.envelope.cases },
+                "validated": { "per_cycle": stat(&self.validated.per_cycle), "free_running": stat(&self.validated.free_running), "cases": self.validated.cases, "plans": self.validated.plans.0, "unwalkable_plans": self.validated.plans.1 },
             },
             "drift": { "cycles": self.drift.1, "gap_plans": self.drift.2, "max_m": self.drift.0, "budget_m": self.budget.drift.max_m },
             "pass": self.passes(),

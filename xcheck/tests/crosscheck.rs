@@ -8,7 +8,7 @@
 use proptest::prelude::*;
 use proptest::test_runner::{Config as PConfig, RngSeed};
 use xcheck::budget::{self, Budget, Limits};
-use xcheck::cases::{self, Action, Case, Rng, Step};
+use xcheck::cases::{self, Action, Case, Measure, Rng, Step};
 use xcheck::compare::{Errors, Quantity, LSB};
 
 fn proptest_config() -> PConfig {
@@ -100,6 +100,20 @@ proptest! {
         within(&pc, &b.envelope.per_cycle, "per cycle")?;
         within(&fr, &b.envelope.free_running, "free-running")?;
     }
+
+    /// Random configurations across all that validation accepts, on the
+    /// plans both engines find walkable.
+    #[test]
+    fn validated_within_budget(seed in 0u64..1_000_000, steps in sequence()) {
+        let b = Budget::load().unwrap();
+        let config = cases::config_validated(&mut Rng::new(seed));
+        let case = Case { config, steps };
+        let (mut pc, mut fr) = (Errors::default(), Errors::default());
+        let out = cases::run_measured(&case, &mut pc, &mut fr, Measure::Walkable).unwrap();
+        prop_assert!(out.desync.is_none(), "{:?}", out.desync);
+        within(&pc, &b.validated.per_cycle, "per cycle")?;
+        within(&fr, &b.validated.free_running, "free-running")?;
+    }
 }
 
 /// Over 1,000 cycles of walking, the two engines' COM stay within the
@@ -110,4 +124,50 @@ fn drift_over_a_long_walk_is_within_budget() {
     let (d, free, _) = cases::drift(b.drift.cycles, 7).unwrap();
     assert!(d <= b.drift.max_m, "drift {d} m");
     assert!(free.get(Quantity::ComPosition).count() >= 20 * b.drift.cycles as usize);
+}
+
+/// The limit comparison sees flags that differ: a command limit set in
+/// one plan only is 1 m off any edge; a ZMP flag set on a plan whose ZMP
+/// stays on the feet measures the distance to the nearest edge, which for
+/// the Drake robot's steady walk is inside the foot and short of half its
+/// width; equal flags give nothing.
+#[test]
+fn limit_flags_that_differ_are_measured() {
+    use gait_fixed::{Command, Limits, Walker};
+    use xcheck::compare::{limit_edge, Pair};
+    use xcheck::convert;
+    let pair = Pair::new(gait_fixed::Config::drake()).unwrap();
+    let mut w = Walker::new(&pair.fixed);
+    let q = xcheck::convert::q;
+    w.command(Command::new(q(0.1), q(0.0), q(0.0))).unwrap();
+    w.start().unwrap();
+    let from = loop {
+        match w.planning_input() {
+            Some(f) if f.cycle >= 8 => break f,
+            _ => {
+                w.tick();
+            }
+        }
+    };
+    let px = gait_fixed::plan_cycle(&pair.fixed, &from, w.target(), false);
+    let pr = gait_f64::plan_cycle(
+        &pair.reference,
+        &convert::cycle_start(&from),
+        convert::command(w.target()),
+        false,
+    );
+    assert!(
+        px.limits.is_empty() && pr.limits.is_empty(),
+        "{:?}",
+        px.limits
+    );
+    assert_eq!(limit_edge(&pair.reference, &from, &px, &pr), None);
+    let mut speed = px;
+    speed.limits = Limits::FORWARD_SPEED;
+    assert_eq!(limit_edge(&pair.reference, &from, &speed, &pr), Some(1.0));
+    let mut zmp = px;
+    zmp.limits = Limits::ZMP;
+    let m = limit_edge(&pair.reference, &from, &zmp, &pr).unwrap();
+    let half_width = convert::f(pair.fixed.config().foot_width) / 2.0;
+    assert!(m > 0.0 && m < half_width, "{m}");
 }
