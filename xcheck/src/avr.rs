@@ -37,7 +37,14 @@ mod marker {
     pub const MUL_END: u64 = 8;
     pub const PLANNING_TICK_START: u64 = 9;
     pub const PLANNING_TICK_END: u64 = 10;
+    /// Start markers of the building blocks, each ended by its value + 1:
+    /// the `fixed` crate's wrapping and saturating multiplies,
+    /// `cordic::sin_cos`, the engine's `Angle::sin_cos`.
+    pub const BLOCKS: [u64; 4] = [11, 13, 15, 17];
 }
+
+/// Sines and cosines per building-block span (`SINES` in the firmware).
+pub const SINES: usize = 16;
 
 /// Q16.16 multiplies the firmware times.
 pub const PRODUCTS: usize = gait_golden::products::TIMED;
@@ -72,6 +79,8 @@ pub struct Cycles {
     pub planning_ticks: Vec<u64>,
     /// The span of `PRODUCTS` Q16.16 multiplies, if timed.
     pub products: Option<u64>,
+    /// The building-block spans, by start marker (`marker::BLOCKS`).
+    pub blocks: Vec<(u64, u64)>,
 }
 
 impl Cycles {
@@ -96,6 +105,11 @@ impl Cycles {
                 ) => {
                     open = Some((v, at));
                 }
+                (v, None) if marker::BLOCKS.contains(&v) => open = Some((v, at)),
+                (v, Some((s, t0))) if marker::BLOCKS.contains(&s) && v == s + 1 => {
+                    spans.push((v, at - t0));
+                    open = None;
+                }
                 (marker::PLAN_END, Some((marker::PLAN_START, t0)))
                 | (marker::TICK_END, Some((marker::TICK_START, t0)))
                 | (marker::MUL_END, Some((marker::MUL_START, t0)))
@@ -118,6 +132,7 @@ impl Cycles {
                 marker::PLAN_END => c.plans.push(n),
                 marker::MUL_END => c.products = Some(n),
                 marker::PLANNING_TICK_END => c.planning_ticks.push(n),
+                v if marker::BLOCKS.contains(&(v - 1)) => c.blocks.push((v - 1, n)),
                 _ => c.ticks.push(n),
             }
         }
@@ -194,6 +209,37 @@ fn worst(values: &[u64], labels: &[String]) -> String {
     }
 }
 
+/// Cycles per call of the building blocks (0 where not timed).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Blocks {
+    /// The `fixed` crate's `I16F16::wrapping_mul`.
+    pub fixed_mul: f64,
+    /// Its `saturating_mul`.
+    pub fixed_saturating_mul: f64,
+    /// `cordic::sin_cos` on I16F16 radians.
+    pub cordic_sin_cos: f64,
+    /// The engine's `Angle::sin_cos` on the same angles.
+    pub sin_cos: f64,
+}
+
+impl Blocks {
+    fn of(spans: &[(u64, u64)]) -> Blocks {
+        let per = |marker: u64, calls: usize| {
+            spans
+                .iter()
+                .find(|(m, _)| *m == marker)
+                .map_or(0.0, |(_, n)| *n as f64 / calls as f64)
+        };
+        let [mul, saturating, cordic, ours] = marker::BLOCKS;
+        Blocks {
+            fixed_mul: per(mul, PRODUCTS),
+            fixed_saturating_mul: per(saturating, PRODUCTS),
+            cordic_sin_cos: per(cordic, SINES),
+            sin_cos: per(ours, SINES),
+        }
+    }
+}
+
 /// The AVR figures.
 #[derive(Debug)]
 pub struct Outcome {
@@ -203,6 +249,11 @@ pub struct Outcome {
     /// Cycles per Q16.16 multiply (`math::mul`, rounded), averaged over
     /// `PRODUCTS` calls in a loop (the loop's loads and adds included).
     pub mul_cycles: f64,
+    /// The building blocks a straightforward engine would use, before
+    /// this engine's own, in the same loops: cycles per `fixed` crate
+    /// multiply (wrapping, saturating), per `cordic::sin_cos`, and per
+    /// engine `Angle::sin_cos`.
+    pub blocks: Blocks,
     /// Scenarios compared.
     pub vectors: usize,
     /// Cycles per plan on the ATmega2560.
@@ -600,6 +651,7 @@ pub fn all() -> Result<Outcome, String> {
     Ok(Outcome {
         bit_exact: got == want && products == product_lines(),
         mul_cycles: cycles.products.unwrap_or(0) as f64 / PRODUCTS as f64,
+        blocks: Blocks::of(&cycles.blocks),
         vectors,
         worst_plan: worst(&cycles.plans, &labels.plans),
         worst_tick: worst(&cycles.ticks, &labels.ticks),
@@ -665,6 +717,15 @@ mod tests {
         );
         assert!(Cycles::parse("5 1\n6 3\n2 9\n").is_err());
         assert!(Cycles::parse("1 1\n2 3\n").is_err());
+        // Building blocks: each start marker closed by the next value.
+        let c = Cycles::parse("5 0\n6 2\n11 10\n12 652\n17 700\n18 1342\n").unwrap();
+        assert_eq!(c.blocks, vec![(11, 640), (17, 640)]);
+        assert!(c.plans.is_empty() && c.ticks.is_empty());
+        let b = Blocks::of(&c.blocks);
+        assert_eq!(b.fixed_mul, 640.0 / PRODUCTS as f64);
+        assert_eq!(b.sin_cos, 640.0 / SINES as f64);
+        assert_eq!(b.cordic_sin_cos, 0.0);
+        assert!(Cycles::parse("5 0\n6 2\n11 10\n14 20\n").is_err());
     }
 
     #[test]

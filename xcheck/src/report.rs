@@ -348,6 +348,13 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
         "tick_cycles": spread(&o.tick_cycles),
         "planning_tick_cycles": spread(&o.planning_tick_cycles),
         "mul_cycles": o.mul_cycles,
+        "before_after": {
+            "fixed_wrapping_mul_cycles": o.blocks.fixed_mul,
+            "fixed_saturating_mul_cycles": o.blocks.fixed_saturating_mul,
+            "engine_mul_cycles": o.mul_cycles,
+            "cordic_sin_cos_cycles": o.blocks.cordic_sin_cos,
+            "engine_sin_cos_cycles": o.blocks.sin_cos,
+        },
         "worst_plan": o.worst_plan,
         "worst_tick": o.worst_tick,
         "flash_bytes": o.flash_bytes,
@@ -420,6 +427,18 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
         o.walker_bytes,
         p.f64_walker_bytes,
         if o.stack_args.is_empty() { "none".to_string() } else { o.stack_args.join(", ") }
+    );
+    let b = &o.blocks;
+    let _ = write!(
+        md,
+        "\nBefore and after, the building blocks in the same loops on the {} (cycles per call): a Q16.16 multiply with the `fixed` crate {:.0} (`wrapping_mul`) or {:.0} (`saturating_mul`), the engine's `math::mul` {:.0}; a sine and cosine with `cordic::sin_cos` {:.0}, the engine's `Angle::sin_cos` {:.0} (over {} angles in [-1, 1) rad).\n",
+        crate::avr::CHIP,
+        b.fixed_mul,
+        b.fixed_saturating_mul,
+        o.mul_cycles,
+        b.cordic_sin_cos,
+        b.sin_cos,
+        crate::avr::SINES,
     );
     (v, md)
 }

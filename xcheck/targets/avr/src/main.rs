@@ -57,6 +57,19 @@ mod marker {
     #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
     /// After them.
     pub const MUL_END: u8 = 8;
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+    /// Around the same multiplies with the `fixed` crate's `wrapping_mul`
+    /// (the building block before this engine's own).
+    pub const FIXED_MUL: (u8, u8) = (11, 12);
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+    /// Around them with its `saturating_mul`.
+    pub const FIXED_SATURATING_MUL: (u8, u8) = (13, 14);
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+    /// Around `SINES` calls of `cordic::sin_cos`.
+    pub const CORDIC_SIN_COS: (u8, u8) = (15, 16);
+    #[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+    /// Around `SINES` calls of the engine's `Angle::sin_cos`, same angles.
+    pub const SIN_COS: (u8, u8) = (17, 18);
 }
 
 struct Uart;
@@ -179,7 +192,65 @@ fn products(out: &mut Uart) -> fmt::Result {
     }
     mark(marker::MUL_END);
     core::hint::black_box(sum);
+    before_and_after(&v);
     Ok(())
+}
+
+/// Sines timed: the angles are the first `SINES` timed operands read as
+/// radians in [-1, 1).
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+const SINES: usize = 16;
+
+/// Times the building blocks a straightforward engine would use (the
+/// `fixed` crate's multiplies, `cordic::sin_cos`) beside the engine's own
+/// sine and cosine, on the same operands: the before and after of the
+/// engine's arithmetic.
+#[cfg(not(any(feature = "baseline", feature = "f64", feature = "embed")))]
+#[inline(never)]
+fn before_and_after(v: &[i32]) {
+    use fixed::types::I16F16;
+    let q = I16F16::from_bits;
+    for ((start, end), saturating) in [
+        (marker::FIXED_MUL, false),
+        (marker::FIXED_SATURATING_MUL, true),
+    ] {
+        let mut sum = I16F16::ZERO;
+        mark(start);
+        for pair in v.windows(2) {
+            let (a, b) = (q(pair[0]), q(pair[1]));
+            let p = if saturating {
+                a.saturating_mul(b)
+            } else {
+                a.wrapping_mul(b)
+            };
+            sum = sum.wrapping_add(p);
+        }
+        mark(end);
+        core::hint::black_box(sum);
+    }
+    let mut radians = [I16F16::ZERO; SINES];
+    let mut angles = [gait_fixed::Angle::ZERO; SINES];
+    for k in 0..SINES {
+        radians[k] = q(v[k] >> 15);
+        angles[k] = gait_fixed::Angle::from_radians(radians[k]);
+    }
+    let (radians, angles) = core::hint::black_box((radians, angles));
+    let mut sum = I16F16::ZERO;
+    mark(marker::CORDIC_SIN_COS.0);
+    for &r in &radians {
+        let (s, c) = cordic::sin_cos(r);
+        sum = sum.wrapping_add(s).wrapping_add(c);
+    }
+    mark(marker::CORDIC_SIN_COS.1);
+    core::hint::black_box(sum);
+    let mut sum = 0i32;
+    mark(marker::SIN_COS.0);
+    for a in &angles {
+        let (s, c) = a.sin_cos();
+        sum = sum.wrapping_add(s.to_bits()).wrapping_add(c.to_bits());
+    }
+    mark(marker::SIN_COS.1);
+    core::hint::black_box(sum);
 }
 
 /// Writes `C sizes WALKER GAIT` (bytes on the chip).
