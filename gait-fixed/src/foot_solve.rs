@@ -20,8 +20,9 @@
 //! differs by up to e/2 LSB more (`cargo xcheck report`: stances 4.3 LSB at
 //! most for Drake, e = 3.2). The gains grow as 1/(wT/2)^2 when the
 //! pendulum barely moves in a step (m11 = -1/(wT/2)^2 to first order), so
-//! the 1/2 LSB of the rounded chord moves L by about 20 LSB at wT/2 = 0.16
-//! (in the report's validated class; `amplification` in xcheck's cases).
+//! the 1/2 LSB of the rounded chord moves L by 1/(2 (wT/2)^2) LSB: the
+//! report's validated class measures it per unit of that gain
+//! (`amplification` in xcheck's cases).
 
 use crate::config::FootConstants;
 use crate::math::Acc;

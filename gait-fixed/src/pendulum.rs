@@ -10,8 +10,8 @@
 //! Method: three exact products per component, one rounding ([`Acc`]).
 //! Error, for given stances: 1/2 LSB of rounding plus the tables' 1/2 LSB
 //! times the offsets from the stances (well below 1 m on a walkable plan;
-//! a plan flagged ZMP can put a stance 29 m away, and 14 LSB of COM came
-//! of it in the report's validated class). Against the
+//! a plan flagged ZMP can put a stance metres away, which is why xcheck's
+//! validated class does not budget such plans). Against the
 //! reference, which places its stances without rounding, `cargo xcheck
 //! report` measures the COM per cycle (3.7 LSB at most for Drake).
 

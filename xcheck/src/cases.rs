@@ -159,8 +159,8 @@ pub enum Measure {
     /// comparison cut at the first that is not (the validated class). A
     /// configuration at the edge of what validation accepts mostly plans
     /// cycles it cannot walk: stances metres from the COM, where each
-    /// table's 1/2 LSB multiplies the offset (14 LSB of COM at a 29 m
-    /// offset); their figures say nothing about a walk.
+    /// table's 1/2 LSB multiplies the offset (the commit that added this
+    /// class gives a case); their figures say nothing about a walk.
     Walkable,
 }
 
