@@ -346,12 +346,21 @@ pub fn cycle(
 /// the unclamped ones). The ZMP flag: the reference plan's smallest
 /// distance of the point-mass ZMP from a foot edge, inside or out.
 pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan) -> Option<f64> {
-    const COMMAND: u16 = 0x3F;
+    let command = [
+        r::Limits::FORWARD_SPEED,
+        r::Limits::SIDE_SPEED,
+        r::Limits::TURN_SPEED,
+        r::Limits::FORWARD_ACCEL,
+        r::Limits::SIDE_ACCEL,
+        r::Limits::TURN_ACCEL,
+    ]
+    .iter()
+    .fold(0, |m, l| m | l.bits());
     let (bx, br) = (px.limits.bits(), pr.limits.bits());
     let differ = |flag: u16| (bx & flag) != (br & flag);
     let mut edge: Option<f64> = None;
     let mut worst = |m: f64| edge = Some(edge.map_or(m, |e| e.max(m)));
-    if differ(COMMAND) {
+    if differ(command) {
         worst(1.0);
     }
     if differ(r::Limits::FOOT_GAP.bits()) {
