@@ -321,10 +321,12 @@ pub struct Gait {
     pub(crate) tick_fraction: u32,
     /// T * 2^32 / (2 pi), Q16.16 bits: angle units per rad/s of turn.
     pub(crate) turn_units_per_rate: i64,
-    /// w T (1 + c) / (4 s): v_f per m/s of FS (2.2.2.3).
-    pub(crate) forward_gain: I16F16,
+    /// w T (1 + c) / (4 s): v_f per m/s of FS (2.2.2.3), Q8.24 bits.
+    pub(crate) forward_gain: i32,
     /// w D (c - 1) / (2 s): v_y at SS = 0 (2.2.1.3).
     pub(crate) lateral_speed: I16F16,
+    /// The same in Q8.24 bits, for the end velocity the foot solve reads.
+    pub(crate) lateral_speed_fine: i32,
     /// 1 - f^2: the point-mass ZMP's share of the COM offset.
     pub(crate) point_mass_share: I16F16,
     /// The largest |offset . heading| r (along the foot, then across), in

@@ -331,8 +331,9 @@ pub(crate) const fn derive(c: Config) -> Result<Gait, ConfigError> {
         tick: t!(q16(t!(time(period, 1, 2 * n), Tick)), Tick),
         tick_fraction: ((1u64 << 32) / (2 * n as u64)) as u32,
         turn_units_per_rate: units_per_rate as i64,
-        forward_gain: t!(q16(forward_gain), CycleTime),
+        forward_gain: t!(forward_gain.to_q24(), CycleTime),
         lateral_speed: t!(q16(lateral_speed), FootSeparation),
+        lateral_speed_fine: t!(lateral_speed.to_q24(), FootSeparation),
         point_mass_share: share,
         zmp_reach: [
             zmp_reach(c.foot_length, share),

@@ -14,53 +14,54 @@
 //! The four functions are always inlined (each has one caller): promoted to
 //! values, their vector arguments would not fit AVR's argument registers
 //! ([`crate::avr`]). Method: constants from validation, one exact sum of
-//! products per component, one rounding. Error: 1/2 LSB of rounding and
-//! 1/2 LSB of each constant times the local inputs (well below 1 m) for L;
-//! R follows the rounded L with gain e, so against the reference engine it
-//! differs by up to e/2 LSB more (`cargo xcheck report`: stances 4.3 LSB at
-//! most for Drake, e = 3.2). The gains grow as 1/(wT/2)^2 when the
-//! pendulum barely moves in a step (m11 = -1/(wT/2)^2 to first order), so
-//! the 1/2 LSB of the rounded chord moves L by 1/(2 (wT/2)^2) LSB: the
-//! report's validated class measures it per unit of that gain
-//! (`amplification` in xcheck's cases).
+//! products per component, one rounding. The chord, end velocity and stop
+//! offset come in Q8.24 ([`Fine`]): the gains grow as 1/(wT/2)^2 when the
+//! pendulum barely moves in a step (m11 = -1/(wT/2)^2 to first order, 100
+//! at the smallest phase validation accepts), and would multiply a Q16.16
+//! input's 1/2 LSB by that. Error: 1/2 LSB of rounding, the inputs'
+//! 2^-9 LSB and each constant's 1/2 LSB times the local inputs (well
+//! below 1 m), all times those gains, for L; R follows the rounded L with
+//! gain e, so against the reference engine it differs by up to e/2 LSB
+//! more (`cargo xcheck report`: stances 4.1 LSB at most for Drake, e =
+//! 3.2; the validated class measures small phases per unit of the gain,
+//! `amplification` in xcheck's cases).
 
 use crate::config::FootConstants;
 use crate::math::Acc;
-use crate::vec2::Vec2;
+use crate::vec2::{Fine, Vec2};
 use fixed::types::I16F16;
 
 /// Local left stance of a walking cycle: end position `xe` (local), end
-/// velocity `ve`, start velocity `v0`.
+/// velocity `ve` (both Q8.24), start velocity `v0`.
 #[inline(always)]
-pub fn left(k: &FootConstants, xe: &Vec2, ve: &Vec2, v0: &Vec2) -> Vec2 {
+pub fn left(k: &FootConstants, xe: &Fine, ve: &Fine, v0: &Vec2) -> Vec2 {
     let [a, b, c] = k.walk_l;
-    let axis =
-        |xe: I16F16, ve: I16F16, v0: I16F16| Acc::ZERO.mul(a, xe).mul(b, ve).mul(c, v0).round();
+    let axis = |xe: i32, ve: i32, v0: I16F16| Acc::fine2(a, xe, b, ve).mul(c, v0).round();
     Vec2::new(axis(xe.x, ve.x, v0.x), axis(xe.y, ve.y, v0.y))
 }
 
 /// Local right stance of a walking cycle given the local left stance `l`.
 #[inline(always)]
-pub fn right(k: &FootConstants, xe: &Vec2, ve: &Vec2, l: &Vec2, v0: &Vec2) -> Vec2 {
+pub fn right(k: &FootConstants, xe: &Fine, ve: &Fine, l: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c, d] = k.walk_r;
-    let axis = |xe: I16F16, ve: I16F16, l: I16F16, v0: I16F16| {
-        Acc::ZERO.mul(a, xe).mul(b, ve).mul(c, l).mul(d, v0).round()
+    let axis = |xe: i32, ve: i32, l: I16F16, v0: I16F16| {
+        Acc::fine2(a, xe, b, ve).mul(c, l).mul(d, v0).round()
     };
     Vec2::new(axis(xe.x, ve.x, l.x, v0.x), axis(xe.y, ve.y, l.y, v0.y))
 }
 
-/// Local left stance of a stop cycle ending at rest at R + `delta`.
+/// Local left stance of a stop cycle ending at rest at R + `delta` (Q8.24).
 #[inline(always)]
-pub fn left_stop(k: &FootConstants, delta: &Vec2, v0: &Vec2) -> Vec2 {
+pub fn left_stop(k: &FootConstants, delta: &Fine, v0: &Vec2) -> Vec2 {
     let [a, b] = k.stop_l;
-    let axis = |d: I16F16, v0: I16F16| Acc::ZERO.mul(a, d).mul(b, v0).round();
+    let axis = |d: i32, v0: I16F16| Acc::ZERO.mul24(a, d).mul(b, v0).round();
     Vec2::new(axis(delta.x, v0.x), axis(delta.y, v0.y))
 }
 
 /// Local right stance of a stop cycle given the local left stance `l`.
 #[inline(always)]
-pub fn right_stop(k: &FootConstants, delta: &Vec2, l: &Vec2, v0: &Vec2) -> Vec2 {
+pub fn right_stop(k: &FootConstants, delta: &Fine, l: &Vec2, v0: &Vec2) -> Vec2 {
     let [a, b, c] = k.stop_r;
-    let axis = |d: I16F16, l: I16F16, v0: I16F16| Acc::ZERO.mul(a, l).mul(b, v0).mul(c, d).round();
+    let axis = |d: i32, l: I16F16, v0: I16F16| Acc::ZERO.mul(a, l).mul(b, v0).mul24(c, d).round();
     Vec2::new(axis(delta.x, l.x, v0.x), axis(delta.y, l.y, v0.y))
 }

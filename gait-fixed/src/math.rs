@@ -65,6 +65,26 @@ impl Acc {
         Acc(self.0.wrapping_add((p + (1 << 13)) >> 14))
     }
 
+    /// Adds `a * x` for a Q8.24 `x` (bits), rounded to Q32.32 (the
+    /// product is Q24.40; 2^-33 of rounding). Below 2^60 for the bound of
+    /// this module: `x` below 128 in value (2^31 in bits).
+    #[must_use]
+    #[inline(always)]
+    pub fn mul24(self, a: I16F16, x: i32) -> Acc {
+        Acc(self.0.wrapping_add(mac(1 << 7, a.to_bits(), x) >> 8))
+    }
+
+    /// `a x + b y` for Q8.24 `x`, `y` (bits), rounded once to Q32.32: the
+    /// two products summed exactly in Q24.40 and shifted once (on AVR
+    /// one shift and no extra 64-bit addition per product, as
+    /// [`Acc::mul24`] twice would take). Below 2^61 under the bound of
+    /// [`Acc::mul24`].
+    #[must_use]
+    #[inline(always)]
+    pub fn fine2(a: I16F16, x: i32, b: I16F16, y: i32) -> Acc {
+        Acc(mac(mac(1 << 7, a.to_bits(), x), b.to_bits(), y) >> 8)
+    }
+
     /// Adds a Q16.16 value.
     #[must_use]
     pub const fn add(self, a: I16F16) -> Acc {
@@ -114,7 +134,7 @@ pub fn dot30(a: I16F16, u: I2F30, b: I16F16, v: I2F30) -> I16F16 {
 /// on the 32-bit halves: it fits exactly when the high word is in
 /// [-2^(K-1), 2^(K-1)), and is then (high << (32 - K)) | (low >> K).
 #[inline(always)]
-fn narrow<const K: u32>(s: i64) -> I16F16 {
+pub(crate) fn narrow<const K: u32>(s: i64) -> I16F16 {
     let (hi, lo) = ((s >> 32) as i32, s as u32);
     if hi >= 1 << (K - 1) {
         I16F16::MAX
@@ -193,6 +213,27 @@ mod tests {
                     "{a} {b}"
                 );
             }
+        }
+    }
+
+    /// The Q8.24 products are the exact sum rounded once to 2^-32 (ties
+    /// up), on operands near the module's bound.
+    #[test]
+    fn fine_products_round_once() {
+        let mut x = 0x5bd1_e995u32;
+        for _ in 0..5000 {
+            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let (a, b) = ((x as i32) >> 3, (x.rotate_left(11) as i32) >> 4);
+            let (u, v) = (
+                (x.rotate_left(5) as i32) >> 1,
+                (x.rotate_left(17) as i32) >> 2,
+            );
+            // Exact in units of 2^-40; rounded to 2^-32 by floor((s + 2^7) / 2^8).
+            let s = i128::from(a) * i128::from(u) + i128::from(b) * i128::from(v);
+            let want = ((s + 128) >> 8) as i64;
+            assert_eq!(Acc::fine2(q(a), u, q(b), v).wide(), want, "{a} {u} {b} {v}");
+            let one = ((i128::from(a) * i128::from(u) + 128) >> 8) as i64;
+            assert_eq!(Acc::ZERO.mul24(q(a), u).wide(), one);
         }
     }
 

@@ -13,7 +13,7 @@
 //! a plan flagged ZMP can put a stance metres away, which is why xcheck's
 //! validated class does not budget such plans). Against the
 //! reference, which places its stances without rounding, `cargo xcheck
-//! report` measures the COM per cycle (3.7 LSB at most for Drake).
+//! report` measures the COM per cycle (3.9 LSB at most for Drake).
 
 use crate::config::Gait;
 use crate::math::{add, sub, Acc};

@@ -13,7 +13,7 @@ use crate::config::Gait;
 use crate::limits::{self, Limits};
 use crate::pendulum::{self, ComState};
 use crate::trig::{turn_units, Angle};
-use crate::vec2::{Unit, Vec2};
+use crate::vec2::{Fine, Unit, Vec2};
 use crate::{end_velocity, foot_solve, waypoint, yaw, zmp};
 use fixed::types::I16F16;
 
@@ -149,8 +149,11 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let (across_left, across_right) = (heading_left.left(), heading_right.left());
     let offset = Vec2::of_unit(across_right, c.foot_separation / 2);
     let k = &gait.feet;
-    let (chord, end_velocity) = if stop {
-        (Vec2::ZERO, Vec2::ZERO)
+    // The chord, end velocity and stop offset reach the foot solve in
+    // Q8.24: its gains grow as 1/(wT/2)^2 and would multiply a Q16.16
+    // rounding by that (crate::foot_solve).
+    let ((chord, chord_fine), end_fine) = if stop {
+        ((Vec2::ZERO, Fine::ZERO), Fine::ZERO)
     } else {
         // Without a turn, the chord and the end share the stances' heading.
         let (dir, end) = if turn == 0 {
@@ -166,10 +169,16 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
             end_velocity::world(gait, command, end),
         )
     };
-    let local_left = if stop {
-        foot_solve::left_stop(k, &offset, &v0)
+    let end_velocity = end_fine.coarse();
+    let offset_fine = if stop {
+        Fine::of_unit(across_right, c.foot_separation / 2)
     } else {
-        foot_solve::left(k, &chord, &end_velocity, &v0)
+        Fine::ZERO
+    };
+    let local_left = if stop {
+        foot_solve::left_stop(k, &offset_fine, &v0)
+    } else {
+        foot_solve::left(k, &chord_fine, &end_fine, &v0)
     };
     let mut left = origin.plus(local_left);
     let spacing = gait.spacing;
@@ -179,9 +188,9 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     );
     let local_left = left.minus(origin);
     let local_right = if stop {
-        foot_solve::right_stop(k, &offset, &local_left, &v0)
+        foot_solve::right_stop(k, &offset_fine, &local_left, &v0)
     } else {
-        foot_solve::right(k, &chord, &end_velocity, &local_left, &v0)
+        foot_solve::right(k, &chord_fine, &end_fine, &local_left, &v0)
     };
     let mut mirrored = origin.plus(local_right).negated();
     acted.flag(

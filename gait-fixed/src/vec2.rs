@@ -21,6 +21,39 @@ pub struct Unit {
     pub sin: I2F30,
 }
 
+/// A plane vector in Q8.24 bits (|components| below 128): the chord,
+/// end velocity and stop offset the foot solve reads, kept 8 bits finer
+/// than Q16.16 because the solve multiplies their rounding by up to
+/// 1/(wT/2)^2 ([`crate::foot_solve`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Fine {
+    /// x in 2^-24.
+    pub x: i32,
+    /// y in 2^-24.
+    pub y: i32,
+}
+
+impl Fine {
+    /// The zero vector.
+    pub const ZERO: Fine = Fine { x: 0, y: 0 };
+
+    /// `u` scaled by `k`, each component rounded once to Q8.24
+    /// (Q16.16 x Q2.30 is Q18.46: 22 bits off).
+    pub fn of_unit(u: Unit, k: I16F16) -> Fine {
+        let c = |v: I2F30| (crate::mac::mac(1 << 21, k.to_bits(), v.to_bits()) >> 22) as i32;
+        Fine {
+            x: c(u.cos),
+            y: c(u.sin),
+        }
+    }
+
+    /// The nearest Q16.16 vector (ties up).
+    pub fn coarse(self) -> Vec2 {
+        let c = |v: i32| I16F16::from_bits((v >> 8) + ((v >> 7) & 1));
+        Vec2::new(c(self.x), c(self.y))
+    }
+}
+
 impl Unit {
     /// The heading of `angle`.
     pub fn of(angle: crate::trig::Angle) -> Unit {

@@ -12,7 +12,7 @@ use crate::command::Command;
 use crate::mac::{mac, mul_wide};
 use crate::math::Acc;
 use crate::trig::{sinc, Angle};
-use crate::vec2::{Unit, Vec2};
+use crate::vec2::{Fine, Unit, Vec2};
 use fixed::types::{I16F16, I2F30};
 
 /// 2 pi in Q4.28, for angle units to radians in Q2.30.
@@ -26,10 +26,12 @@ pub fn chord_yaw(yaw: Angle, turn: i32) -> Angle {
 
 /// The displacement of the COM over one cycle of `period` with `command`,
 /// whose turn is `turn` angle units, along `dir`, the unit vector of
-/// [`chord_yaw`]. Always inlined (one caller): its 28 bytes of arguments
+/// [`chord_yaw`], in Q16.16 and in Q8.24 (for the foot solve), each rounded
+/// once from the same Q32.32 sum (|chord| below 128 m: at most 2 m/s
+/// over 4 s). Always inlined (one caller): its 28 bytes of arguments
 /// would not fit AVR's argument registers ([`crate::avr`]).
 #[inline(always)]
-pub fn chord(period: I16F16, dir: Unit, command: Command, turn: i32) -> Vec2 {
+pub fn chord(period: I16F16, dir: Unit, command: Command, turn: i32) -> (Vec2, Fine) {
     let half = turn / 2;
     // half turn in radians, Q2.30: units * 2 pi / 2^32 * 2^30.
     let x = mac(0, half, TWO_PI_Q28 as i32) >> 30;
@@ -40,10 +42,18 @@ pub fn chord(period: I16F16, dir: Unit, command: Command, turn: i32) -> Vec2 {
     let vx = Acc::ZERO.mul30(f, dir.cos).mul30(sd, -dir.sin).wide();
     let vy = Acc::ZERO.mul30(f, dir.sin).mul30(sd, dir.cos).wide();
     // |v| <= 2^34 (speeds at most 2 m/s), so v >> 8 fits 32 bits.
-    let scale = |v: i64| {
-        Acc::ZERO
-            .add_wide(mul_wide((v >> 8) as i32, k) >> 22)
-            .round()
-    };
-    Vec2::new(scale(vx), scale(vy))
+    let (wx, wy) = (
+        mul_wide((vx >> 8) as i32, k) >> 22,
+        mul_wide((vy >> 8) as i32, k) >> 22,
+    );
+    let coarse = |w: i64| Acc::ZERO.add_wide(w).round();
+    // Q32.32 to Q8.24, ties up, from the halves (as Acc::round).
+    let fine = |w: i64| ((w >> 8) as i32).wrapping_add(((w >> 7) & 1) as i32);
+    (
+        Vec2::new(coarse(wx), coarse(wy)),
+        Fine {
+            x: fine(wx),
+            y: fine(wy),
+        },
+    )
 }

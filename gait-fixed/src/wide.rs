@@ -67,6 +67,16 @@ impl W {
         }
     }
 
+    /// To Q8.24 bits, rounded to nearest; `None` when out of range.
+    pub const fn to_q24(self) -> Option<i32> {
+        let r = (self.0 >> (F - 24)) + ((self.0 >> (F - 25)) & 1);
+        if r > i32::MAX as i128 || r < i32::MIN as i128 {
+            None
+        } else {
+            Some(r as i32)
+        }
+    }
+
     /// Whether `self < o`.
     pub const fn lt(self, o: W) -> bool {
         self.0 < o.0
