@@ -22,7 +22,11 @@ fuzz_target!(|input: Input| {
         tick: v[4],
         foot_separation: v[5],
         step_height: v[6],
-        yaw_split: if input.half_split { gait_fixed::YawSplit::Half } else { gait_fixed::YawSplit::Quarter },
+        yaw_split: if input.half_split {
+            gait_fixed::YawSplit::Half
+        } else {
+            gait_fixed::YawSplit::Quarter
+        },
         foot_length: v[7],
         foot_width: v[8],
         min_foot_gap: v[9],

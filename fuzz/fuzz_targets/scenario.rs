@@ -4,7 +4,9 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
     match xcheck::scenario::Scenario::parse(text) {
         Ok(mut s) => {
             // Keep each run short: at most 40 cycles of segments.
@@ -13,7 +15,10 @@ fuzz_target!(|data: &[u8]| {
                 seg.cycles = seg.cycles.min(left);
                 left -= seg.cycles;
             }
-            for engine in [xcheck::walk::EngineKind::F64, xcheck::walk::EngineKind::Fixed] {
+            for engine in [
+                xcheck::walk::EngineKind::F64,
+                xcheck::walk::EngineKind::Fixed,
+            ] {
                 if let Err(e) = xcheck::walk::record(&s, engine) {
                     assert!(!e.is_empty());
                 }

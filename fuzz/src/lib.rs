@@ -59,10 +59,16 @@ pub fn drive(gait: &Gait, events: &[Event]) {
     let slack = I16F16::from_bits(4);
     for e in events {
         match *e {
-            Event::Command(f, s, t) => w.command(Command::new(f, s, t)).expect("Q16.16 commands are accepted"),
+            Event::Command(f, s, t) => w
+                .command(Command::new(f, s, t))
+                .expect("Q16.16 commands are accepted"),
             Event::Start | Event::Stop => {
                 let before = w.clone();
-                let r = if matches!(e, Event::Start) { w.start() } else { w.stop() };
+                let r = if matches!(e, Event::Start) {
+                    w.start()
+                } else {
+                    w.stop()
+                };
                 if r.is_err() {
                     assert_eq!(w, before, "a refused request changed the walker");
                 }
@@ -77,11 +83,16 @@ pub fn drive(gait: &Gait, events: &[Event]) {
                         let across = gait_fixed::vec2::Unit::of(p.right.yaw).left();
                         let gap = p.left.position.minus(p.right.position).along(across);
                         assert!(gap >= gait.min_foot_spacing() - slack, "feet {gap} apart");
-                        assert!(!p.limits.contains(Limits::RANGE), "saturated near the origin");
+                        assert!(
+                            !p.limits.contains(Limits::RANGE),
+                            "saturated near the origin"
+                        );
                     }
                     let s = t.sample;
                     assert!(s.left.z >= I16F16::ZERO && s.right.z >= I16F16::ZERO);
-                    assert!(s.left.z <= c.step_height + slack && s.right.z <= c.step_height + slack);
+                    assert!(
+                        s.left.z <= c.step_height + slack && s.right.z <= c.step_height + slack
+                    );
                 }
             }
         }
