@@ -320,12 +320,18 @@ fn run_pair(
 pub type FuzzSteps = [(u8, [i16; 3], u8)];
 
 /// The case a `fuzz/differential` input describes: a configuration from
-/// the envelope chosen by `seed`, a start, then up to 16 steps, whose
-/// action byte is a stop (0 mod 8), a start (1) or neither, and whose
-/// command is in units of 4 LSB: up to 2 m/s and 2 rad/s, beyond every
-/// limit of the envelope.
-pub fn fuzz_case(seed: u64, steps: &FuzzSteps) -> Case {
-    let config = config(&mut Rng::new(seed));
+/// the envelope chosen by `seed` (with `validated`, from all that
+/// validation accepts: [`config_validated`]), a start, then up to 16
+/// steps, whose action byte is a stop (0 mod 8), a start (1) or neither,
+/// and whose command is in units of 4 LSB: up to 2 m/s and 2 rad/s,
+/// beyond every limit of the envelope.
+pub fn fuzz_case(seed: u64, steps: &FuzzSteps, validated: bool) -> Case {
+    let mut rng = Rng::new(seed);
+    let config = if validated {
+        config_validated(&mut rng)
+    } else {
+        config(&mut rng)
+    };
     let mut all = vec![Step {
         action: Action::Start,
         command: [0, 0, 0],
