@@ -1,5 +1,7 @@
 //! Walking commands: forward, side and turn speed (sec. 2.1).
 
+pub use gait_types::Axis;
+
 /// One walking command, in the robot's frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Command {
@@ -9,28 +11,6 @@ pub struct Command {
     pub side: f64,
     /// Turn speed TS, + = counter-clockwise (rad/s).
     pub turn: f64,
-}
-
-/// One of the three command components.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Axis {
-    /// Forward speed.
-    Forward,
-    /// Side speed.
-    Side,
-    /// Turn speed.
-    Turn,
-}
-
-impl Axis {
-    /// Lower-case name of the component.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Axis::Forward => "forward",
-            Axis::Side => "side",
-            Axis::Turn => "turn",
-        }
-    }
 }
 
 impl Command {
@@ -44,6 +24,18 @@ impl Command {
             side,
             turn,
         }
+    }
+
+    /// Each component rounded to the Q16.16 grid and clamped to its range,
+    /// as the walker takes a command: the fixed engine's command holds the
+    /// same values, and on them both engines ramp and limit alike.
+    pub fn on_grid(&self) -> Command {
+        use crate::config::on_grid;
+        Command::new(
+            on_grid(self.forward),
+            on_grid(self.side),
+            on_grid(self.turn),
+        )
     }
 
     /// The first component that is not finite, if any.

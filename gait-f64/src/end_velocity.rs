@@ -52,7 +52,7 @@ mod tests {
     #[test]
     fn lateral_speed_swings_back_to_midway() {
         let gait = crate::Config::drake().validate().unwrap();
-        let d = 0.09;
+        let d = gait.config().foot_separation;
         let v = lateral(&gait, 0.0);
         // Right stance at -D/2, COM at 0 moving right (-v) at the step start.
         let s = ComState::new(Vec2::ZERO, Vec2::new(0.0, -v));

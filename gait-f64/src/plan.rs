@@ -14,6 +14,7 @@ use crate::pendulum::{propagate_with, ComState};
 use crate::vec2::Vec2;
 use crate::waypoint::waypoint;
 use crate::yaw;
+pub use gait_types::CycleKind;
 
 /// A foot's place on the ground: position and yaw.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -22,16 +23,6 @@ pub struct Pose {
     pub position: Vec2,
     /// Yaw, wrapped to (-pi, pi] (rad).
     pub yaw: f64,
-}
-
-/// What a cycle does.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CycleKind {
-    /// A walking cycle: the COM ends at its waypoint with the paper's velocity.
-    Walk,
-    /// The last cycle before standing: the COM ends at rest midway between
-    /// the right stance and the final left foot.
-    Stop,
 }
 
 /// What the planner needs to know about the cycle before the one it plans.

@@ -83,10 +83,14 @@ fn is_on(zmp: Vec2, foot: &Foot) -> bool {
 #[test]
 fn sanity_figures_of_the_notes() {
     let gait = Config::drake().validate().unwrap();
-    assert!((gait.omega() - 4.6221).abs() < 5e-5);
-    assert!((gait.omega() * 0.25 - 1.15553).abs() < 5e-6);
-    assert!((gait.cosh() - 1.745299).abs() < 5e-7);
-    assert!((gait.sinh() - 1.430408).abs() < 5e-7);
+    // The figures are for the decimal values; the gait has their grid
+    // points, H 6.1 µm higher (2.7e-5 of it) and f 3.1e-6 lower, which
+    // lowers omega by 1.8e-5 of it (8.2e-5 1/s), omega T/2 by 2.1e-5,
+    // cosh by 3.0e-5 and sinh by 3.6e-5.
+    assert!((gait.omega() - 4.6221).abs() < 1.4e-4);
+    assert!((gait.omega() * 0.25 - 1.15553).abs() < 2.5e-5);
+    assert!((gait.cosh() - 1.745299).abs() < 3.5e-5);
+    assert!((gait.sinh() - 1.430408).abs() < 4e-5);
     // Straight walk at 0.14 m/s from the steady state.
     let v = Vec2::new(
         end_velocity::forward(&gait, 0.14),
@@ -109,8 +113,9 @@ fn sanity_figures_of_the_notes() {
     let f = 0.07;
     assert!((p.left.position.x - f / 4.0).abs() < 1e-12);
     assert!((p.right.position.x - 3.0 * f / 4.0).abs() < 1e-12);
-    assert!((p.left.position.y - 0.045).abs() < 1e-12);
-    assert!((p.right.position.y + 0.045).abs() < 1e-12);
+    let half = gait.config().foot_separation / 2.0;
+    assert!((p.left.position.y - half).abs() < 1e-12);
+    assert!((p.right.position.y + half).abs() < 1e-12);
     // NOTES.md rounds these to (0.15520, 0.10840); the closed forms give
     // 0.155242 and 0.108374.
     assert!((p.end_velocity.x - 0.15520).abs() < 1e-4);
@@ -336,20 +341,24 @@ fn reversal_takes_the_cycles_the_acceleration_limit_implies() {
     let first_back = run
         .plans
         .iter()
-        .position(|p| p.command.forward < 0.2 && run.plans[0].command.forward > 0.0 && p.cycle > 5)
+        .position(|p| {
+            p.command.forward < crate::config::on_grid(0.2)
+                && run.plans[0].command.forward > 0.0
+                && p.cycle > 5
+        })
         .unwrap();
     let reached = run
         .plans
         .iter()
-        .position(|p| p.command.forward <= -0.2)
+        .position(|p| p.command.forward <= crate::config::on_grid(-0.2))
         .unwrap();
     let change = gait.config().max_forward_change;
-    let needed = libm::ceil(0.4 / change) as usize;
+    let needed = libm::ceil(2.0 * crate::config::on_grid(0.2) / change) as usize;
     assert_eq!(reached - first_back + 1, needed);
     // And the COM really walks backwards at the commanded speed afterwards.
     let last = run.plans.last().unwrap();
     let per_cycle = (last.end.position - last.start.position).x;
-    assert!((per_cycle + 0.2 * gait.config().cycle_time).abs() < 1e-9);
+    assert!((per_cycle + crate::config::on_grid(0.2) * gait.config().cycle_time).abs() < 1e-9);
 }
 
 #[test]
@@ -381,11 +390,16 @@ fn turning_in_place_keeps_the_com_still_at_cycle_ends() {
         &gait,
         &[(per * 12, Command::new(0.0, 0.0, 0.8), Some(true))],
     );
-    let steady: Vec<_> = run.plans.iter().filter(|p| p.command.turn == 0.8).collect();
+    let turn = crate::config::on_grid(0.8);
+    let steady: Vec<_> = run
+        .plans
+        .iter()
+        .filter(|p| p.command.turn == turn)
+        .collect();
     assert!(steady.len() > 4);
     for p in steady {
         assert!((p.end.position - p.start.position).norm() < 1e-9);
-        assert!((p.turn - 0.4).abs() < 1e-15);
+        assert!((p.turn - turn * gait.config().cycle_time).abs() < 1e-15);
     }
 }
 

@@ -4,60 +4,15 @@
 //! walker's clock, then advances the clock by one tick; at the first tick of
 //! the start step and of every walking cycle it also plans the next cycle.
 
-use crate::command::{Axis, Command};
+use crate::command::Command;
+use crate::config::on_grid;
 use crate::config::Gait;
 use crate::pendulum::{propagate, ComState};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
 use crate::swing;
 use crate::vec2::Vec2;
 use crate::yaw;
-
-/// What the walker is doing.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Phase {
-    /// Both feet down, COM at rest between them.
-    Standing,
-    /// The start step (sec. 2.5).
-    Starting,
-    /// Walking cycles.
-    Walking,
-    /// A stop was asked for: walking to a standstill, then the stop cycle.
-    Stopping,
-}
-
-impl Phase {
-    /// Lower-case name, as in `samples.csv`.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Phase::Standing => "standing",
-            Phase::Starting => "starting",
-            Phase::Walking => "walking",
-            Phase::Stopping => "stopping",
-        }
-    }
-}
-
-/// Which feet carry the robot.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Support {
-    /// Left foot only.
-    Left,
-    /// Right foot only.
-    Right,
-    /// Both feet.
-    Double,
-}
-
-impl Support {
-    /// Lower-case name, as in `samples.csv`.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Support::Left => "left",
-            Support::Right => "right",
-            Support::Double => "double",
-        }
-    }
-}
+pub use gait_types::{Phase, Support, WalkError};
 
 /// One foot at a tick.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -113,34 +68,6 @@ pub struct Tick {
     pub plan: Option<Plan>,
 }
 
-/// Why the walker refused a request. The walker's state is unchanged.
-#[non_exhaustive]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum WalkError {
-    /// `start` while already moving (and no stop to cancel).
-    AlreadyMoving,
-    /// `start` after the stop cycle was planned: it cannot be undone.
-    StopCommitted,
-    /// `stop` while standing.
-    NotMoving,
-    /// `stop` while already stopping.
-    AlreadyStopping,
-    /// A command component is NaN or infinite.
-    NotFinite(Axis),
-}
-
-impl core::fmt::Display for WalkError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            WalkError::AlreadyMoving => f.write_str("start refused: the robot is already walking"),
-            WalkError::StopCommitted => f.write_str("start refused: the stop cycle is planned"),
-            WalkError::NotMoving => f.write_str("stop refused: the robot is standing"),
-            WalkError::AlreadyStopping => f.write_str("stop refused: already stopping"),
-            WalkError::NotFinite(a) => write!(f, "command refused: {} is not finite", a.name()),
-        }
-    }
-}
-
 /// Both feet down, COM at rest midway.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Stance {
@@ -186,11 +113,28 @@ pub struct Walker<'g> {
 impl<'g> Walker<'g> {
     /// A walker standing at the origin, heading along +x.
     pub fn new(gait: &'g Gait) -> Self {
-        Walker::standing_at(gait, Vec2::ZERO, 0.0)
+        Walker::placed(gait, Vec2::ZERO, 0.0)
     }
 
-    /// A walker standing with its COM above `position`, heading `heading`.
-    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: f64) -> Self {
+    /// A walker standing with its COM above `position` (rounded to the
+    /// Q16.16 grid, as the fixed engine holds it), heading `heading`.
+    /// Refused when a coordinate or the heading is not finite, or a
+    /// coordinate is farther than [`WalkError::STANDING_LIMIT`] from the
+    /// origin.
+    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: f64) -> Result<Self, WalkError> {
+        if !(position.x.is_finite() && position.y.is_finite() && heading.is_finite()) {
+            return Err(WalkError::PositionNotFinite);
+        }
+        let limit = f64::from(WalkError::STANDING_LIMIT);
+        if position.x.abs() > limit || position.y.abs() > limit {
+            return Err(WalkError::PositionOutOfRange);
+        }
+        let position = Vec2::new(on_grid(position.x), on_grid(position.y));
+        Ok(Walker::placed(gait, position, heading))
+    }
+
+    /// Standing at a checked `position`.
+    fn placed(gait: &'g Gait, position: Vec2, heading: f64) -> Self {
         let heading = yaw::wrap(heading);
         let across = Vec2::left_of(heading) * (gait.config().foot_separation / 2.0);
         let left = Pose {
@@ -266,7 +210,7 @@ impl<'g> Walker<'g> {
         if let Some(axis) = command.non_finite() {
             return Err(WalkError::NotFinite(axis));
         }
-        self.target = command;
+        self.target = command.on_grid();
         Ok(())
     }
 

@@ -1,6 +1,7 @@
 //! Walking commands: forward, side and turn speed (sec. 2.1).
 
 use fixed::types::I16F16;
+pub use gait_types::Axis;
 
 /// One walking command, in the robot's frame. Q16.16 values are always
 /// finite; magnitudes beyond the configured limits are clamped and the
@@ -13,28 +14,6 @@ pub struct Command {
     pub side: I16F16,
     /// Turn speed TS, + = counter-clockwise (rad/s).
     pub turn: I16F16,
-}
-
-/// One of the three command components.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Axis {
-    /// Forward speed.
-    Forward,
-    /// Side speed.
-    Side,
-    /// Turn speed.
-    Turn,
-}
-
-impl Axis {
-    /// Lower-case name of the component.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Axis::Forward => "forward",
-            Axis::Side => "side",
-            Axis::Turn => "turn",
-        }
-    }
 }
 
 impl Command {

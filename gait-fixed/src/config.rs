@@ -9,29 +9,22 @@
 
 use crate::math::q;
 use fixed::types::I16F16;
+pub use gait_types::{ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE};
 
-/// The most ticks in one step (T/2): bounds the tables.
-pub const MAX_TICKS_PER_STEP: u16 = 32;
 /// Table length over a cycle: ticks in a cycle, plus one.
 pub const TABLE: usize = 2 * MAX_TICKS_PER_STEP as usize + 1;
 /// Table length over a step: ticks in a step, plus one.
 pub const STEP_TABLE: usize = MAX_TICKS_PER_STEP as usize + 1;
 
-/// How the stance-foot yaws split the turn of a cycle (2.3.16)-(2.3.17).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
-pub enum YawSplit {
-    /// The paper's formulation: left = 1/4 a1 + 3/4 a2, right = 3/4 a1 + 1/4 a2.
-    #[default]
-    Quarter,
-    /// Both feet at the mean yaw.
-    Half,
-}
-
-/// Plain configuration values, Q16.16 in SI units. Same fields and
-/// defaults as the reference engine's `Config`, rounded to Q16.16.
+/// Plain configuration values, Q16.16 in SI units: one per [`Field`] (see
+/// there for each value's meaning and range), and the yaw split.
 ///
 /// ```
-/// let gait = gait_fixed::Config::drake().validate().unwrap();
+/// use gait_fixed::{Config, Field};
+/// let mut c = Config::drake();
+/// c.set(Field::CycleTime, fixed::types::I16F16::lit("0.6"));
+/// assert_eq!(c.get(Field::CycleTime), c.cycle_time);
+/// let gait = Config::drake().validate().unwrap();
 /// assert_eq!(gait.ticks_per_step(), 10);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -86,7 +79,62 @@ impl Config {
         }
     }
 
+    /// The value of `field`.
+    pub const fn get(&self, field: Field) -> I16F16 {
+        *self.slot(field)
+    }
+
+    /// Sets the value of `field` (checked by [`Config::validate`]).
+    pub fn set(&mut self, field: Field, value: I16F16) {
+        *self.slot_mut(field) = value;
+    }
+
+    const fn slot(&self, field: Field) -> &I16F16 {
+        match field {
+            Field::ComHeight => &self.com_height,
+            Field::Gravity => &self.gravity,
+            Field::OmegaFactor => &self.omega_factor,
+            Field::CycleTime => &self.cycle_time,
+            Field::Tick => &self.tick,
+            Field::FootSeparation => &self.foot_separation,
+            Field::StepHeight => &self.step_height,
+            Field::FootLength => &self.foot_length,
+            Field::FootWidth => &self.foot_width,
+            Field::MinFootGap => &self.min_foot_gap,
+            Field::MaxForward => &self.max_forward,
+            Field::MaxSide => &self.max_side,
+            Field::MaxTurn => &self.max_turn,
+            Field::MaxForwardChange => &self.max_forward_change,
+            Field::MaxSideChange => &self.max_side_change,
+            Field::MaxTurnChange => &self.max_turn_change,
+        }
+    }
+
+    fn slot_mut(&mut self, field: Field) -> &mut I16F16 {
+        match field {
+            Field::ComHeight => &mut self.com_height,
+            Field::Gravity => &mut self.gravity,
+            Field::OmegaFactor => &mut self.omega_factor,
+            Field::CycleTime => &mut self.cycle_time,
+            Field::Tick => &mut self.tick,
+            Field::FootSeparation => &mut self.foot_separation,
+            Field::StepHeight => &mut self.step_height,
+            Field::FootLength => &mut self.foot_length,
+            Field::FootWidth => &mut self.foot_width,
+            Field::MinFootGap => &mut self.min_foot_gap,
+            Field::MaxForward => &mut self.max_forward,
+            Field::MaxSide => &mut self.max_side,
+            Field::MaxTurn => &mut self.max_turn,
+            Field::MaxForwardChange => &mut self.max_forward_change,
+            Field::MaxSideChange => &mut self.max_side_change,
+            Field::MaxTurnChange => &mut self.max_turn_change,
+        }
+    }
+
     /// Checks every value and derives the constants and tables of the gait.
+    /// The checks and their order are the reference engine's: the fields
+    /// in [`Field::ALL`] order against their ranges, then the checks
+    /// between fields (`gait_types` says how each decides on grid values).
     ///
     /// A `const fn`: a firmware can validate when it is compiled, and carry
     /// neither the validation code nor its stack in the chip:
@@ -100,173 +148,15 @@ impl Config {
     /// assert_eq!(GAIT.ticks_per_cycle(), 20);
     /// ```
     pub const fn validate(self) -> Result<Gait, ConfigError> {
-        use Field::*;
-        let fields = [
-            (ComHeight, self.com_height),
-            (Gravity, self.gravity),
-            (OmegaFactor, self.omega_factor),
-            (CycleTime, self.cycle_time),
-            (Tick, self.tick),
-            (FootSeparation, self.foot_separation),
-            (StepHeight, self.step_height),
-            (FootLength, self.foot_length),
-            (FootWidth, self.foot_width),
-            (MinFootGap, self.min_foot_gap),
-            (MaxForward, self.max_forward),
-            (MaxSide, self.max_side),
-            (MaxTurn, self.max_turn),
-            (MaxForwardChange, self.max_forward_change),
-            (MaxSideChange, self.max_side_change),
-            (MaxTurnChange, self.max_turn_change),
-        ];
         let mut i = 0;
-        while i < fields.len() {
-            let (field, value) = fields[i];
-            let (lo, hi) = field.range();
-            if value.to_bits() < lo.to_bits() || value.to_bits() > hi.to_bits() {
+        while i < Field::ALL.len() {
+            let field = Field::ALL[i];
+            if !field.accepts(self.get(field).to_bits()) {
                 return Err(ConfigError::new(field, Reason::OutOfRange));
             }
             i += 1;
         }
         crate::derive::derive(self)
-    }
-}
-
-/// The range of omega T/2 the engines accept.
-pub const PHASE_RANGE: (I16F16, I16F16) =
-    (const { I16F16::lit("0.1") }, const { I16F16::lit("3") });
-
-/// A configuration value.
-#[non_exhaustive]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[allow(missing_docs)]
-pub enum Field {
-    ComHeight,
-    Gravity,
-    OmegaFactor,
-    CycleTime,
-    Tick,
-    FootSeparation,
-    StepHeight,
-    FootLength,
-    FootWidth,
-    MinFootGap,
-    MaxForward,
-    MaxSide,
-    MaxTurn,
-    MaxForwardChange,
-    MaxSideChange,
-    MaxTurnChange,
-}
-
-impl Field {
-    /// The accepted range, inclusive: the same numbers as the reference engine.
-    pub const fn range(self) -> (I16F16, I16F16) {
-        match self {
-            Field::ComHeight => (const { I16F16::lit("0.05") }, const { I16F16::lit("2") }),
-            Field::Gravity => (const { I16F16::lit("1") }, const { I16F16::lit("30") }),
-            Field::OmegaFactor => (const { I16F16::lit("0.1") }, const { I16F16::lit("1.5") }),
-            Field::CycleTime => (const { I16F16::lit("0.1") }, const { I16F16::lit("4") }),
-            Field::Tick => (const { I16F16::lit("0.001") }, const { I16F16::lit("1") }),
-            Field::FootSeparation => (const { I16F16::lit("0.02") }, const { I16F16::lit("0.5") }),
-            Field::StepHeight => (const { I16F16::lit("0") }, const { I16F16::lit("0.2") }),
-            Field::FootLength => (const { I16F16::lit("0.01") }, const { I16F16::lit("0.5") }),
-            Field::FootWidth => (const { I16F16::lit("0.01") }, const { I16F16::lit("0.3") }),
-            Field::MinFootGap => (const { I16F16::lit("0") }, const { I16F16::lit("0.2") }),
-            Field::MaxForward => (const { I16F16::lit("0") }, const { I16F16::lit("2") }),
-            Field::MaxSide => (const { I16F16::lit("0") }, const { I16F16::lit("1") }),
-            Field::MaxTurn => (const { I16F16::lit("0") }, const { I16F16::lit("4") }),
-            Field::MaxForwardChange => (const { I16F16::lit("0.001") }, const { I16F16::lit("2") }),
-            Field::MaxSideChange => (const { I16F16::lit("0.001") }, const { I16F16::lit("1") }),
-            Field::MaxTurnChange => (const { I16F16::lit("0.001") }, const { I16F16::lit("4") }),
-        }
-    }
-
-    /// The name of the field as written in configuration files.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Field::ComHeight => "com_height",
-            Field::Gravity => "gravity",
-            Field::OmegaFactor => "omega_factor",
-            Field::CycleTime => "cycle_time",
-            Field::Tick => "tick",
-            Field::FootSeparation => "foot_separation",
-            Field::StepHeight => "step_height",
-            Field::FootLength => "foot_length",
-            Field::FootWidth => "foot_width",
-            Field::MinFootGap => "min_foot_gap",
-            Field::MaxForward => "max_forward",
-            Field::MaxSide => "max_side",
-            Field::MaxTurn => "max_turn",
-            Field::MaxForwardChange => "max_forward_change",
-            Field::MaxSideChange => "max_side_change",
-            Field::MaxTurnChange => "max_turn_change",
-        }
-    }
-}
-
-/// Why a configuration value was rejected (as in the reference engine; Q16.16 values
-/// are always finite, so there is no `NotFinite`).
-#[non_exhaustive]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Reason {
-    /// Outside [`Field::range`].
-    OutOfRange,
-    /// omega T/2 outside [`PHASE_RANGE`].
-    PendulumPhase,
-    /// T/2 / tick is not between 2 and [`MAX_TICKS_PER_STEP`].
-    TickCount,
-    /// The tick does not divide T/2 (to one LSB per tick).
-    TickDoesNotDivideStep,
-    /// foot_width + min_foot_gap exceeds foot_separation.
-    FeetTooClose,
-    /// max_turn * T exceeds pi/2 rad per cycle.
-    TurnPerCycle,
-    /// No elliptic start curve joins the pendulum before 3T/4.
-    StartCurveInfeasible,
-    /// The start curve's ZMP leaves the feet.
-    StartZmpOutside,
-}
-
-impl Reason {
-    /// A short explanation.
-    pub const fn describe(self) -> &'static str {
-        match self {
-            Reason::OutOfRange => "is outside its accepted range",
-            Reason::PendulumPhase => "gives omega*T/2 outside [0.1, 3]",
-            Reason::TickCount => "gives fewer than 2 or more than 32 ticks per step",
-            Reason::TickDoesNotDivideStep => "does not divide half the cycle time",
-            Reason::FeetTooClose => "plus foot_width exceeds foot_separation",
-            Reason::TurnPerCycle => "times cycle_time exceeds pi/2 rad per cycle",
-            Reason::StartCurveInfeasible => "admits no start curve",
-            Reason::StartZmpOutside => "is too small for the start step's ZMP",
-        }
-    }
-}
-
-/// A rejected configuration: which field, and why.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ConfigError {
-    /// The value at fault.
-    pub field: Field,
-    /// What is wrong with it.
-    pub reason: Reason,
-}
-
-impl ConfigError {
-    pub(crate) const fn new(field: Field, reason: Reason) -> Self {
-        ConfigError { field, reason }
-    }
-}
-
-impl core::fmt::Display for ConfigError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        write!(f, "{} {}", self.field.name(), self.reason.describe())?;
-        if self.reason == Reason::OutOfRange {
-            let (lo, hi) = self.field.range();
-            write!(f, " [{lo}, {hi}]")?;
-        }
-        Ok(())
     }
 }
 

@@ -13,13 +13,16 @@ use fixed::types::I16F16;
 /// pi in Q60.
 const PI: W = W(3_622_009_729_038_561_421);
 
-/// An `Option` into the result: `None` (past the i128 range, which the
-/// field ranges rule out) refuses the configuration, naming `$f`.
+/// An `Option` into the result: `None` (past the i128 range, or a
+/// constant past the Q16.16 range) refuses the configuration, naming `$f`
+/// with [`Reason::Unrepresentable`]. The field ranges rule it out: the
+/// cross-check holds both engines to the same verdict on every
+/// configuration, and the reference engine never gives that reason.
 macro_rules! t {
     ($e:expr, $f:expr) => {
         match $e {
             Some(v) => v,
-            None => return Err(ConfigError::new($f, Reason::OutOfRange)),
+            None => return Err(ConfigError::new($f, Reason::Unrepresentable)),
         }
     };
 }
@@ -240,21 +243,22 @@ pub(crate) const fn derive(c: Config) -> Result<Gait, ConfigError> {
     if phase.lt(w(PHASE_RANGE.0)) || w(PHASE_RANGE.1).lt(phase) {
         return Err(ConfigError::new(CycleTime, Reason::PendulumPhase));
     }
-    let ratio = t!(half.div(w(c.tick)), Tick);
-    let n = (ratio.0 + (1 << 59)) >> 60;
-    if n < 2 || n > MAX_TICKS_PER_STEP as i128 {
+    let n = gait_types::ticks_per_step(c.cycle_time.to_bits(), c.tick.to_bits());
+    if n < 2 || n > MAX_TICKS_PER_STEP as i64 {
         return Err(ConfigError::new(Tick, Reason::TickCount));
     }
-    let n = n as i64;
-    let slack = t!(t!(W::int(n).mul(w(c.tick)), Tick).sub(half), Tick);
-    if slack.0 > (n as i128) << 44 || slack.0 < -((n as i128) << 44) {
+    if !gait_types::tick_divides(c.cycle_time.to_bits(), c.tick.to_bits(), n) {
         return Err(ConfigError::new(Tick, Reason::TickDoesNotDivideStep));
     }
     let spacing = c
         .foot_width
         .to_bits()
         .saturating_add(c.min_foot_gap.to_bits());
-    if spacing > c.foot_separation.to_bits() {
+    if !gait_types::spacing_fits(
+        c.foot_width.to_bits(),
+        c.min_foot_gap.to_bits(),
+        c.foot_separation.to_bits(),
+    ) {
         return Err(ConfigError::new(MinFootGap, Reason::FeetTooClose));
     }
     if PI.half().lt(t!(w(c.max_turn).mul(period), MaxTurn)) {

@@ -16,6 +16,7 @@ use crate::trig::{turn_units, Angle};
 use crate::vec2::{Fine, Unit, Vec2};
 use crate::{end_velocity, foot_solve, waypoint, yaw, zmp};
 use fixed::types::I16F16;
+pub use gait_types::CycleKind;
 
 /// A foot's place on the ground: position and yaw.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -24,15 +25,6 @@ pub struct Pose {
     pub position: Vec2,
     /// Yaw.
     pub yaw: Angle,
-}
-
-/// What a cycle does.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CycleKind {
-    /// A walking cycle.
-    Walk,
-    /// The last cycle before standing.
-    Stop,
 }
 
 /// What the planner needs to know about the cycle before the one it plans.

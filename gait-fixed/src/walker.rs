@@ -11,30 +11,7 @@ use crate::trig::Angle;
 use crate::vec2::{Unit, Vec2};
 use crate::{start, yaw, zmp};
 use fixed::types::I16F16;
-
-/// What the walker is doing.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Phase {
-    /// Both feet down, COM at rest between them.
-    Standing,
-    /// The start step (sec. 2.5).
-    Starting,
-    /// Walking cycles.
-    Walking,
-    /// A stop was asked for: walking to a standstill, then the stop cycle.
-    Stopping,
-}
-
-/// Which feet carry the robot.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Support {
-    /// Left foot only.
-    Left,
-    /// Right foot only.
-    Right,
-    /// Both feet.
-    Double,
-}
+pub use gait_types::{Phase, Support, WalkError};
 
 /// Everything the robot needs at one control tick.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -75,31 +52,6 @@ pub struct Tick {
     pub sample: Sample,
     /// The plan made at this tick, if one was.
     pub plan: Option<Plan>,
-}
-
-/// Why the walker refused a request. The walker's state is unchanged.
-#[non_exhaustive]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum WalkError {
-    /// `start` while already moving (and no stop to cancel).
-    AlreadyMoving,
-    /// `start` after the stop cycle was planned: it cannot be undone.
-    StopCommitted,
-    /// `stop` while standing.
-    NotMoving,
-    /// `stop` while already stopping.
-    AlreadyStopping,
-}
-
-impl core::fmt::Display for WalkError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(match self {
-            WalkError::AlreadyMoving => "start refused: the robot is already walking",
-            WalkError::StopCommitted => "start refused: the stop cycle is planned",
-            WalkError::NotMoving => "stop refused: the robot is standing",
-            WalkError::AlreadyStopping => "stop refused: already stopping",
-        })
-    }
 }
 
 /// What the walker keeps of a plan: what its ticks and the next plan need.
@@ -204,11 +156,24 @@ pub struct Walker<'g> {
 impl<'g> Walker<'g> {
     /// A walker standing at the origin, heading along +x.
     pub fn new(gait: &'g Gait) -> Self {
-        Walker::standing_at(gait, Vec2::ZERO, Angle::ZERO)
+        Walker::placed(gait, Vec2::ZERO, Angle::ZERO)
     }
 
     /// A walker standing with its COM above `position`, heading `heading`.
-    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: Angle) -> Self {
+    /// Refused when a coordinate is farther than
+    /// [`WalkError::STANDING_LIMIT`] from the origin: the feet must fit in
+    /// the Q16.16 range, with room to walk.
+    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: Angle) -> Result<Self, WalkError> {
+        let limit = (WalkError::STANDING_LIMIT as u32) << 16;
+        let beyond = |v: I16F16| v.unsigned_abs().to_bits() > limit;
+        if beyond(position.x) || beyond(position.y) {
+            return Err(WalkError::PositionOutOfRange);
+        }
+        Ok(Walker::placed(gait, position, heading))
+    }
+
+    /// Standing at a checked `position`.
+    fn placed(gait: &'g Gait, position: Vec2, heading: Angle) -> Self {
         let left_of = Unit::of(heading).left();
         let across = Vec2::of_unit(left_of, gait.config.foot_separation / 2);
         let left = Pose {

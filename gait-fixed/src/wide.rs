@@ -98,14 +98,18 @@ impl W {
         }
     }
 
-    /// `self * o`, `None` on overflow; exact to 2^-60. One factor is split
-    /// into its integer and fractional parts so the partial products fit.
+    /// `self * o`, floored to 2^-60; `None` past the range. Both factors
+    /// are split into their integer and fractional parts, so every partial
+    /// product fits whenever the result does.
     pub const fn mul(self, o: W) -> Option<W> {
-        let (a, b) = (self.0, o.0);
-        let (bh, bl) = (b >> F, b & ((1 << F) - 1));
-        let high = q!(a.checked_mul(bh));
-        let low = q!(a.checked_mul(bl)) >> F;
-        match high.checked_add(low) {
+        let mask = (1 << F) - 1;
+        let (ah, al) = (self.0 >> F, self.0 & mask);
+        let (bh, bl) = (o.0 >> F, o.0 & mask);
+        let high = q!(q!(ah.checked_mul(bh)).checked_mul(1 << F));
+        let cross = q!(q!(ah.checked_mul(bl)).checked_add(q!(al.checked_mul(bh))));
+        // al, bl < 2^60: their product fits.
+        let low = (al * bl) >> F;
+        match q!(high.checked_add(cross)).checked_add(low) {
             Some(v) => Some(W(v)),
             None => None,
         }
@@ -175,14 +179,22 @@ impl W {
         Some((q!(p.add(m)).half(), q!(p.sub(m)).half()))
     }
 
-    /// sqrt(self), for self >= 0.
+    /// sqrt(self), for self >= 0, floored to 2^-60 below 2^6 and to
+    /// 2^(-60+k) above 2^(6+2k-2).
     pub const fn sqrt(self) -> Option<W> {
         if self.0 < 0 {
             return None;
         }
-        // sqrt(a 2^-60) = sqrt(a 2^60) 2^-60.
-        let n = q!(self.0.checked_mul(1 << F));
-        Some(W(isqrt(n)))
+        // sqrt(a 2^-60) = sqrt(a 2^(60-2k)) 2^(k-60): the largest 60 - 2k
+        // that keeps a 2^(60-2k) inside i128.
+        let spare = self.0.leading_zeros() as i32 - 2;
+        let k = if spare >= F as i32 {
+            0
+        } else {
+            (F as i32 - spare + 1) / 2
+        };
+        let n = self.0 << (F as i32 - 2 * k);
+        Some(W(isqrt(n) << k))
     }
 }
 

@@ -121,7 +121,7 @@ proptest! {
 
 fn walk(origin: x::Vec2) -> Vec<x::Sample> {
     let g = x::Config::drake().validate().unwrap();
-    let mut w = x::Walker::standing_at(&g, origin, x::Angle(0x1234_5678));
+    let mut w = x::Walker::standing_at(&g, origin, x::Angle(0x1234_5678)).unwrap();
     let q = I16F16::from_num;
     let mut out = Vec::new();
     for (k, cmd) in [(0.2, 0.0, 0.5), (-0.1, 0.05, -1.0), (0.3, -0.1, 0.2)]
@@ -245,21 +245,31 @@ fn bad_configurations_name_their_field() {
     assert!(e.to_string().contains("tick"));
 }
 
-/// At the end of the Q16.16 range positions saturate, and the plan says so.
+/// A walker cannot be made to stand where its feet would not fit in the
+/// Q16.16 range; one that walks there saturates, and the plan says so.
 #[test]
-fn saturation_at_the_edge_of_the_range_is_reported() {
-    let g = x::Config::drake().validate().unwrap();
+fn saturation_at_the_edge_of_the_range_is_refused_or_reported() {
+    let mut c = x::Config::drake();
+    c.max_forward = I16F16::from_num(2);
+    c.max_forward_change = I16F16::from_num(2);
+    let g = c.validate().unwrap();
     let edge = x::Vec2::new(I16F16::MAX - I16F16::from_num(0.2), I16F16::ZERO);
-    let mut w = x::Walker::standing_at(&g, edge, x::Angle(0));
+    let refused = x::Walker::standing_at(&g, edge, x::Angle(0)).unwrap_err();
+    assert_eq!(refused, x::WalkError::PositionOutOfRange);
+    let low = x::Vec2::new(I16F16::ZERO, I16F16::MIN);
+    assert!(x::Walker::standing_at(&g, low, x::Angle(0)).is_err());
+    let limit = I16F16::from_num(x::WalkError::STANDING_LIMIT);
+    let mut w = x::Walker::standing_at(&g, x::Vec2::new(limit, I16F16::ZERO), x::Angle(0)).unwrap();
     w.command(x::Command::new(
-        I16F16::from_num(0.3),
+        I16F16::from_num(2),
         I16F16::ZERO,
         I16F16::ZERO,
     ))
     .unwrap();
     w.start().unwrap();
     let mut flagged = false;
-    for _ in 0..400 {
+    // 768 m to the end of the range at 2 m/s: about 400 s of 25 ms ticks.
+    for _ in 0..20_000 {
         if let Some(p) = w.tick().plan {
             flagged |= p.limits.contains(x::Limits::RANGE);
         }

@@ -1,0 +1,272 @@
+//! The configuration's fields, the ranges they are accepted in, and why a
+//! configuration is refused.
+
+use fixed::types::I16F16;
+
+/// The most ticks in one step (T/2). It sizes the fixed engine's per-tick
+/// tables, so both engines refuse more.
+pub const MAX_TICKS_PER_STEP: u16 = 32;
+
+/// The range of omega T/2 both engines accept, inclusive: cosh stays below
+/// 10.07, and below 0.1 the foot solve's gain (about 1/(omega T/2)^2)
+/// multiplies any rounding a hundredfold.
+pub const PHASE_RANGE: (I16F16, I16F16) =
+    (const { I16F16::lit("0.1") }, const { I16F16::lit("3") });
+
+/// How the stance-foot yaws split the turn of a cycle (2.3.16)-(2.3.17).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
+pub enum YawSplit {
+    /// The paper's formulation: left = 1/4 a1 + 3/4 a2, right = 3/4 a1 + 1/4 a2.
+    #[default]
+    Quarter,
+    /// Both feet at the mean yaw 1/2 a1 + 1/2 a2 ("a better looking motion").
+    Half,
+}
+
+impl YawSplit {
+    /// Both splits.
+    pub const ALL: [YawSplit; 2] = [YawSplit::Quarter, YawSplit::Half];
+
+    /// The name in configuration files.
+    pub const fn name(self) -> &'static str {
+        match self {
+            YawSplit::Quarter => "quarter",
+            YawSplit::Half => "half",
+        }
+    }
+
+    /// The split of that name.
+    pub fn from_name(name: &str) -> Option<YawSplit> {
+        YawSplit::ALL.into_iter().find(|s| s.name() == name)
+    }
+}
+
+/// A numeric configuration value. The order of [`Field::ALL`] is the order
+/// validation checks them in, so the first field at fault is the one named.
+/// Not `non_exhaustive`: each engine's `Config` matches every field, so a
+/// new field cannot be forgotten in either.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Field {
+    /// Height H of the centre of mass above the ground (m).
+    ComHeight,
+    /// Gravitational acceleration g (m/s^2).
+    Gravity,
+    /// Factor applied to the point-mass sqrt(g/H) (sec. 1.3; 0.7 on Drake).
+    OmegaFactor,
+    /// Gait cycle period T: two steps (s).
+    CycleTime,
+    /// Control tick (s); it must divide T/2.
+    Tick,
+    /// Lateral distance D between the feet centres when walking straight (m).
+    FootSeparation,
+    /// Peak height of the swing foot (m).
+    StepHeight,
+    /// Foot sole length, along the foot (m).
+    FootLength,
+    /// Foot sole width, across the foot (m).
+    FootWidth,
+    /// Minimum clearance between the inner edges of the feet (m).
+    MinFootGap,
+    /// Largest |forward speed| (m/s).
+    MaxForward,
+    /// Largest |side speed| (m/s).
+    MaxSide,
+    /// Largest |turn speed| (rad/s).
+    MaxTurn,
+    /// Largest change of forward speed from one cycle to the next (m/s).
+    MaxForwardChange,
+    /// Largest change of side speed from one cycle to the next (m/s).
+    MaxSideChange,
+    /// Largest change of turn speed from one cycle to the next (rad/s).
+    MaxTurnChange,
+}
+
+/// (name, lowest, highest) of each field, in [`Field::ALL`] order.
+const TABLE: [(&str, I16F16, I16F16); 16] = [
+    ("com_height", I16F16::lit("0.05"), I16F16::lit("2")),
+    ("gravity", I16F16::lit("1"), I16F16::lit("30")),
+    ("omega_factor", I16F16::lit("0.1"), I16F16::lit("1.5")),
+    ("cycle_time", I16F16::lit("0.1"), I16F16::lit("4")),
+    ("tick", I16F16::lit("0.001"), I16F16::lit("1")),
+    ("foot_separation", I16F16::lit("0.02"), I16F16::lit("0.5")),
+    ("step_height", I16F16::lit("0"), I16F16::lit("0.2")),
+    ("foot_length", I16F16::lit("0.01"), I16F16::lit("0.5")),
+    ("foot_width", I16F16::lit("0.01"), I16F16::lit("0.3")),
+    ("min_foot_gap", I16F16::lit("0"), I16F16::lit("0.2")),
+    ("max_forward", I16F16::lit("0"), I16F16::lit("2")),
+    ("max_side", I16F16::lit("0"), I16F16::lit("1")),
+    ("max_turn", I16F16::lit("0"), I16F16::lit("4")),
+    ("max_forward_change", I16F16::lit("0.001"), I16F16::lit("2")),
+    ("max_side_change", I16F16::lit("0.001"), I16F16::lit("1")),
+    ("max_turn_change", I16F16::lit("0.001"), I16F16::lit("4")),
+];
+
+impl Field {
+    /// Every field, in the order validation checks them.
+    pub const ALL: [Field; 16] = [
+        Field::ComHeight,
+        Field::Gravity,
+        Field::OmegaFactor,
+        Field::CycleTime,
+        Field::Tick,
+        Field::FootSeparation,
+        Field::StepHeight,
+        Field::FootLength,
+        Field::FootWidth,
+        Field::MinFootGap,
+        Field::MaxForward,
+        Field::MaxSide,
+        Field::MaxTurn,
+        Field::MaxForwardChange,
+        Field::MaxSideChange,
+        Field::MaxTurnChange,
+    ];
+
+    /// The field's place in [`Field::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The accepted range, inclusive, on the grid.
+    ///
+    /// ```
+    /// use gait_types::Field;
+    /// let (lo, hi) = Field::ComHeight.range();
+    /// assert_eq!((lo.to_bits(), hi.to_bits()), (3277, 2 << 16));
+    /// ```
+    pub const fn range(self) -> (I16F16, I16F16) {
+        let (_, lo, hi) = TABLE[self.index()];
+        (lo, hi)
+    }
+
+    /// The name of the field as written in configuration files.
+    pub const fn name(self) -> &'static str {
+        TABLE[self.index()].0
+    }
+
+    /// The field of that name.
+    pub fn from_name(name: &str) -> Option<Field> {
+        Field::ALL.into_iter().find(|f| f.name() == name)
+    }
+
+    /// Whether a grid value (Q16.16 bits) is inside the range.
+    pub const fn accepts(self, bits: i32) -> bool {
+        let (lo, hi) = self.range();
+        lo.to_bits() <= bits && bits <= hi.to_bits()
+    }
+}
+
+/// Why a configuration value was rejected.
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Reason {
+    /// NaN or infinite (only a floating-point value can be).
+    NotFinite,
+    /// Outside [`Field::range`].
+    OutOfRange,
+    /// omega T/2 outside [`PHASE_RANGE`].
+    PendulumPhase,
+    /// T/2 / tick rounds to fewer than 2 or more than [`MAX_TICKS_PER_STEP`].
+    TickCount,
+    /// The tick does not divide T/2 ([`tick_divides`]).
+    TickDoesNotDivideStep,
+    /// foot_width + min_foot_gap exceeds foot_separation: standing feet
+    /// collide ([`spacing_fits`]).
+    FeetTooClose,
+    /// max_turn * T exceeds pi/2 rad per cycle.
+    TurnPerCycle,
+    /// No elliptic start curve joins the pendulum before 3T/4.
+    StartCurveInfeasible,
+    /// The start curve's ZMP leaves the feet.
+    StartZmpOutside,
+    /// With the other values, gives a derived constant past the fixed
+    /// engine's range. The field ranges are chosen so that no accepted
+    /// configuration does; the reference engine never gives it.
+    Unrepresentable,
+}
+
+impl Reason {
+    /// A short explanation, to follow the field's name.
+    pub const fn describe(self) -> &'static str {
+        match self {
+            Reason::NotFinite => "is not a finite number",
+            Reason::OutOfRange => "is outside its accepted range",
+            Reason::PendulumPhase => "gives omega*T/2 outside [0.1, 3]",
+            Reason::TickCount => "gives fewer than 2 or more than 32 ticks per step",
+            Reason::TickDoesNotDivideStep => "does not divide half the cycle time",
+            Reason::FeetTooClose => "plus foot_width exceeds foot_separation",
+            Reason::TurnPerCycle => "times cycle_time exceeds pi/2 rad per cycle",
+            Reason::StartCurveInfeasible => "admits no start curve",
+            Reason::StartZmpOutside => "is too small for the start step's ZMP",
+            Reason::Unrepresentable => "gives a constant beyond the fixed engine's range",
+        }
+    }
+}
+
+/// A rejected configuration: which field, and why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ConfigError {
+    /// The value at fault.
+    pub field: Field,
+    /// What is wrong with it.
+    pub reason: Reason,
+}
+
+impl ConfigError {
+    /// The error for `field` and `reason`.
+    pub const fn new(field: Field, reason: Reason) -> Self {
+        ConfigError { field, reason }
+    }
+}
+
+impl core::fmt::Display for ConfigError {
+    /// `com_height is outside its accepted range [0.05, 2]`.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{} {}", self.field.name(), self.reason.describe())?;
+        if self.reason == Reason::OutOfRange {
+            let (lo, hi) = self.field.range();
+            write!(f, " [{lo}, {hi}]")?;
+        }
+        Ok(())
+    }
+}
+
+/// Ticks per step: T/2 / tick rounded to nearest (halves up), from grid
+/// values (Q16.16 bits, both positive). 0 when the tick is not positive.
+pub const fn ticks_per_step(cycle_time: i32, tick: i32) -> i64 {
+    if tick <= 0 {
+        return 0;
+    }
+    let (t, dt) = (cycle_time as i64, tick as i64);
+    (t + dt) / (2 * dt)
+}
+
+/// Whether a tick of `tick` bits divides T/2 into `n` steps: some tick and
+/// cycle time that round to these grid values satisfy 2 n tick = T, i.e.
+/// |2 n tick - T| <= n + 1/2 in units of the grid (each value is within
+/// half a unit of the number it stands for).
+///
+/// ```
+/// // 25 ms does not fall on the grid (1638.4 units): 20 of its grid value
+/// // miss 0.5 s by 8 units, which the rounding of 25 ms explains.
+/// assert!(gait_types::tick_divides(32768, 1638, 10));
+/// assert!(!gait_types::tick_divides(32768, 1639, 10));
+/// ```
+pub const fn tick_divides(cycle_time: i32, tick: i32, n: i64) -> bool {
+    let miss = 2 * n * tick as i64 - cycle_time as i64;
+    miss.abs() <= n
+}
+
+/// Whether standing feet D apart keep the gap: some values that round to
+/// these satisfy width + gap <= D, i.e. width + gap <= D + 3/2 units.
+///
+/// ```
+/// # use core::str::FromStr;
+/// // 0.07 + 0.02 = 0.09, though their grid values add to one unit more.
+/// let q = |v: &str| fixed::types::I16F16::from_str(v).unwrap().to_bits();
+/// assert!(gait_types::spacing_fits(q("0.07"), q("0.02"), q("0.09")));
+/// assert!(!gait_types::spacing_fits(q("0.07"), q("0.021"), q("0.09")));
+/// ```
+pub const fn spacing_fits(width: i32, gap: i32, separation: i32) -> bool {
+    width as i64 + gap as i64 <= separation as i64 + 1
+}

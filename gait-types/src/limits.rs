@@ -1,0 +1,103 @@
+//! The limits that acted on a plan, as a set of flags.
+
+/// The set of limits that acted on a plan.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Limits(u16);
+
+impl Limits {
+    /// No limit acted.
+    pub const NONE: Limits = Limits(0);
+    /// |FS| was clamped to max_forward.
+    pub const FORWARD_SPEED: Limits = Limits(1 << 0);
+    /// |SS| was clamped to max_side.
+    pub const SIDE_SPEED: Limits = Limits(1 << 1);
+    /// |TS| was clamped to max_turn.
+    pub const TURN_SPEED: Limits = Limits(1 << 2);
+    /// The change of FS was clamped.
+    pub const FORWARD_ACCEL: Limits = Limits(1 << 3);
+    /// The change of SS was clamped.
+    pub const SIDE_ACCEL: Limits = Limits(1 << 4);
+    /// The change of TS was clamped.
+    pub const TURN_ACCEL: Limits = Limits(1 << 5);
+    /// A foot was moved out to keep the minimum gap.
+    pub const FOOT_GAP: Limits = Limits(1 << 6);
+    /// The point-mass ZMP leaves a stance foot.
+    pub const ZMP: Limits = Limits(1 << 7);
+    /// A value of the plan reached the end of the Q16.16 range (+-32 km,
+    /// +-32 km/s) and saturated there. Only the fixed engine sets it.
+    pub const RANGE: Limits = Limits(1 << 8);
+
+    /// Every limit with its name, in reporting order (bit i is `ALL[i]`).
+    pub const ALL: [(Limits, &'static str); 9] = [
+        (Limits::FORWARD_SPEED, "forward_speed"),
+        (Limits::SIDE_SPEED, "side_speed"),
+        (Limits::TURN_SPEED, "turn_speed"),
+        (Limits::FORWARD_ACCEL, "forward_accel"),
+        (Limits::SIDE_ACCEL, "side_accel"),
+        (Limits::TURN_ACCEL, "turn_accel"),
+        (Limits::FOOT_GAP, "foot_gap"),
+        (Limits::ZMP, "zmp"),
+        (Limits::RANGE, "range"),
+    ];
+
+    /// The limits on the command: speeds and their changes.
+    pub const COMMAND: Limits = Limits(0x3F);
+
+    /// Whether every limit in `other` is in `self`.
+    pub const fn contains(self, other: Limits) -> bool {
+        self.0 & other.0 == other.0
+    }
+
+    /// Whether no limit acted.
+    pub const fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// Adds the limits of `other`.
+    pub fn insert(&mut self, other: Limits) {
+        self.0 |= other.0;
+    }
+
+    /// Adds `limit` when `acted`.
+    pub fn flag(&mut self, limit: Limits, acted: bool) {
+        if acted {
+            self.insert(limit);
+        }
+    }
+
+    /// The limits in both sets.
+    pub const fn intersection(self, other: Limits) -> Limits {
+        Limits(self.0 & other.0)
+    }
+
+    /// The raw bits (bit i = `ALL[i]`).
+    pub const fn bits(self) -> u16 {
+        self.0
+    }
+
+    /// The set with these raw bits (unknown bits are dropped).
+    pub const fn from_bits(bits: u16) -> Limits {
+        Limits(bits & 0x1FF)
+    }
+
+    /// The names of the limits that acted.
+    pub fn names(self) -> impl Iterator<Item = &'static str> {
+        Limits::ALL
+            .into_iter()
+            .filter(move |(l, _)| self.contains(*l))
+            .map(|(_, n)| n)
+    }
+}
+
+impl core::fmt::Display for Limits {
+    /// The names, `;`-separated, empty when none acted.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        for (i, name) in self.names().enumerate() {
+            if i > 0 {
+                f.write_str(";")?;
+            }
+            f.write_str(name)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,139 @@
+//! The walker's states and requests, and why it refuses one.
+
+/// One of the three command components.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Axis {
+    /// Forward speed.
+    Forward,
+    /// Side speed.
+    Side,
+    /// Turn speed.
+    Turn,
+}
+
+impl Axis {
+    /// Lower-case name of the component.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Axis::Forward => "forward",
+            Axis::Side => "side",
+            Axis::Turn => "turn",
+        }
+    }
+}
+
+/// What the walker is doing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Phase {
+    /// Both feet down, COM at rest between them.
+    Standing,
+    /// The start step (sec. 2.5).
+    Starting,
+    /// Walking cycles.
+    Walking,
+    /// A stop was asked for: walking to a standstill, then the stop cycle.
+    Stopping,
+}
+
+impl Phase {
+    /// Lower-case name, as in `samples.csv`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Phase::Standing => "standing",
+            Phase::Starting => "starting",
+            Phase::Walking => "walking",
+            Phase::Stopping => "stopping",
+        }
+    }
+}
+
+/// Which feet carry the robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Support {
+    /// Left foot only.
+    Left,
+    /// Right foot only.
+    Right,
+    /// Both feet.
+    Double,
+}
+
+impl Support {
+    /// Lower-case name, as in `samples.csv`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Support::Left => "left",
+            Support::Right => "right",
+            Support::Double => "double",
+        }
+    }
+}
+
+/// What a cycle does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CycleKind {
+    /// A walking cycle.
+    Walk,
+    /// The last cycle before standing.
+    Stop,
+}
+
+impl CycleKind {
+    /// Lower-case name, as in `cycles.csv`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            CycleKind::Walk => "walk",
+            CycleKind::Stop => "stop",
+        }
+    }
+}
+
+/// Why the walker refused a request. The walker's state is unchanged.
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum WalkError {
+    /// `start` while already moving (and no stop to cancel).
+    AlreadyMoving,
+    /// `start` after the stop cycle was planned: it cannot be undone.
+    StopCommitted,
+    /// `stop` while standing.
+    NotMoving,
+    /// `stop` while already stopping.
+    AlreadyStopping,
+    /// A command component is NaN or infinite (only a floating-point
+    /// command can be).
+    NotFinite(Axis),
+    /// A standing position that is NaN or infinite.
+    PositionNotFinite,
+    /// A standing position farther than [`WalkError::STANDING_LIMIT`] metres
+    /// from the origin along x or y.
+    PositionOutOfRange,
+}
+
+impl WalkError {
+    /// How far from the origin (m, along x and along y) a walker may be
+    /// made to stand: its feet, up to 0.25 m to either side, stay well
+    /// inside the Q16.16 range (32,768 m). A walk that goes on past the
+    /// range saturates there, and its plans say so (`Limits::RANGE`).
+    pub const STANDING_LIMIT: i32 = 32_000;
+}
+
+impl core::fmt::Display for WalkError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            WalkError::AlreadyMoving => f.write_str("start refused: the robot is already walking"),
+            WalkError::StopCommitted => f.write_str("start refused: the stop cycle is planned"),
+            WalkError::NotMoving => f.write_str("stop refused: the robot is standing"),
+            WalkError::AlreadyStopping => f.write_str("stop refused: already stopping"),
+            WalkError::NotFinite(a) => write!(f, "command refused: {} is not finite", a.name()),
+            WalkError::PositionNotFinite => {
+                f.write_str("standing position refused: it is not finite")
+            }
+            WalkError::PositionOutOfRange => write!(
+                f,
+                "standing position refused: farther than {} m from the origin",
+                WalkError::STANDING_LIMIT
+            ),
+        }
+    }
+}
