@@ -52,6 +52,18 @@ enum Cmd {
     Ci,
 }
 
+/// Writes `text` to stdout. A closed pipe (`| head`) is the reader's
+/// choice and ends the program quietly; any other failure is an error.
+fn print(text: &str) -> Result<(), String> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => Err(format!("stdout: {e}")),
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -59,7 +71,7 @@ fn main() -> ExitCode {
             scenario,
             engine,
             out,
-        } => xcheck::walk::walk(scenario, engine, &out).map(|_| ()),
+        } => xcheck::walk::walk(scenario, engine, &out).and_then(|(_, text)| print(&text)),
         Cmd::Report { out, targets } => xcheck::report::command(&out, targets),
         Cmd::Fuzz { seconds } => {
             xcheck::fuzz::command(seconds.unwrap_or_else(xcheck::fuzz::seconds_from_env))

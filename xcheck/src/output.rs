@@ -1,9 +1,7 @@
 //! The CSV files of `walk`, with the headers other tools rely on.
 
 use crate::record::Record;
-use gait_f64::CycleKind;
 use std::io;
-use std::path::Path;
 
 /// Header of `samples.csv`.
 pub const SAMPLES_HEADER: &str = "t,phase,support,com_x,com_y,com_vx,com_vy,yaw,zmp_x,zmp_y,left_x,left_y,left_z,left_yaw,right_x,right_y,right_z,right_yaw";
@@ -12,19 +10,25 @@ pub const FOOTSTEPS_HEADER: &str = "cycle,foot,t_land,x,y,yaw";
 /// Header of `cycles.csv`.
 pub const CYCLES_HEADER: &str = "cycle,kind,t_start,forward,side,turn,start_x,start_y,start_vx,start_vy,yaw_start,yaw_end,end_x,end_y,end_vx,end_vy,left_x,left_y,left_yaw,right_x,right_y,right_yaw,limited";
 
-fn writer(dir: &Path, name: &str, header: &str) -> io::Result<csv::Writer<std::fs::File>> {
-    let mut w = csv::Writer::from_path(dir.join(name))?;
+fn writer(header: &str) -> io::Result<csv::Writer<Vec<u8>>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(header.split(','))?;
     Ok(w)
+}
+
+fn finish(w: csv::Writer<Vec<u8>>) -> io::Result<Vec<u8>> {
+    w.into_inner().map_err(|e| e.into_error())
 }
 
 fn num(v: f64) -> String {
     format!("{v:.9}")
 }
 
-/// Writes `samples.csv`, `footsteps.csv` and `cycles.csv` into `dir`.
-pub fn write_csv(rec: &Record, dir: &Path) -> io::Result<()> {
-    let mut w = writer(dir, "samples.csv", SAMPLES_HEADER)?;
+/// The contents of `samples.csv`, `footsteps.csv` and `cycles.csv`, with
+/// their names.
+pub fn csv_files(rec: &Record) -> io::Result<Vec<(&'static str, Vec<u8>)>> {
+    let mut files = Vec::new();
+    let mut w = writer(SAMPLES_HEADER)?;
     for s in &rec.samples {
         let mut row = vec![
             num(rec.time(s.tick)),
@@ -52,9 +56,9 @@ pub fn write_csv(rec: &Record, dir: &Path) -> io::Result<()> {
         }
         w.write_record(&row)?;
     }
-    w.flush()?;
+    files.push(("samples.csv", finish(w)?));
 
-    let mut w = writer(dir, "footsteps.csv", FOOTSTEPS_HEADER)?;
+    let mut w = writer(FOOTSTEPS_HEADER)?;
     if let Some(first) = rec.samples.first() {
         for (foot, f) in [("left", first.left), ("right", first.right)] {
             w.write_record([
@@ -85,14 +89,11 @@ pub fn write_csv(rec: &Record, dir: &Path) -> io::Result<()> {
             ])?;
         }
     }
-    w.flush()?;
+    files.push(("footsteps.csv", finish(w)?));
 
-    let mut w = writer(dir, "cycles.csv", CYCLES_HEADER)?;
+    let mut w = writer(CYCLES_HEADER)?;
     for (tick, p) in &rec.plans {
-        let kind = match p.kind() {
-            CycleKind::Walk => "walk",
-            CycleKind::Stop => "stop",
-        };
+        let kind = p.kind().name();
         let mut row = vec![p.cycle.to_string(), kind.into(), num(rec.time(*tick) + t)];
         for v in [
             p.command.forward,
@@ -120,5 +121,6 @@ pub fn write_csv(rec: &Record, dir: &Path) -> io::Result<()> {
         row.push(p.limits.to_string());
         w.write_record(&row)?;
     }
-    w.flush()
+    files.push(("cycles.csv", finish(w)?));
+    Ok(files)
 }

@@ -3,7 +3,6 @@
 use crate::record::Record;
 use gait_f64::{zmp::foot_corners, Config, Vec2};
 use plotters::prelude::*;
-use std::path::Path;
 
 type Err = Box<dyn std::error::Error>;
 
@@ -20,10 +19,16 @@ fn bounds(points: impl Iterator<Item = Vec2>) -> (f64, f64, f64, f64) {
     b
 }
 
-/// The top view: COM path, footprints, end-velocity arrows.
-pub fn top_view(rec: &Record, config: &Config, path: &Path, title: &str) -> Result<(), Err> {
+/// The top view: COM path, footprints, end-velocity arrows, as SVG text.
+pub fn top_view(rec: &Record, config: &Config, title: &str) -> Result<String, Err> {
+    let mut svg = String::new();
+    top_view_into(rec, config, title, &mut svg)?;
+    Ok(svg)
+}
+
+fn top_view_into(rec: &Record, config: &Config, title: &str, svg: &mut String) -> Result<(), Err> {
     let (w, h) = (1200u32, 900u32);
-    let root = SVGBackend::new(path, (w, h)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (w, h)).into_drawing_area();
     root.fill(&WHITE)?;
     let feet: Vec<_> = rec
         .plans
@@ -190,9 +195,15 @@ fn panel(
 }
 
 /// Lateral (world y) and forward (world x) COM and feet against time
-/// (Figs. 7-8), and the foot heights (Fig. 9).
-pub fn timeline(rec: &Record, path: &Path, title: &str) -> Result<(), Err> {
-    let root = SVGBackend::new(path, (1400, 1200)).into_drawing_area();
+/// (Figs. 7-8), and the foot heights (Fig. 9), as SVG text.
+pub fn timeline(rec: &Record, title: &str) -> Result<String, Err> {
+    let mut svg = String::new();
+    timeline_into(rec, title, &mut svg)?;
+    Ok(svg)
+}
+
+fn timeline_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err> {
+    let root = SVGBackend::with_string(svg, (1400, 1200)).into_drawing_area();
     root.fill(&WHITE)?;
     let (head, body) = root.split_vertically(40);
     head.titled(title, ("sans-serif", 22))?;

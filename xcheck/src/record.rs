@@ -1,7 +1,7 @@
 //! Running a scenario on an engine and keeping everything it produced.
 
 use crate::engine::Engine;
-use crate::scenario::{Action, Scenario, ScenarioError};
+use crate::scenario::{Action, Scenario, ScenarioError, MAX_CYCLES};
 use gait_f64::{Gait, Phase, Plan, Sample};
 
 /// The outputs of one run.
@@ -25,13 +25,15 @@ impl Record {
 }
 
 /// Runs `scenario` on `engine`; a request the engine refuses is an error
-/// naming the segment's line.
+/// naming the segment's line, and so is a walk that would run over
+/// [`MAX_CYCLES`] cycles, the stops' ramps included.
 pub fn run(
     scenario: &Scenario,
     gait: &Gait,
     engine: &mut dyn Engine,
 ) -> Result<Record, ScenarioError> {
-    let per = u32::from(gait.ticks_per_cycle());
+    let per = u64::from(gait.ticks_per_cycle());
+    let budget = MAX_CYCLES * per;
     let mut rec = Record {
         tick: gait.tick(),
         cycle_time: gait.config().cycle_time,
@@ -49,6 +51,11 @@ pub fn run(
             line: Some(seg.line),
             message: format!("segment {}: {m}", i + 1),
         };
+        let over = || {
+            err(format!(
+                "the walk runs over {MAX_CYCLES} cycles, its stops included"
+            ))
+        };
         engine.command(seg.command).map_err(err)?;
         match seg.action {
             Action::Start => engine.start().map_err(err)?,
@@ -57,16 +64,19 @@ pub fn run(
         }
         match seg.action {
             Action::Stop => {
-                // The ramp down takes at most max|speed| / change cycles.
-                let limit = 10_000 * per;
-                let mut n = 0;
-                while engine.phase() != Phase::Standing && n < limit {
+                while engine.phase() != Phase::Standing {
+                    if rec.samples.len() as u64 >= budget {
+                        return Err(over());
+                    }
                     tick(engine, &mut rec);
-                    n += 1;
                 }
             }
             _ => {
-                for _ in 0..seg.cycles * per {
+                let ticks = u64::from(seg.cycles) * per;
+                if rec.samples.len() as u64 + ticks > budget {
+                    return Err(over());
+                }
+                for _ in 0..ticks {
                     tick(engine, &mut rec);
                 }
             }

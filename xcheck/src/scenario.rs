@@ -14,13 +14,19 @@
 //! action = "stop"     # ramps down, stops and runs until standing
 //! ```
 
-use gait_f64::{Command, Config, YawSplit};
+use gait_f64::{Command, Config, Field, YawSplit};
 use serde::Deserialize;
+use std::collections::BTreeMap;
 use std::fmt;
 use toml::Spanned;
 
-/// The longest a scenario may run, in cycles (bounds the output files).
+/// The longest a scenario may run, in cycles, its stops' ramps included
+/// (bounds the run and the output files).
 pub const MAX_CYCLES: u64 = 10_000;
+
+/// The largest scenario file read (bytes): a list of segments that long
+/// already runs far past [`MAX_CYCLES`].
+pub const MAX_BYTES: u64 = 1 << 20;
 
 /// A parsed and checked scenario.
 #[derive(Clone, Debug)]
@@ -57,7 +63,8 @@ pub struct Segment {
     pub cycles: u32,
     /// The command it sets.
     pub command: Command,
-    /// Line of the segment in the file (1-based), for messages.
+    /// Line of the segment's action in the file (1-based; its header when
+    /// it has no `action`), for messages.
     pub line: usize,
 }
 
@@ -84,83 +91,105 @@ impl std::error::Error for ScenarioError {}
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct File {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     #[allow(dead_code)]
     description: Option<String>,
-    config: Option<Spanned<Overrides>>,
+    config: Option<BTreeMap<String, Spanned<Value>>>,
     #[serde(default)]
     segment: Vec<Spanned<RawSegment>>,
+}
+
+/// A `[config]` value: a number, or the yaw split's name.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Value {
+    Number(f64),
+    Text(String),
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSegment {
-    #[serde(default)]
-    action: Action,
-    cycles: Option<u32>,
-    #[serde(default)]
-    forward: f64,
-    #[serde(default)]
-    side: f64,
-    #[serde(default)]
-    turn: f64,
+    action: Option<Spanned<Action>>,
+    cycles: Option<Spanned<i64>>,
+    forward: Option<Spanned<f64>>,
+    side: Option<Spanned<f64>>,
+    turn: Option<Spanned<f64>>,
 }
 
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-enum Split {
-    Quarter,
-    Half,
+/// Line numbers of byte offsets, from the line starts found once.
+struct Lines(Vec<usize>);
+
+impl Lines {
+    fn new(text: &str) -> Lines {
+        Lines(
+            text.bytes()
+                .enumerate()
+                .filter(|(_, b)| *b == b'\n')
+                .map(|(i, _)| i)
+                .collect(),
+        )
+    }
+
+    /// The 1-based line of `offset`.
+    fn of(&self, offset: usize) -> usize {
+        self.0.partition_point(|&nl| nl < offset) + 1
+    }
 }
 
-macro_rules! overrides {
-    ($($field:ident),*) => {
-        #[derive(Deserialize, Default)]
-        #[serde(deny_unknown_fields)]
-        struct Overrides {
-            $($field: Option<f64>,)*
-            yaw_split: Option<Split>,
-        }
-        impl Overrides {
-            fn apply(&self, c: &mut Config) {
-                $(if let Some(v) = self.$field { c.$field = v; })*
-                if let Some(s) = self.yaw_split {
-                    c.yaw_split = match s { Split::Quarter => YawSplit::Quarter, Split::Half => YawSplit::Half };
-                }
+/// The configuration a `[config]` table gives: Drake's values with its
+/// entries in their place; `Err` names the entry's line.
+fn configure(
+    table: &BTreeMap<String, Spanned<Value>>,
+    lines: &Lines,
+) -> Result<Config, ScenarioError> {
+    let mut config = Config::drake();
+    let at = |v: &Spanned<Value>, message: String| ScenarioError {
+        line: Some(lines.of(v.span().start)),
+        message: format!("config: {message}"),
+    };
+    for (key, v) in table {
+        match (Field::from_name(key), v.get_ref()) {
+            (Some(f), Value::Number(n)) => config.set(f, *n),
+            (Some(f), Value::Text(_)) => {
+                return Err(at(v, format!("{} must be a number", f.name())));
+            }
+            (None, Value::Text(t)) if key == "yaw_split" => {
+                config.yaw_split = YawSplit::from_name(t).ok_or_else(|| {
+                    at(
+                        v,
+                        format!("yaw_split must be \"quarter\" or \"half\", not {t:?}"),
+                    )
+                })?;
+            }
+            (None, _) if key == "yaw_split" => {
+                return Err(at(v, "yaw_split must be \"quarter\" or \"half\"".into()));
+            }
+            (None, _) => {
+                let names: Vec<_> = Field::ALL.iter().map(|f| f.name()).collect();
+                return Err(at(
+                    v,
+                    format!(
+                        "unknown field `{key}`, expected one of {}, yaw_split",
+                        names.join(", ")
+                    ),
+                ));
             }
         }
-    };
-}
-
-overrides!(
-    com_height,
-    gravity,
-    omega_factor,
-    cycle_time,
-    tick,
-    foot_separation,
-    step_height,
-    foot_length,
-    foot_width,
-    min_foot_gap,
-    max_forward,
-    max_side,
-    max_turn,
-    max_forward_change,
-    max_side_change,
-    max_turn_change
-);
-
-fn line_of(text: &str, offset: usize) -> usize {
-    text.as_bytes()[..offset.min(text.len())]
-        .iter()
-        .filter(|&&b| b == b'\n')
-        .count()
-        + 1
+    }
+    if let Err(e) = config.validate() {
+        let line = table.get(e.field.name()).map(|v| lines.of(v.span().start));
+        return Err(ScenarioError {
+            line,
+            message: format!("config: {e}"),
+        });
+    }
+    Ok(config)
 }
 
 impl Scenario {
-    /// Parses and checks a scenario file's text.
+    /// Parses and checks a scenario file's text, in time linear in its
+    /// length.
     ///
     /// ```
     /// let s = xcheck::scenario::Scenario::parse("[[segment]]\naction = \"start\"\n").unwrap();
@@ -169,54 +198,107 @@ impl Scenario {
     /// assert_eq!(e.line, Some(2));
     /// ```
     pub fn parse(text: &str) -> Result<Scenario, ScenarioError> {
+        let lines = Lines::new(text);
         let file: File = toml::from_str(text).map_err(|e| ScenarioError {
-            line: e.span().map(|s| line_of(text, s.start)),
+            line: e.span().map(|s| lines.of(s.start)),
             message: e.message().trim().to_string(),
         })?;
-        let mut config = Config::drake();
-        if let Some(o) = &file.config {
-            o.get_ref().apply(&mut config);
-            config.validate().map_err(|e| ScenarioError {
-                line: Some(line_of(text, o.span().start)),
-                message: format!("config: {e}"),
-            })?;
+        let name = match &file.name {
+            Some(n) => {
+                // Control characters and U+FFFE/U+FFFF cannot be written in
+                // the SVG files' XML.
+                let bad = |c: &char| c.is_control() || matches!(c, '\u{FFFE}' | '\u{FFFF}');
+                if let Some(c) = n.get_ref().chars().find(bad) {
+                    return Err(ScenarioError {
+                        line: Some(lines.of(n.span().start)),
+                        message: format!("name has a control character ({:?})", c),
+                    });
+                }
+                n.get_ref().clone()
+            }
+            None => "scenario".into(),
+        };
+        let config = match &file.config {
+            Some(table) => configure(table, &lines)?,
+            None => Config::drake(),
+        };
+        if file.segment.is_empty() {
+            return Err(ScenarioError {
+                line: None,
+                message: "the scenario has no [[segment]]: nothing to walk".into(),
+            });
         }
         let mut segments = Vec::with_capacity(file.segment.len());
         let mut total: u64 = 0;
         for (i, raw) in file.segment.iter().enumerate() {
-            let line = line_of(text, raw.span().start);
             let r = raw.get_ref();
-            let err = |message: String| ScenarioError {
+            let header = lines.of(raw.span().start);
+            let line_of =
+                |s: Option<std::ops::Range<usize>>| s.map_or(header, |s| lines.of(s.start));
+            let err = |line: usize, message: String| ScenarioError {
                 line: Some(line),
                 message: format!("segment {}: {message}", i + 1),
             };
-            let command = Command::new(r.forward, r.side, r.turn);
-            if let Some(axis) = command.non_finite() {
-                return Err(err(format!("{} is not a finite number", axis.name())));
-            }
-            let cycles = match (r.action, r.cycles) {
-                (Action::Walk | Action::Stand, None) => {
-                    return Err(err("needs `cycles`".into()));
+            let action = r.action.as_ref().map_or(Action::Walk, |a| *a.get_ref());
+            let action_line = line_of(r.action.as_ref().map(|a| a.span()));
+            let mut command = [0.0; 3];
+            for (k, (name, v)) in [
+                ("forward", &r.forward),
+                ("side", &r.side),
+                ("turn", &r.turn),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                if let Some(v) = v {
+                    if !v.get_ref().is_finite() {
+                        let line = lines.of(v.span().start);
+                        return Err(err(line, format!("{name} is not a finite number")));
+                    }
+                    command[k] = *v.get_ref();
                 }
-                (Action::Walk | Action::Stand, Some(n)) => n,
-                (Action::Start | Action::Stop, Some(_)) => {
-                    return Err(err("start and stop take no `cycles`".into()));
+            }
+            let cycles = match (action, &r.cycles) {
+                (Action::Walk | Action::Stand, None) => {
+                    return Err(err(action_line, "needs `cycles`".into()));
+                }
+                (Action::Walk | Action::Stand, Some(n)) => {
+                    let line = lines.of(n.span().start);
+                    match u32::try_from(*n.get_ref()) {
+                        Ok(c) if c >= 1 && u64::from(c) <= MAX_CYCLES => c,
+                        _ => {
+                            return Err(err(
+                                line,
+                                format!(
+                                    "cycles must be from 1 to {MAX_CYCLES}, not {}",
+                                    n.get_ref()
+                                ),
+                            ))
+                        }
+                    }
+                }
+                (Action::Start | Action::Stop, Some(n)) => {
+                    let line = lines.of(n.span().start);
+                    return Err(err(line, "start and stop take no `cycles`".into()));
                 }
                 (Action::Start | Action::Stop, None) => 1,
             };
             total += u64::from(cycles);
             if total > MAX_CYCLES {
-                return Err(err(format!("the scenario runs over {MAX_CYCLES} cycles")));
+                return Err(err(
+                    line_of(r.cycles.as_ref().map(|c| c.span())),
+                    format!("the scenario runs over {MAX_CYCLES} cycles"),
+                ));
             }
             segments.push(Segment {
-                action: r.action,
+                action,
                 cycles,
-                command,
-                line,
+                command: Command::new(command[0], command[1], command[2]),
+                line: action_line,
             });
         }
         Ok(Scenario {
-            name: file.name.unwrap_or_else(|| "scenario".into()),
+            name,
             config,
             segments,
         })

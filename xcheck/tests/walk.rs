@@ -23,8 +23,8 @@ fn malformed_scenarios_name_the_line_and_the_problem() {
     assert!(msg.contains("forwrd"), "{msg}");
     let (_, msg) = line_of_error("[[segment]]\ncycles = 2\nforward = nan\n");
     assert!(msg.contains("forward is not a finite number"), "{msg}");
-    let (line, msg) = line_of_error("\n[config]\ntick = 0.02\n");
-    assert_eq!(line, Some(2), "{msg}");
+    let (line, msg) = line_of_error("\n[config]\ncycle_time = 0.5\ntick = 0.02\n");
+    assert_eq!(line, Some(4), "{msg}");
     assert!(msg.contains("tick"), "{msg}");
     let (_, msg) = line_of_error("[[segment]]\naction = \"dance\"\n");
     assert!(msg.contains("dance"), "{msg}");
@@ -39,8 +39,183 @@ fn refused_requests_name_the_segment() {
     let text = "[[segment]]\naction = \"stop\"\n";
     let s = Scenario::parse(text).unwrap();
     let err = xcheck::walk::record(&s, EngineKind::F64).unwrap_err();
-    assert!(err.starts_with("line 1: segment 1"), "{err}");
+    assert!(err.starts_with("line 2: segment 1"), "{err}");
     assert!(err.contains("standing"), "{err}");
+    // The walk tool names the file too.
+    let dir = scratch("refusal");
+    let file = dir.join("stop-first.toml");
+    std::fs::write(&file, text).unwrap();
+    let err = walk(Some(file.clone()), EngineKind::F64, &dir.join("out")).unwrap_err();
+    assert!(
+        err.starts_with(&format!("{}: line 2: segment 1", file.display())),
+        "{err}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// A fresh folder under the system's temporary folder.
+fn scratch(what: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("xcheck-{what}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Each message names the line of the field at fault, not its table's
+/// header; an empty scenario, no cycles and a control character in the
+/// name are refused with a message.
+#[test]
+fn messages_name_the_field_line_and_say_what_is_missing() {
+    let (line, msg) = line_of_error(
+        "[config]\ncycle_time = 0.5\n\ncom_height = 9\n[[segment]]\naction = \"start\"\n",
+    );
+    assert_eq!(line, Some(4), "{msg}");
+    assert!(msg.contains("com_height is outside"), "{msg}");
+    let (line, msg) = line_of_error(
+        "[[segment]]\naction = \"start\"\n[[segment]]\nforward = 0.1\ncycles = 2\nside = inf\n",
+    );
+    assert_eq!(line, Some(6), "{msg}");
+    let (line, msg) = line_of_error("[[segment]]\naction = \"start\"\n\ncycles = 3\n");
+    assert_eq!(line, Some(4), "{msg}");
+    assert!(msg.contains("take no `cycles`"), "{msg}");
+    let (line, msg) = line_of_error("[config]\nyaw_split = \"third\"\n");
+    assert_eq!(line, Some(2), "{msg}");
+    let (line, msg) = line_of_error("[config]\nfoot_size = 0.1\n");
+    assert_eq!(line, Some(2), "{msg}");
+    assert!(msg.contains("foot_size"), "{msg}");
+    let (line, msg) = line_of_error("name = \"x\"\n");
+    assert_eq!(line, None);
+    assert!(msg.contains("no [[segment]]"), "{msg}");
+    let (line, msg) = line_of_error("[[segment]]\naction = \"start\"\n[[segment]]\ncycles = 0\n");
+    assert_eq!(line, Some(4), "{msg}");
+    assert!(msg.contains("cycles must be from 1"), "{msg}");
+    let (line, msg) = line_of_error("name = \"a\\u0000b\"\n[[segment]]\naction = \"start\"\n");
+    assert_eq!(line, Some(1), "{msg}");
+    assert!(msg.contains("control character"), "{msg}");
+}
+
+/// MAX_CYCLES bounds the whole walk: a stop's ramp counts. Walking 9,999
+/// cycles at full speed with a change limit of 0.001 m/s a cycle leaves
+/// a ramp of 300 cycles, which goes over.
+#[test]
+fn the_cycle_limit_counts_the_stops() {
+    let text = "[config]\nmax_forward_change = 0.001\n[[segment]]\naction = \"start\"\nforward = 0.3\n[[segment]]\ncycles = 9998\nforward = 0.3\n[[segment]]\naction = \"stop\"\n";
+    let s = Scenario::parse(text).unwrap();
+    let err = xcheck::walk::record(&s, EngineKind::Fixed).unwrap_err();
+    assert!(err.contains("runs over 10000 cycles"), "{err}");
+    assert!(err.starts_with("line 10: segment 3"), "{err}");
+}
+
+/// Parsing is linear: 20,000 segments (about 0.6 MB) parse in well under a
+/// second's worth of work, and a file over the size limit, a FIFO or a
+/// device is refused without blocking.
+#[test]
+fn large_and_special_files_are_refused_quickly() {
+    let mut text = String::from("[[segment]]\naction = \"start\"\n");
+    for _ in 0..20_000 {
+        text.push_str("[[segment]]\ncycles = 1\nforward = 0.1\n");
+    }
+    let err = Scenario::parse(&text).unwrap_err();
+    assert!(err.to_string().contains("runs over 10000 cycles"), "{err}");
+    // The 10,000th walking segment is the one over: its `cycles` line.
+    assert_eq!(err.line, Some(4 + 3 * 9_999));
+    let dir = scratch("large");
+    let big = dir.join("big.toml");
+    std::fs::write(&big, " ".repeat(xcheck::scenario::MAX_BYTES as usize + 1)).unwrap();
+    let err = load(Some(&big)).unwrap_err();
+    assert!(
+        err.contains("big.toml") && err.contains("longer than"),
+        "{err}"
+    );
+    let err = load(Some(std::path::Path::new("/dev/zero"))).unwrap_err();
+    assert!(err.contains("not a regular file"), "{err}");
+    let fifo = dir.join("fifo");
+    if std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false)
+    {
+        let err = load(Some(&fifo)).unwrap_err();
+        assert!(err.contains("not a regular file"), "{err}");
+    }
+    let err = load(Some(&dir.join("missing.toml"))).unwrap_err();
+    assert!(err.contains("missing.toml"), "{err}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// A run writes all its files or none: with a folder where one output
+/// goes, the error names it, the earlier outputs stay as they were and no
+/// temporary file is left; an --out that is a file is refused by name.
+#[test]
+fn outputs_are_all_written_or_none() {
+    let dir = scratch("atomic");
+    std::fs::write(dir.join("samples.csv"), "previous").unwrap();
+    std::fs::create_dir(dir.join("walk.svg")).unwrap();
+    let err = walk(None, EngineKind::F64, &dir).unwrap_err();
+    assert!(
+        err.contains("walk.svg") && err.contains("is a folder"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("samples.csv")).unwrap(),
+        "previous"
+    );
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left.len(), 2, "{left:?}");
+    std::fs::remove_dir(dir.join("walk.svg")).unwrap();
+    walk(None, EngineKind::F64, &dir).unwrap();
+    assert!(std::fs::read_to_string(dir.join("samples.csv"))
+        .unwrap()
+        .starts_with(SAMPLES_HEADER));
+    let left = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(left, xcheck::walk::OUTPUTS.len());
+    let file = dir.join("samples.csv");
+    let err = walk(None, EngineKind::F64, &file).unwrap_err();
+    assert!(
+        err.contains("samples.csv: exists and is not a folder"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// The command line: a closed pipe ends it quietly with success; stdout on
+/// a full device is an error with a message, never a panic.
+#[test]
+fn the_command_exits_cleanly_on_closed_and_full_outputs() {
+    use std::process::{Command, Stdio};
+    let dir = scratch("cli");
+    let exe = env!("CARGO_BIN_EXE_xcheck");
+    let mut child = Command::new(exe)
+        .args(["walk", "--out"])
+        .arg(&dir)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "{out:?}");
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    if let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") {
+        let out = Command::new(exe)
+            .args(["walk", "--out"])
+            .arg(&dir)
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(1), "{out:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.starts_with("error: stdout:"), "{err}");
+    }
+    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]
@@ -76,7 +251,7 @@ fn fira_sprint_reaches_three_metres_and_comes_back() {
 #[test]
 fn walk_writes_the_five_files_with_their_headers() {
     let out = std::env::temp_dir().join(format!("xcheck-walk-{}", std::process::id()));
-    let summary = walk(None, EngineKind::F64, &out).unwrap();
+    let (summary, _) = walk(None, EngineKind::F64, &out).unwrap();
     let read = |n: &str| std::fs::read_to_string(out.join(n)).unwrap();
     let samples = read("samples.csv");
     let footsteps = read("footsteps.csv");
