@@ -1,48 +1,49 @@
-//! Any configuration values: validation accepts (and then a short walk
-//! keeps its promises) or names the field; it never panics.
+//! Any configuration values, as f64 bits: both engines give the same
+//! verdict (the fixed engine on the values' Q16.16 points), a refusal names
+//! its field, and an accepted configuration walks keeping its promises.
+//! Nothing panics.
 #![no_main]
 use arbitrary::Arbitrary;
-use fixed::types::I16F16;
+use gait_f64::Field;
 use libfuzzer_sys::fuzz_target;
 
 #[derive(Arbitrary, Debug)]
 struct Input {
-    values: [I16F16; 16],
+    values: [f64; 16],
+    /// Per field, whether its value is taken as drawn or scaled into the
+    /// field's range (most raw f64 bits are far outside every range).
+    raw: u16,
     half_split: bool,
     events: Vec<gait_fuzz::Event>,
 }
 
 fuzz_target!(|input: Input| {
-    let v = input.values;
-    let c = gait_fixed::Config {
-        com_height: v[0],
-        gravity: v[1],
-        omega_factor: v[2],
-        cycle_time: v[3],
-        tick: v[4],
-        foot_separation: v[5],
-        step_height: v[6],
-        yaw_split: if input.half_split {
-            gait_fixed::YawSplit::Half
+    let mut c = gait_f64::Config::drake();
+    for (k, f) in Field::ALL.into_iter().enumerate() {
+        let v = input.values[k];
+        let v = if input.raw & (1 << k) != 0 || !v.is_finite() {
+            v
         } else {
-            gait_fixed::YawSplit::Quarter
-        },
-        foot_length: v[7],
-        foot_width: v[8],
-        min_foot_gap: v[9],
-        max_forward: v[10],
-        max_side: v[11],
-        max_turn: v[12],
-        max_forward_change: v[13],
-        max_side_change: v[14],
-        max_turn_change: v[15],
+            let (lo, hi) = f.range();
+            let (lo, hi) = (lo.to_num::<f64>(), hi.to_num::<f64>());
+            lo + (hi - lo) * (v.abs() % 1.0)
+        };
+        c.set(f, v);
+    }
+    c.yaw_split = if input.half_split {
+        gait_f64::YawSplit::Half
+    } else {
+        gait_f64::YawSplit::Quarter
     };
-    match c.validate() {
-        Ok(g) => {
+    let verdict = xcheck::contract::verdict(&c).unwrap();
+    match verdict {
+        None => {
+            let (q, _) = xcheck::contract::representable(&c);
+            let g = q.validate().unwrap();
             let mut events = vec![gait_fuzz::Event::Start, gait_fuzz::Event::Ticks(200)];
             events.extend(input.events.iter().take(64).copied());
             gait_fuzz::drive(&g, &events);
         }
-        Err(e) => assert!(!e.to_string().is_empty() && e.to_string().contains(e.field.name())),
+        Some(e) => assert!(e.to_string().starts_with(e.field.name())),
     }
 });

@@ -1,6 +1,7 @@
 //! Valid inputs through both engines: a configuration (chosen by a seed)
-//! from the envelope or, when `validated`, from all that validation
-//! accepts, and a command sequence. The engines take every discrete
+//! from the envelope, from all that validation accepts, or written in
+//! decimals (which the reference walks as written, the fixed engine at
+//! their Q16.16 values), and a command sequence. The engines take every discrete
 //! decision alike (phase, support, plans, refusals) and each plan adds no
 //! more than xcheck/budget.toml's per-cycle budget of its class (the
 //! validated class counts the plans both engines find walkable,
@@ -12,29 +13,35 @@
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
 use xcheck::budget::{self, Budget};
-use xcheck::cases::{self, Measure};
+use xcheck::cases::{self, Class, Measure};
 use xcheck::compare::{Errors, Quantity, LSB};
 
 #[derive(Arbitrary, Debug)]
 struct Input {
     seed: u64,
-    validated: bool,
+    class: u8,
     steps: Vec<(u8, [i16; 3], u8)>,
 }
 
 fuzz_target!(|input: Input| {
-    let case = cases::fuzz_case(input.seed, &input.steps, input.validated);
-    let (measure, class) = if input.validated {
-        (Measure::Walkable, "validated")
+    let class = match input.class % 4 {
+        0 | 1 => Class::Envelope,
+        2 => Class::Validated,
+        _ => Class::Decimal,
+    };
+    let case = cases::fuzz_case(input.seed, &input.steps, class).unwrap();
+    let validated = class != Class::Envelope;
+    let measure = if validated {
+        Measure::Walkable
     } else {
-        (Measure::Scaled, "envelope")
+        Measure::Scaled
     };
     let (mut pc, mut fr) = (Errors::default(), Errors::default());
     // fr collects the free-running figures, which are not held to a budget.
     let out = cases::run_measured(&case, &mut pc, &mut fr, measure).expect("a valid configuration");
     assert!(out.desync.is_none(), "{:?}", out.desync);
     let b = Budget::load().unwrap();
-    let limits = if input.validated {
+    let limits = if validated {
         &b.validated.per_cycle
     } else {
         &b.envelope.per_cycle
@@ -43,7 +50,7 @@ fuzz_target!(|input: Input| {
         let p = pc.get(q).max();
         assert!(
             p <= budget::si(limits, q) + 1e-12,
-            "{class} per cycle {} {} LSB",
+            "{class:?} per cycle {} {} LSB",
             q.key(),
             p / LSB
         );

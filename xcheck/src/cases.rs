@@ -43,6 +43,20 @@ pub struct Case {
     pub config: x::Config,
     /// The sequence.
     pub steps: Vec<Step>,
+    /// The values as a user writes them, when the reference walker is
+    /// given those instead of the fixed engine's grid values.
+    pub decimal: Option<Decimal>,
+}
+
+/// A case's configuration and commands in decimals (0.05 m/s, 0.225 m):
+/// the reference engine gets these, the fixed engine their nearest
+/// Q16.16 values ([`convert::config_q`], [`convert::command_q`]).
+#[derive(Clone, Debug)]
+pub struct Decimal {
+    /// The configuration.
+    pub config: r::Config,
+    /// Each step's command.
+    pub commands: Vec<r::Command>,
 }
 
 impl Case {
@@ -69,6 +83,9 @@ impl Case {
             c.max_side_change,
             c.max_turn_change
         );
+        if let Some(d) = &self.decimal {
+            s.push_str(&format!(" decimal {:?};", d.config));
+        }
         for st in &self.steps {
             let [f, sd, t] = st.command.map(I16F16::from_bits);
             let a = match st.action {
@@ -172,7 +189,7 @@ pub fn run_measured(
     free: &mut Errors,
     measure: Measure,
 ) -> Result<Outcome, String> {
-    let pair = Pair::new(case.config)?;
+    let pair = Pair::of(case)?;
     let (mut pc, mut fr) = (Errors::default(), Errors::default());
     let walkable = measure == Measure::Walkable;
     let out = run_pair(&pair, case, &mut pc, &mut fr, true, walkable)?;
@@ -227,15 +244,21 @@ fn run_pair(
     let mut cut_plans = 0;
     for (k, st) in case.steps.iter().enumerate() {
         let cx = st.command();
-        let _ = wx.command(cx);
-        let _ = wr.command(convert::command(cx));
+        let cr = match &case.decimal {
+            Some(d) => d.commands[k],
+            None => convert::command(cx),
+        };
+        let (a, b) = (wx.command(cx), wr.command(cr));
+        if a != b && out.desync.is_none() {
+            out.desync = Some(format!("step {k}: command fixed {a:?}, f64 {b:?}"));
+        }
         let (a, b) = match st.action {
-            Action::None => (true, true),
-            Action::Start => (wx.start().is_ok(), wr.start().is_ok()),
-            Action::Stop => (wx.stop().is_ok(), wr.stop().is_ok()),
+            Action::None => (Ok(()), Ok(())),
+            Action::Start => (wx.start(), wr.start()),
+            Action::Stop => (wx.stop(), wr.stop()),
         };
         if a != b && out.desync.is_none() {
-            out.desync = Some(format!("step {k}: fixed accepted={a}, f64 accepted={b}"));
+            out.desync = Some(format!("step {k}: fixed {a:?}, f64 {b:?}"));
         }
         for _ in 0..st.ticks {
             let input = wx
@@ -244,9 +267,17 @@ fn run_pair(
             let tx = wx.tick();
             let tr = wr.tick();
             let (a, b) = (convert::sample(tx.sample), tr.sample);
-            if (a.phase != b.phase
-                || a.support != b.support
-                || tx.plan.is_some() != tr.plan.is_some())
+            let plans_differ = match (&tx.plan, &tr.plan) {
+                (Some(p), Some(q)) => {
+                    p.cycle != q.cycle
+                        || p.kind() != q.kind()
+                        || p.limits.intersection(x::Limits::COMMAND)
+                            != q.limits.intersection(x::Limits::COMMAND)
+                }
+                (None, None) => false,
+                _ => true,
+            };
+            if (a.phase != b.phase || a.support != b.support || plans_differ)
                 && out.desync.is_none()
             {
                 out.desync = Some(format!(
@@ -319,36 +350,70 @@ fn run_pair(
 /// A fuzz input's steps: (action byte, command, ticks).
 pub type FuzzSteps = [(u8, [i16; 3], u8)];
 
-/// The case a `fuzz/differential` input describes: a configuration from
-/// the envelope chosen by `seed` (with `validated`, from all that
-/// validation accepts: [`config_validated`]), a start, then up to 16
-/// steps, whose action byte is a stop (0 mod 8), a start (1) or neither,
-/// and whose command is in units of 4 LSB: up to 2 m/s and 2 rad/s,
-/// beyond every limit of the envelope.
-pub fn fuzz_case(seed: u64, steps: &FuzzSteps, validated: bool) -> Case {
+/// Where a `fuzz/differential` case draws its configuration from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Class {
+    /// The documented envelope ([`config`]).
+    Envelope,
+    /// All that validation accepts ([`config_validated`]).
+    Validated,
+    /// Decimal values across all that validation accepts, walked by the
+    /// reference as written ([`config_decimal`]).
+    Decimal,
+}
+
+/// The case a `fuzz/differential` input describes: a configuration of
+/// `class` chosen by `seed`, a start, then up to 16 steps, whose action
+/// byte is a stop (0 mod 8), a start (1) or neither, and whose command is
+/// in units of 4 LSB (in hundredths for [`Class::Decimal`]): up to 2 m/s
+/// and 2 rad/s, beyond every limit of the envelope. `Err` when the two
+/// engines' verdicts on the drawn decimal configuration differ.
+pub fn fuzz_case(seed: u64, steps: &FuzzSteps, class: Class) -> Result<Case, String> {
     let mut rng = Rng::new(seed);
-    let config = if validated {
-        config_validated(&mut rng)
-    } else {
-        config(&mut rng)
+    let (config, decimal) = match class {
+        Class::Envelope => (config(&mut rng), None),
+        Class::Validated => (config_validated(&mut rng), None),
+        Class::Decimal => {
+            let c = config_decimal(&mut rng)?;
+            (convert::config_q(&c), Some(c))
+        }
     };
     let mut all = vec![Step {
         action: Action::Start,
         command: [0, 0, 0],
         ticks: 7,
     }];
+    let mut commands = vec![r::Command::ZERO];
     for (a, c, t) in steps.iter().take(16) {
+        let (bits, command) = if decimal.is_some() {
+            let cr = r::Command::new(
+                f64::from(c[0]) / 100.0,
+                f64::from(c[1]) / 100.0,
+                f64::from(c[2]) / 100.0,
+            );
+            let cx = convert::command_q(cr).map_err(|a| format!("{a:?}"))?;
+            ([cx.forward, cx.side, cx.turn].map(I16F16::to_bits), cr)
+        } else {
+            let bits = c.map(|v| i32::from(v) * 4);
+            let [f, s, t] = bits.map(|b| f64::from(b) / 65536.0);
+            (bits, r::Command::new(f, s, t))
+        };
         all.push(Step {
             action: match a % 8 {
                 0 => Action::Stop,
                 1 => Action::Start,
                 _ => Action::None,
             },
-            command: c.map(|v| i32::from(v) * 4),
+            command: bits,
             ticks: u16::from(*t),
         });
+        commands.push(command);
     }
-    Case { config, steps: all }
+    Ok(Case {
+        config,
+        steps: all,
+        decimal: decimal.map(|config| Decimal { config, commands }),
+    })
 }
 
 /// A small deterministic generator (SplitMix64) for the report's cases.
@@ -461,6 +526,116 @@ pub fn config_validated(rng: &mut Rng) -> x::Config {
     }
 }
 
+/// `v` rounded to `places` decimals, as a user would write it.
+fn decimals(v: f64, places: i32) -> f64 {
+    let scale = 10f64.powi(places);
+    (v * scale).round() / scale
+}
+
+/// A random configuration written in decimals, across everything
+/// validation accepts: lengths in millimetres, speeds and factors in
+/// hundredths, the tick a whole number of half milliseconds that divides
+/// T/2 (so T is a decimal too), gravity mostly 9.81. Limits are often
+/// whole multiples of their change limits (0.3 and 0.05), where a ramp
+/// that misses its target by a rounding walks one cycle more. `Err` when
+/// the two engines' verdicts on a drawn configuration differ.
+pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, String> {
+    let log = |rng: &mut Rng, lo: f64, hi: f64| rng.range(f64::ln(lo), f64::ln(hi)).exp();
+    loop {
+        let n = rng.int(2, u64::from(x::config::MAX_TICKS_PER_STEP));
+        let half_ms = rng.int(2, 400);
+        let t = (2 * n * half_ms) as f64 / 2000.0;
+        if !(0.1..=4.0).contains(&t) {
+            continue;
+        }
+        let d = decimals(rng.range(0.02, 0.5), 3);
+        let width = decimals(rng.range(0.01, d.min(0.3)), 3);
+        let gap = if rng.int(0, 3) == 0 {
+            decimals(d - width, 3)
+        } else {
+            decimals(rng.range(0.0, (d - width).clamp(0.0, 0.2)), 3)
+        };
+        let limit = |rng: &mut Rng, hi: f64| {
+            let max = decimals(rng.range(0.0, hi), 2);
+            let change = if rng.int(0, 1) == 0 {
+                decimals(max / rng.int(1, 12) as f64, 3)
+            } else {
+                decimals(rng.range(0.001, hi), 3)
+            };
+            (max, change.max(0.001))
+        };
+        let (max_forward, max_forward_change) = limit(rng, 2.0);
+        let (max_side, max_side_change) = limit(rng, 1.0);
+        let (max_turn, max_turn_change) = limit(rng, (std::f64::consts::FRAC_PI_2 / t).min(4.0));
+        let c = r::Config {
+            com_height: decimals(log(rng, 0.05, 2.0), 3),
+            gravity: if rng.int(0, 3) == 0 {
+                decimals(rng.range(1.0, 30.0), 2)
+            } else {
+                9.81
+            },
+            omega_factor: decimals(rng.range(0.1, 1.5), 2),
+            cycle_time: t,
+            tick: half_ms as f64 / 2000.0,
+            foot_separation: d,
+            step_height: decimals(rng.range(0.0, 0.2), 3),
+            yaw_split: if rng.int(0, 1) == 0 {
+                r::YawSplit::Quarter
+            } else {
+                r::YawSplit::Half
+            },
+            foot_length: decimals(rng.range(0.01, 0.5), 3),
+            foot_width: width,
+            min_foot_gap: gap,
+            max_forward,
+            max_side,
+            max_turn,
+            max_forward_change,
+            max_side_change,
+            max_turn_change,
+        };
+        match Pair::decimal(&c) {
+            Ok(_) => return Ok(c),
+            Err(e) if e.starts_with("both:") => continue,
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+/// A random case in decimals: [`config_decimal`] and `len` steps of
+/// commands in hundredths up to twice the limits, with starts and stops
+/// at random ticks, as [`steps`] draws them.
+pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, String> {
+    let config = config_decimal(rng)?;
+    let mut steps = Vec::with_capacity(len);
+    let mut commands = Vec::with_capacity(len);
+    for k in 0..len {
+        let action = match (k, rng.int(0, 9)) {
+            (0, _) | (_, 1) => Action::Start,
+            (_, 0) => Action::Stop,
+            _ => Action::None,
+        };
+        let mut c = |m: f64| decimals(rng.range(-2.0 * m, 2.0 * m), 2);
+        let command = r::Command::new(
+            c(config.max_forward),
+            c(config.max_side),
+            c(config.max_turn),
+        );
+        let q = convert::command_q(command).map_err(|a| format!("{a:?} not finite"))?;
+        steps.push(Step {
+            action,
+            command: [q.forward, q.side, q.turn].map(I16F16::to_bits),
+            ticks: rng.int(1, u64::from(max_ticks)) as u16,
+        });
+        commands.push(command);
+    }
+    Ok(Case {
+        config: convert::config_q(&config),
+        steps,
+        decimal: Some(Decimal { config, commands }),
+    })
+}
+
 /// A random command sequence of `len` steps: commands up to twice the
 /// limits, starts and stops at random ticks (mid-start and mid-stop too).
 pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> Vec<Step> {
@@ -523,7 +698,11 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), String> {
         });
         left -= n;
     }
-    let case = Case { config, steps };
+    let case = Case {
+        config,
+        steps,
+        decimal: None,
+    };
     let pair = Pair::new(case.config)?;
     let mut per_cycle = Errors::default();
     let mut free = Errors::default();

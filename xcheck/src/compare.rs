@@ -205,6 +205,31 @@ impl Pair {
             .map_err(|e| format!("f64: {e}"))?;
         Ok(Pair { fixed, reference })
     }
+
+    /// Both gaits of a decimal configuration: the reference validates it
+    /// as given, the fixed engine its nearest Q16.16 values. The two
+    /// verdicts must be the same.
+    pub fn decimal(c: &r::Config) -> Result<Pair, String> {
+        let fixed = convert::config_q(c).validate();
+        let reference = c.validate();
+        match (fixed, reference) {
+            (Ok(fixed), Ok(reference)) => Ok(Pair { fixed, reference }),
+            (Err(a), Err(b)) if a == b => Err(format!("both: {a}")),
+            (a, b) => Err(format!(
+                "verdicts differ: fixed {:?}, f64 {:?} for {c:?}",
+                a.err(),
+                b.err()
+            )),
+        }
+    }
+
+    /// The gaits a case runs with.
+    pub fn of(case: &crate::cases::Case) -> Result<Pair, String> {
+        match &case.decimal {
+            Some(d) => Pair::decimal(&d.config),
+            None => Pair::new(case.config),
+        }
+    }
 }
 
 /// Compares one plan made by both engines from the fixed engine's start

@@ -12,9 +12,11 @@ pub fn f(v: I16F16) -> f64 {
     v.to_num()
 }
 
-/// f64 to Q16.16, to nearest, saturating.
+/// f64 to Q16.16: the grid point the reference engine takes it at
+/// ([`r::config::on_grid`]: to nearest, ties to even, saturating; NaN
+/// gives 0).
 pub fn q(v: f64) -> I16F16 {
-    I16F16::saturating_from_num(v)
+    I16F16::from_bits((r::config::on_grid(v) * 65536.0) as i32)
 }
 
 /// An angle as radians in (-pi, pi].

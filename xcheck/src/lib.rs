@@ -9,6 +9,7 @@ pub mod budget;
 pub mod cases;
 pub mod ci;
 pub mod compare;
+pub mod contract;
 pub mod convert;
 pub mod engine;
 pub mod fuzz;

@@ -56,7 +56,11 @@ pub fn class(n: usize, seed: u64, which: Class, bar: &ProgressBar) -> Result<Cla
             Class::Validated => (cases::config_validated(&mut rng), Measure::Walkable),
         };
         let steps = cases::steps(&mut rng, &config, 12, 120);
-        let case = Case { config, steps };
+        let case = Case {
+            config,
+            steps,
+            decimal: None,
+        };
         let out = cases::run_measured(&case, &mut f.per_cycle, &mut f.free_running, measure)?;
         f.plans.0 += out.plans;
         f.plans.1 += out.unwalkable_plans;

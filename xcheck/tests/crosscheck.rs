@@ -80,7 +80,7 @@ proptest! {
     #[test]
     fn drake_within_budget(steps in sequence()) {
         let b = Budget::load().unwrap();
-        let case = Case { config: gait_fixed::Config::drake(), steps };
+        let case = Case { config: gait_fixed::Config::drake(), steps, decimal: None };
         let (mut pc, mut fr) = (Errors::default(), Errors::default());
         let out = cases::run(&case, &mut pc, &mut fr).unwrap();
         prop_assert!(out.desync.is_none(), "{:?}", out.desync);
@@ -93,7 +93,7 @@ proptest! {
     fn envelope_within_budget(seed in 0u64..1_000_000, steps in sequence()) {
         let b = Budget::load().unwrap();
         let config = cases::config(&mut Rng::new(seed));
-        let case = Case { config, steps };
+        let case = Case { config, steps, decimal: None };
         let (mut pc, mut fr) = (Errors::default(), Errors::default());
         let out = cases::run_scaled(&case, &mut pc, &mut fr, true).unwrap();
         prop_assert!(out.desync.is_none(), "{:?}", out.desync);
@@ -107,10 +107,31 @@ proptest! {
     fn validated_within_budget(seed in 0u64..1_000_000, steps in sequence()) {
         let b = Budget::load().unwrap();
         let config = cases::config_validated(&mut Rng::new(seed));
-        let case = Case { config, steps };
+        let case = Case { config, steps, decimal: None };
         let (mut pc, mut fr) = (Errors::default(), Errors::default());
         let out = cases::run_measured(&case, &mut pc, &mut fr, Measure::Walkable).unwrap();
         prop_assert!(out.desync.is_none(), "{:?}", out.desync);
+        within(&pc, &b.validated.per_cycle, "per cycle")?;
+        within(&fr, &b.validated.free_running, "free-running")?;
+    }
+}
+
+proptest! {
+    #![proptest_config(proptest_config())]
+
+    /// Configurations and commands written in decimals, as users write
+    /// them: the reference walks the decimals, the fixed engine their
+    /// Q16.16 values. Every discrete decision is the same at every tick
+    /// (phase, support, refusals, whether a plan is made, its cycle
+    /// number, kind and command limits; ZMP and gap flags only at an edge),
+    /// and the walkable plans are within the validated budget.
+    #[test]
+    fn decimal_inputs_get_the_same_decisions(seed in 0u64..u64::MAX) {
+        let b = Budget::load().unwrap();
+        let case = cases::decimal_case(&mut Rng::new(seed), 14, 120).unwrap();
+        let (mut pc, mut fr) = (Errors::default(), Errors::default());
+        let out = cases::run_measured(&case, &mut pc, &mut fr, Measure::Walkable).unwrap();
+        prop_assert!(out.desync.is_none(), "{:?} in {}", out.desync, case.describe());
         within(&pc, &b.validated.per_cycle, "per cycle")?;
         within(&fr, &b.validated.free_running, "free-running")?;
     }

@@ -10,7 +10,7 @@ fn within_envelope_budget(seed: u64, steps: &FuzzSteps) {
 }
 
 fn check(seed: u64, steps: &FuzzSteps, free_running: bool) {
-    let case = cases::fuzz_case(seed, steps, false);
+    let case = cases::fuzz_case(seed, steps, cases::Class::Envelope).unwrap();
     let (mut pc, mut fr) = (Errors::default(), Errors::default());
     let out = cases::run_scaled(&case, &mut pc, &mut fr, true).unwrap();
     assert!(out.desync.is_none());
