@@ -515,3 +515,51 @@ fn swing_foot_seen_from_the_hip_moves_back_before_landing() {
     assert!((h.norm() - d.norm()).abs() < 1e-12);
     assert!((h.x - d.dot(Vec2::heading(s.yaw))).abs() < 1e-12);
 }
+
+/// With the Drake limits written as decimals, a stop from 0.3 m/s plans
+/// 0.25, 0.2, 0.15, 0.1, 0.05, then the stop cycle at exactly 0: six
+/// cycles, as 0.3 / 0.05 says (off the grid, the ramp left 1.39e-17 m/s
+/// and walked one cycle more).
+#[test]
+fn a_decimal_stop_ramp_lands_on_zero() {
+    let gait = Config::drake().validate().unwrap();
+    let per = u32::from(gait.ticks_per_cycle());
+    let run = drive(
+        &gait,
+        &[
+            (per * 10, Command::new(0.3, 0.0, 0.0), Some(true)),
+            (1, Command::new(0.3, 0.0, 0.0), Some(false)),
+        ],
+    );
+    let cruise = gait.config().max_forward;
+    let last_cruise = run
+        .plans
+        .iter()
+        .rposition(|p| p.command.forward == cruise)
+        .unwrap();
+    let ramp: Vec<_> = run.plans[last_cruise + 1..].iter().collect();
+    assert_eq!(ramp.len(), 6, "{ramp:?}");
+    assert!(ramp[..5].iter().all(|p| p.kind() == CycleKind::Walk));
+    assert_eq!(ramp[5].kind(), CycleKind::Stop);
+    assert_eq!(ramp[5].command, Command::ZERO);
+}
+
+/// A standing position that is not finite, or beyond the range the fixed
+/// engine holds, is refused; the walker is never made.
+#[test]
+fn bad_standing_positions_are_refused() {
+    let gait = Config::drake().validate().unwrap();
+    let at = |x: f64, y: f64, h: f64| Walker::standing_at(&gait, Vec2::new(x, y), h).err();
+    assert_eq!(at(f64::NAN, 0.0, 0.0), Some(WalkError::PositionNotFinite));
+    assert_eq!(
+        at(0.0, f64::INFINITY, 0.0),
+        Some(WalkError::PositionNotFinite)
+    );
+    assert_eq!(at(0.0, 0.0, f64::NAN), Some(WalkError::PositionNotFinite));
+    assert_eq!(at(32_767.9, 0.0, 0.0), Some(WalkError::PositionOutOfRange));
+    assert_eq!(at(0.0, -1e300, 0.0), Some(WalkError::PositionOutOfRange));
+    let w = Walker::standing_at(&gait, Vec2::new(1000.25, -3.5), 1.0).unwrap();
+    let s = w.clone().tick().sample;
+    let gap = (s.left.position - s.right.position).norm();
+    assert!((gap - gait.config().foot_separation).abs() < 1e-12, "{gap}");
+}

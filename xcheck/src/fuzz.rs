@@ -11,8 +11,20 @@ use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The targets.
-pub const TARGETS: [&str; 4] = ["commands", "config", "differential", "scenario"];
+/// The targets: one per file in `fuzz/fuzz_targets/`, in name order (the
+/// ClusterFuzzLite build, `.clusterfuzzlite/build.sh`, builds the same).
+pub fn targets() -> Result<Vec<String>, String> {
+    let dir = fuzz_dir().join("fuzz_targets");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| {
+            let p = e.ok()?.path();
+            (p.extension()? == "rs").then(|| p.file_stem()?.to_str().map(String::from))?
+        })
+        .collect();
+    names.sort();
+    Ok(names)
+}
 
 fn fuzz_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz")
@@ -57,7 +69,8 @@ pub fn run(seconds: u64) -> Result<(Value, bool), String> {
     }
     let mut all = Map::new();
     let mut clean = true;
-    for t in TARGETS {
+    for t in targets()? {
+        let t = t.as_str();
         let out = Command::new("cargo")
             .current_dir(&dir)
             .args([

@@ -39,9 +39,11 @@ pub enum Class {
     /// Random configurations across the documented envelope
     /// ([`cases::config`]), every plan, per unit of amplification.
     Envelope,
-    /// Random configurations across all that validation accepts
-    /// ([`cases::config_validated`]), the walkable plans, per unit of
-    /// amplification ([`cases::Measure::Walkable`]).
+    /// Random configurations across all that validation accepts, every
+    /// other case written in decimals and walked by the reference as
+    /// written ([`cases::config_validated`], [`cases::decimal_case`]), the
+    /// walkable plans, per unit of amplification
+    /// ([`cases::Measure::Walkable`]).
     Validated,
 }
 
@@ -55,11 +57,15 @@ pub fn class(n: usize, seed: u64, which: Class, bar: &ProgressBar) -> Result<Cla
             Class::Envelope => (cases::config(&mut rng), Measure::Scaled),
             Class::Validated => (cases::config_validated(&mut rng), Measure::Walkable),
         };
-        let steps = cases::steps(&mut rng, &config, 12, 120);
-        let case = Case {
-            config,
-            steps,
-            decimal: None,
+        let case = if which == Class::Validated && i % 2 == 1 {
+            cases::decimal_case(&mut rng, 12, 120)?
+        } else {
+            let steps = cases::steps(&mut rng, &config, 12, 120);
+            Case {
+                config,
+                steps,
+                decimal: None,
+            }
         };
         let out = cases::run_measured(&case, &mut f.per_cycle, &mut f.free_running, measure)?;
         f.plans.0 += out.plans;

@@ -275,3 +275,37 @@ fn walk_writes_the_five_files_with_their_headers() {
     }
     std::fs::remove_dir_all(out).unwrap();
 }
+
+/// Every example scenario walks the same on both engines: the same number
+/// of cycles and, tick by tick, the same phase and support (fira-sprint
+/// walked 54 cycles on f64 and 52 on fixed when the reference took its
+/// decimals off the grid).
+#[test]
+fn example_scenarios_walk_alike_on_both_engines() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let s = load(Some(&path)).unwrap();
+        let r = xcheck::walk::record(&s, EngineKind::F64).unwrap();
+        let x = xcheck::walk::record(&s, EngineKind::Fixed).unwrap();
+        assert_eq!(r.plans.len(), x.plans.len(), "{}", path.display());
+        assert_eq!(r.samples.len(), x.samples.len(), "{}", path.display());
+        for (a, b) in r.samples.iter().zip(&x.samples) {
+            assert_eq!(
+                (a.phase, a.support),
+                (b.phase, b.support),
+                "{} tick {}",
+                path.display(),
+                a.tick
+            );
+        }
+        for ((_, a), (_, b)) in r.plans.iter().zip(&x.plans) {
+            assert_eq!(
+                (a.cycle, a.kind(), a.limits),
+                (b.cycle, b.kind(), b.limits),
+                "{}",
+                path.display()
+            );
+        }
+    }
+}
