@@ -81,7 +81,7 @@ pub fn drive(gait: &Gait, events: &[Event]) {
                         assert!(p.command.side.abs() <= c.max_side);
                         assert!(p.command.turn.abs() <= c.max_turn);
                         let across = gait_fixed::vec2::Unit::of(p.right.yaw).left();
-                        let gap = p.left.position.minus(p.right.position).along(across);
+                        let gap = (p.left.position - p.right.position).along(across);
                         assert!(gap >= gait.min_foot_spacing() - slack, "feet {gap} apart");
                         assert!(
                             !p.limits.contains(Limits::RANGE),

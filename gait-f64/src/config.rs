@@ -242,6 +242,10 @@ impl Gait {
     pub fn omega(&self) -> f64 {
         self.omega
     }
+    /// 1 - f^2, the share of the COM offset in the point-mass ZMP.
+    pub fn point_mass_share(&self) -> f64 {
+        1.0 - self.config.omega_factor * self.config.omega_factor
+    }
     /// The point-mass sqrt(g/H) (1/s), for the point-mass ZMP.
     pub fn omega_point_mass(&self) -> f64 {
         self.omega / self.config.omega_factor

@@ -49,7 +49,8 @@ pub use limits::Limits;
 pub use pendulum::ComState;
 pub use plan::{plan_cycle, CycleKind, CycleStart, Plan, Pose};
 pub use vec2::Vec2;
-pub use walker::{Foot, Phase, Sample, Support, Tick, WalkError, Walker};
+pub use swing::Foot;
+pub use walker::{Phase, Sample, Support, Tick, WalkError, Walker};
 
 #[cfg(test)]
 mod tests;

@@ -115,11 +115,9 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
 /// Whether the point-mass ZMP of the COM `offsets` from a stance stays on a
 /// foot of the configuration with `yaw` (see [`crate::limits`]).
 fn zmp_on_foot(gait: &Gait, yaw: f64, offsets: [Vec2; 2]) -> bool {
-    let c = gait.config();
-    let k = 1.0 - c.omega_factor * c.omega_factor;
     offsets
         .iter()
-        .all(|&d| crate::zmp::on_foot(d * k, Vec2::ZERO, yaw, c.foot_length, c.foot_width, 0.0))
+        .all(|&d| crate::zmp::margin(gait, d, yaw) >= 0.0)
 }
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a

@@ -6,6 +6,43 @@
 //! horizontal position and yaw q = q0 + (q1 - q0)(3 s^2 - 2 s^3), the cubic
 //! with zero speed at both ends. Method: Horner form. Error: a few ulp.
 
+use crate::plan::Pose;
+use crate::vec2::Vec2;
+use crate::yaw;
+
+/// One foot at a tick.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Foot {
+    /// Ground-plane position of the foot centre (m).
+    pub position: Vec2,
+    /// Height above the ground (m).
+    pub z: f64,
+    /// Yaw (rad).
+    pub yaw: f64,
+}
+
+impl Foot {
+    /// A foot on the ground at `p`.
+    pub fn ground(p: &Pose) -> Foot {
+        Foot {
+            position: p.position,
+            z: 0.0,
+            yaw: p.yaw,
+        }
+    }
+}
+
+/// The swing foot between two poses at phase `s`, peak `height` (sec. 2.4):
+/// position and yaw blended by [`blend`], height [`height`].
+pub fn foot(from: &Pose, to: &Pose, s: f64, height: f64) -> Foot {
+    let b = blend(s);
+    Foot {
+        position: from.position + (to.position - from.position) * b,
+        z: self::height(s, height),
+        yaw: yaw::wrap(from.yaw + yaw::difference(from.yaw, to.yaw) * b),
+    }
+}
+
 /// Height of the swing foot at phase `s`, peak `height` (m).
 pub fn height(s: f64, height: f64) -> f64 {
     let u = s * (1.0 - s);

@@ -9,21 +9,10 @@ use crate::config::on_grid;
 use crate::config::Gait;
 use crate::pendulum::{propagate, ComState};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
-use crate::swing;
+use crate::swing::{self, Foot};
 use crate::vec2::Vec2;
 use crate::yaw;
 pub use gait_types::{Phase, Support, WalkError};
-
-/// One foot at a tick.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Foot {
-    /// Ground-plane position of the foot centre (m).
-    pub position: Vec2,
-    /// Height above the ground (m).
-    pub z: f64,
-    /// Yaw (rad).
-    pub yaw: f64,
-}
 
 /// Everything the robot needs at one control tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -344,11 +333,7 @@ impl<'g> Walker<'g> {
 
     fn standing_sample(&self) -> Sample {
         let s = &self.stance;
-        let foot = |p: &Pose| Foot {
-            position: p.position,
-            z: 0.0,
-            yaw: p.yaw,
-        };
+        let foot = Foot::ground;
         Sample {
             tick: self.tick,
             phase: self.phase(),
@@ -375,7 +360,7 @@ impl<'g> Walker<'g> {
         sample.zmp = crate::zmp::zmp(com.position, accel, g.omega());
         sample.zmp_point_mass = crate::zmp::zmp(com.position, accel, g.omega_point_mass());
         if let Some(s) = g.start().swing_phase(self.step, g.ticks_per_step()) {
-            sample.left = swing_foot(
+            sample.left = swing::foot(
                 &self.stance.left,
                 &self.next.left,
                 s,
@@ -396,15 +381,14 @@ impl<'g> Walker<'g> {
         let t = f64::from(i) * g.tick();
         let h = g.config().step_height;
         let (stance, base, left, right, support) = if first_half {
-            let swing = swing_foot(&self.previous_right, &p.right, s, h);
-            (p.left, p.start, ground(&p.left), swing, Support::Left)
+            let swing = swing::foot(&self.previous_right, &p.right, s, h);
+            (p.left, p.start, Foot::ground(&p.left), swing, Support::Left)
         } else {
             let landing = p.final_left.unwrap_or(self.next.left);
-            let swing = swing_foot(&p.left, &landing, s, h);
-            (p.right, p.mid, swing, ground(&p.right), Support::Right)
+            let swing = swing::foot(&p.left, &landing, s, h);
+            (p.right, p.mid, swing, Foot::ground(&p.right), Support::Right)
         };
         let com = propagate(base, stance.position, g.omega(), t);
-        let f = g.config().omega_factor;
         let fraction = f64::from(self.step) / f64::from(g.ticks_per_cycle());
         Sample {
             tick: self.tick,
@@ -413,27 +397,9 @@ impl<'g> Walker<'g> {
             com,
             yaw: yaw::com(p.yaw_start, p.turn, fraction),
             zmp: stance.position,
-            zmp_point_mass: stance.position + (com.position - stance.position) * (1.0 - f * f),
+            zmp_point_mass: crate::zmp::point_mass(g, com.position, stance.position),
             left,
             right,
         }
-    }
-}
-
-fn ground(p: &Pose) -> Foot {
-    Foot {
-        position: p.position,
-        z: 0.0,
-        yaw: p.yaw,
-    }
-}
-
-/// A swing foot between two poses at phase `s` (sec. 2.4).
-fn swing_foot(from: &Pose, to: &Pose, s: f64, height: f64) -> Foot {
-    let b = swing::blend(s);
-    Foot {
-        position: from.position + (to.position - from.position) * b,
-        z: swing::height(s, height),
-        yaw: yaw::wrap(from.yaw + yaw::difference(from.yaw, to.yaw) * b),
     }
 }

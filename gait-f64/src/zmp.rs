@@ -5,7 +5,25 @@
 //! p + (1 - f^2)(x - p) for omega factor f: how far a real robot's ZMP
 //! would move inside the foot. Method: direct evaluation.
 
+use crate::config::Gait;
 use crate::vec2::Vec2;
+
+/// The point-mass ZMP p + (1 - f^2)(x - p) of `gait` for the COM at `com`
+/// on the stance at `stance`.
+pub fn point_mass(gait: &Gait, com: Vec2, stance: Vec2) -> Vec2 {
+    stance + (com - stance) * gait.point_mass_share()
+}
+
+/// How far inside its foot the point-mass ZMP of a COM at `offset` from
+/// the centre of a stance foot of `gait` with `yaw` is (m; negative
+/// outside): the smaller of the margins along and across the foot.
+pub fn margin(gait: &Gait, offset: Vec2, yaw: f64) -> f64 {
+    let c = gait.config();
+    let d = offset * gait.point_mass_share();
+    let along = c.foot_length / 2.0 - libm::fabs(d.dot(Vec2::heading(yaw)));
+    let across = c.foot_width / 2.0 - libm::fabs(d.dot(Vec2::left_of(yaw)));
+    along.min(across)
+}
 
 /// ZMP of (1.3.4) for the COM at `position` with `acceleration`.
 pub fn zmp(position: Vec2, acceleration: Vec2, omega: f64) -> Vec2 {

@@ -105,9 +105,9 @@ impl Plan {
 /// 22 bytes of arguments would not fit AVR's argument registers ([`crate::avr`]).
 #[inline(always)]
 fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16) -> bool {
-    let gap = foot.minus(other).along(across);
+    let gap = (*foot - other).along(across);
     if gap < spacing {
-        *foot = foot.plus(Vec2::of_unit(across, spacing.saturating_sub(gap)));
+        *foot = *foot + Vec2::of_unit(across, spacing.saturating_sub(gap));
         true
     } else {
         false
@@ -172,38 +172,38 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     } else {
         foot_solve::left(k, &chord_fine, &end_fine, &v0)
     };
-    let mut left = origin.plus(local_left);
+    let mut left = origin + local_left;
     let spacing = gait.spacing;
     acted.flag(
         Limits::FOOT_GAP,
         keep_gap(&mut left, from.right.position, across_left, spacing),
     );
-    let local_left = left.minus(origin);
+    let local_left = left - origin;
     let local_right = if stop {
         foot_solve::right_stop(k, &offset_fine, &local_left, &v0)
     } else {
         foot_solve::right(k, &chord_fine, &end_fine, &local_left, &v0)
     };
-    let mut mirrored = origin.plus(local_right).negated();
+    let mut mirrored = -(origin + local_right);
     acted.flag(
         Limits::FOOT_GAP,
-        keep_gap(&mut mirrored, left.negated(), across_right, spacing),
+        keep_gap(&mut mirrored, -left, across_right, spacing),
     );
-    let right = mirrored.negated();
+    let right = -mirrored;
     let n = gait.ticks_per_step;
     let mid = pendulum::at(gait, n, &start, &left, &right);
     let end = pendulum::at(gait, 2 * n, &start, &left, &right);
     // Written out, not a closure: with its 32 bytes of vectors a closure
     // that stays a call would take stack arguments on AVR (crate::avr).
-    let ok = zmp::on_foot(gait, start.position.minus(left), heading_left)
-        && zmp::on_foot(gait, mid.position.minus(left), heading_left)
-        && zmp::on_foot(gait, mid.position.minus(right), heading_right)
-        && zmp::on_foot(gait, end.position.minus(right), heading_right);
+    let ok = zmp::on_foot(gait, start.position - left, heading_left)
+        && zmp::on_foot(gait, mid.position - left, heading_left)
+        && zmp::on_foot(gait, mid.position - right, heading_right)
+        && zmp::on_foot(gait, end.position - right, heading_right);
     acted.flag(Limits::ZMP, !ok);
     let waypoint = if stop {
-        right.plus(offset)
+        right + offset
     } else {
-        origin.plus(chord)
+        origin + chord
     };
     // Saturated values sit at the ends of the range: report them.
     let ends = |v: Vec2| {
@@ -224,7 +224,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     .any(ends);
     acted.flag(Limits::RANGE, saturated);
     let final_left = stop.then(|| Pose {
-        position: right.plus(Vec2::of_unit(across_right, c.foot_separation)),
+        position: right + Vec2::of_unit(across_right, c.foot_separation),
         yaw: yaw_right,
     });
     Plan {

@@ -32,7 +32,7 @@ impl Foot {
 
 /// A swing foot between two poses with blend `b` and height `z`.
 pub fn foot(from: &Pose, to: &Pose, b: I16F16, z: I16F16) -> Foot {
-    let d = to.position.minus(from.position);
+    let d = to.position - from.position;
     let turn = to.yaw.minus(from.yaw);
     // turn (< 2^31 units) times b (<= 1.0 = 2^16): below 2^47.
     let turned = crate::mac::mac(1 << 15, turn, b.to_bits()) >> 16;

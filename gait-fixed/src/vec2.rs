@@ -79,23 +79,6 @@ impl Vec2 {
         Vec2 { x, y }
     }
 
-    /// Saturating sum.
-    #[must_use]
-    pub fn plus(self, o: Vec2) -> Vec2 {
-        Vec2::new(add(self.x, o.x), add(self.y, o.y))
-    }
-
-    /// Saturating difference.
-    #[must_use]
-    pub fn minus(self, o: Vec2) -> Vec2 {
-        Vec2::new(sub(self.x, o.x), sub(self.y, o.y))
-    }
-
-    /// Negation (saturating at the most negative value).
-    #[must_use]
-    pub fn negated(self) -> Vec2 {
-        Vec2::new(self.x.saturating_neg(), self.y.saturating_neg())
-    }
 
     /// Rotated counter-clockwise by the angle of `u`.
     #[must_use]
@@ -121,5 +104,30 @@ impl Vec2 {
     /// `u` scaled by `k`.
     pub fn of_unit(u: Unit, k: I16F16) -> Vec2 {
         Vec2::new(crate::math::mul30(k, u.cos), crate::math::mul30(k, u.sin))
+    }
+}
+
+/// Saturating sum (at +-32768 m: the plan flags `Limits::RANGE` where a
+/// position could reach it).
+impl core::ops::Add for Vec2 {
+    type Output = Vec2;
+    fn add(self, o: Vec2) -> Vec2 {
+        Vec2::new(add(self.x, o.x), add(self.y, o.y))
+    }
+}
+
+/// Saturating difference.
+impl core::ops::Sub for Vec2 {
+    type Output = Vec2;
+    fn sub(self, o: Vec2) -> Vec2 {
+        Vec2::new(sub(self.x, o.x), sub(self.y, o.y))
+    }
+}
+
+/// Negation, saturating at the most negative value.
+impl core::ops::Neg for Vec2 {
+    type Output = Vec2;
+    fn neg(self) -> Vec2 {
+        Vec2::new(self.x.saturating_neg(), self.y.saturating_neg())
     }
 }

@@ -41,7 +41,7 @@ impl Sample {
     /// body frame (x forward, y left), and its height.
     pub fn from_hip(&self, foot: &Foot) -> (Vec2, I16F16) {
         let back = Unit::of(Angle(self.yaw.0.wrapping_neg()));
-        (foot.position.minus(self.com.position).rotated(back), foot.z)
+        ((foot.position - self.com.position).rotated(back), foot.z)
     }
 }
 
@@ -177,11 +177,11 @@ impl<'g> Walker<'g> {
         let left_of = Unit::of(heading).left();
         let across = Vec2::of_unit(left_of, gait.config.foot_separation / 2);
         let left = Pose {
-            position: position.plus(across),
+            position: position + across,
             yaw: heading,
         };
         let right = Pose {
-            position: position.minus(across),
+            position: position - across,
             yaw: heading,
         };
         let idle = Cycle {
@@ -449,11 +449,11 @@ impl<'g> Walker<'g> {
         let com = self.stance.com;
         let mut sample = self.standing_sample();
         sample.com = ComState::new(
-            com.plus(Vec2::of_unit(across, lat.offset)),
+            com + Vec2::of_unit(across, lat.offset),
             Vec2::of_unit(across, lat.velocity),
         );
-        sample.zmp = com.plus(Vec2::of_unit(across, lat.zmp));
-        sample.zmp_point_mass = com.plus(Vec2::of_unit(across, lat.zmp_point_mass));
+        sample.zmp = com + Vec2::of_unit(across, lat.zmp);
+        sample.zmp_point_mass = com + Vec2::of_unit(across, lat.zmp_point_mass);
         if let Some((b, z)) = start::left_swing(g, self.step) {
             sample.left = swing::foot(&self.stance.left, &self.next().left, b, z);
             sample.support = Support::Right;

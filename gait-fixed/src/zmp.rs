@@ -14,7 +14,7 @@ use crate::vec2::{Unit, Vec2};
 /// `stance`.
 pub fn point_mass(gait: &Gait, com: Vec2, stance: Vec2) -> Vec2 {
     let share = gait.point_mass_share;
-    let d = com.minus(stance);
+    let d = com - stance;
     Vec2::new(
         add(stance.x, mul(share, d.x)),
         add(stance.y, mul(share, d.y)),

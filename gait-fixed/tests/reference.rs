@@ -154,11 +154,11 @@ fn a_walk_far_from_the_origin_is_the_same_walk_shifted() {
         let there = walk(off);
         assert_eq!(here.len(), there.len());
         for (a, b) in here.iter().zip(&there) {
-            assert_eq!(b.com.position, a.com.position.plus(off));
+            assert_eq!(b.com.position, a.com.position + off);
             assert_eq!(b.com.velocity, a.com.velocity);
-            assert_eq!(b.left.position, a.left.position.plus(off));
-            assert_eq!(b.right.position, a.right.position.plus(off));
-            assert_eq!(b.zmp_point_mass, a.zmp_point_mass.plus(off));
+            assert_eq!(b.left.position, a.left.position + off);
+            assert_eq!(b.right.position, a.right.position + off);
+            assert_eq!(b.zmp_point_mass, a.zmp_point_mass + off);
             assert_eq!((b.yaw, b.left.z), (a.yaw, a.left.z));
         }
     }
@@ -204,7 +204,7 @@ fn refusals_change_nothing_and_wild_commands_are_safe() {
         for _ in 0..7 {
             if let Some(p) = w.tick().plan {
                 let across = x::vec2::Unit::of(p.right.yaw).left();
-                let gap = p.left.position.minus(p.right.position).along(across);
+                let gap = (p.left.position - p.right.position).along(across);
                 assert!(gap >= g.min_foot_spacing() - I16F16::from_bits(4), "{gap}");
                 assert!(p.command.forward.abs() <= g.config().max_forward);
             }

@@ -301,7 +301,6 @@ pub fn cycle(
     let n = g.ticks_per_step();
     let rg = &pair.reference;
     let h = rg.config().step_height;
-    let f = rg.config().omega_factor;
     let landing_x = px.final_left.unwrap_or(next_left);
     let landing_r = pr.final_left.unwrap_or(convert::pose(next_left));
     for j in 0..2 * n {
@@ -329,7 +328,7 @@ pub fn cycle(
             px.right.position
         });
         let zx = x::zmp::point_mass(g, convert::vec2_q(comx.position), convert::vec2_q(stance_x));
-        let zr = stance.position + (comr.position - stance.position) * (1.0 - f * f);
+        let zr = r::zmp::point_mass(rg, comr.position, stance.position);
         e.add(Quantity::Zmp, d(stance_x, stance.position), at);
         e.add(Quantity::Zmp, d(convert::vec2(zx), zr), at);
         let tables = g.tables();
@@ -337,7 +336,7 @@ pub fn cycle(
         let (sx, sr) = if first {
             (
                 x::swing::foot(&from.right, &px.right, b, z),
-                swing_r(
+                r::swing::foot(
                     &convert::pose(from.right),
                     &pr.right,
                     f64::from(i) / f64::from(n),
@@ -347,7 +346,7 @@ pub fn cycle(
         } else {
             (
                 x::swing::foot(&px.left, &landing_x, b, z),
-                swing_r(&pr.left, &landing_r, f64::from(i) / f64::from(n), h),
+                r::swing::foot(&pr.left, &landing_r, f64::from(i) / f64::from(n), h),
             )
         };
         let sx = convert::foot(sx);
@@ -371,16 +370,7 @@ pub fn cycle(
 /// the unclamped ones). The ZMP flag: the reference plan's smallest
 /// distance of the point-mass ZMP from a foot edge, inside or out.
 pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan) -> Option<f64> {
-    let command = [
-        r::Limits::FORWARD_SPEED,
-        r::Limits::SIDE_SPEED,
-        r::Limits::TURN_SPEED,
-        r::Limits::FORWARD_ACCEL,
-        r::Limits::SIDE_ACCEL,
-        r::Limits::TURN_ACCEL,
-    ]
-    .iter()
-    .fold(0, |m, l| m | l.bits());
+    let command = r::Limits::COMMAND.bits();
     let (bx, br) = (px.limits.bits(), pr.limits.bits());
     let differ = |flag: u16| (bx & flag) != (br & flag);
     let mut edge: Option<f64> = None;
@@ -401,13 +391,7 @@ pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan)
         worst((gap_left.min(gap_right) - spacing).abs());
     }
     if differ(r::Limits::ZMP.bits()) {
-        let c = g.config();
-        let k = 1.0 - c.omega_factor * c.omega_factor;
-        let margin = |d: r::Vec2, yaw: f64| {
-            let along = c.foot_length / 2.0 - (k * d.dot(r::Vec2::heading(yaw))).abs();
-            let across = c.foot_width / 2.0 - (k * d.dot(r::Vec2::left_of(yaw))).abs();
-            along.min(across)
-        };
+        let margin = |d: r::Vec2, yaw: f64| r::zmp::margin(g, d, yaw);
         let (l, rt) = (pr.left, pr.right);
         let m = margin(pr.start.position - l.position, l.yaw)
             .min(margin(pr.mid.position - l.position, l.yaw))
@@ -416,15 +400,6 @@ pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan)
         worst(m.abs());
     }
     edge
-}
-
-fn swing_r(from: &r::Pose, to: &r::Pose, s: f64, h: f64) -> r::Foot {
-    let b = r::swing::blend(s);
-    r::Foot {
-        position: from.position + (to.position - from.position) * b,
-        z: r::swing::height(s, h),
-        yaw: r::yaw::wrap(from.yaw + r::yaw::difference(from.yaw, to.yaw) * b),
-    }
 }
 
 /// Compares two runs tick by tick and plan by plan (free-running).
