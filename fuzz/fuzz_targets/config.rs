@@ -35,10 +35,10 @@ fuzz_target!(|input: Input| {
     } else {
         gait_f64::YawSplit::Quarter
     };
-    let verdict = xcheck::contract::verdict(&c).unwrap();
+    let verdict = xcheck::crosscheck::contract::verdict(&c).unwrap();
     match verdict {
         None => {
-            let (q, _) = xcheck::contract::representable(&c);
+            let (q, _) = xcheck::crosscheck::contract::representable(&c);
             let g = q.validate().unwrap();
             let mut events = vec![gait_fuzz::Event::Start, gait_fuzz::Event::Ticks(200)];
             events.extend(input.events.iter().take(64).copied());

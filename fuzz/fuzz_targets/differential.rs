@@ -12,9 +12,9 @@
 #![no_main]
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use xcheck::budget::{self, Budget};
-use xcheck::cases::{self, Class, Measure};
-use xcheck::compare::{Errors, Quantity, LSB};
+use xcheck::crosscheck::budget::{self, Budget};
+use xcheck::crosscheck::cases::{self, Class, Measure};
+use xcheck::crosscheck::compare::Errors;
 
 #[derive(Arbitrary, Debug)]
 struct Input {
@@ -46,13 +46,7 @@ fuzz_target!(|input: Input| {
     } else {
         &b.envelope.per_cycle
     };
-    for q in Quantity::ALL {
-        let p = pc.get(q).max();
-        assert!(
-            p <= budget::si(limits, q) + 1e-12,
-            "{class:?} per cycle {} {} LSB",
-            q.key(),
-            p / LSB
-        );
+    if let Err(over) = budget::check(&pc, limits) {
+        panic!("{class:?} per cycle {over}");
     }
 });

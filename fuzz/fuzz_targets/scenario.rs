@@ -7,7 +7,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    match xcheck::scenario::Scenario::parse(text) {
+    match xcheck::walk::scenario::Scenario::parse(text) {
         Ok(mut s) => {
             // Keep each run short: at most 40 cycles of segments.
             let mut left = 40u32;

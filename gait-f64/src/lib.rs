@@ -48,8 +48,8 @@ pub use config::{Config, ConfigError, Field, Gait, Reason, YawSplit};
 pub use limits::Limits;
 pub use pendulum::ComState;
 pub use plan::{plan_cycle, CycleKind, CycleStart, Plan, Pose};
-pub use vec2::Vec2;
 pub use swing::Foot;
+pub use vec2::Vec2;
 pub use walker::{Phase, Sample, Support, Tick, WalkError, Walker};
 
 #[cfg(test)]

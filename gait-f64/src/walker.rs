@@ -386,7 +386,13 @@ impl<'g> Walker<'g> {
         } else {
             let landing = p.final_left.unwrap_or(self.next.left);
             let swing = swing::foot(&p.left, &landing, s, h);
-            (p.right, p.mid, swing, Foot::ground(&p.right), Support::Right)
+            (
+                p.right,
+                p.mid,
+                swing,
+                Foot::ground(&p.right),
+                Support::Right,
+            )
         };
         let com = propagate(base, stance.position, g.omega(), t);
         let fraction = f64::from(self.step) / f64::from(g.ticks_per_cycle());

@@ -200,11 +200,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         && zmp::on_foot(gait, mid.position - right, heading_right)
         && zmp::on_foot(gait, end.position - right, heading_right);
     acted.flag(Limits::ZMP, !ok);
-    let waypoint = if stop {
-        right + offset
-    } else {
-        origin + chord
-    };
+    let waypoint = if stop { right + offset } else { origin + chord };
     // Saturated values sit at the ends of the range: report them.
     let ends = |v: Vec2| {
         [v.x, v.y]

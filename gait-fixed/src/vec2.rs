@@ -79,7 +79,6 @@ impl Vec2 {
         Vec2 { x, y }
     }
 
-
     /// Rotated counter-clockwise by the angle of `u`.
     #[must_use]
     pub fn rotated(self, u: Unit) -> Vec2 {

@@ -8,7 +8,7 @@ use std::hint::black_box;
 
 fn walkers(c: &mut Criterion) {
     let gx = gait_fixed::Config::drake().validate().unwrap();
-    let gr = xcheck::convert::config(&gx).validate().unwrap();
+    let gr = xcheck::crosscheck::convert::config(&gx).validate().unwrap();
     let mut wx = gait_fixed::Walker::new(&gx);
     let mut wr = gait_f64::Walker::new(&gr);
     let q = I16F16::from_num;
@@ -22,7 +22,7 @@ fn walkers(c: &mut Criterion) {
         wr.tick();
     }
     let from_x = wx.planning_input().expect("200 ticks end a cycle");
-    let from_r = xcheck::convert::cycle_start(&from_x);
+    let from_r = xcheck::crosscheck::convert::cycle_start(&from_x);
     let target = wx.target();
     c.bench_function("fixed plan", |b| {
         b.iter(|| gait_fixed::plan_cycle(&gx, black_box(&from_x), target, false))

@@ -1,25 +1,18 @@
-//! Cross-checks and tools for the gait engines: scenario files, the `walk`
-//! tool's outputs, and the CI runner.
+//! The project's tools around the two gait engines, one unit per job:
+//!
+//! - [`walk`]: the main job, `cargo xcheck walk`: a scenario file in, the
+//!   walk of either engine out as footsteps, trajectories and plots;
+//! - [`crosscheck`]: gait-fixed measured against gait-f64 (cases,
+//!   comparisons, the error budget, the report, the engines' contract);
+//! - [`ci`]: the firmware on the chips (QEMU, simavr), the fuzz runs, and
+//!   `cargo xcheck ci`, which runs every check.
 //!
 //! The binary `xcheck` (run as `cargo xcheck <command>`) has the commands
-//! `walk` and `ci`.
+//! `walk`, `report`, `fuzz`, `profile` and `ci`.
 
-pub mod avr;
-pub mod budget;
-pub mod cases;
+#[cfg(feature = "tools")]
 pub mod ci;
-pub mod compare;
-pub mod contract;
-pub mod convert;
-pub mod engine;
-pub mod fuzz;
-pub mod output;
-pub mod plot;
-pub mod record;
-pub mod report;
-pub mod scenario;
-pub mod summary;
-pub mod targets;
+pub mod crosscheck;
 pub mod walk;
 
 /// The README's examples, run as doctests.

@@ -72,11 +72,11 @@ fn main() -> ExitCode {
             engine,
             out,
         } => xcheck::walk::walk(scenario, engine, &out).and_then(|(_, text)| print(&text)),
-        Cmd::Report { out, targets } => xcheck::report::command(&out, targets),
+        Cmd::Report { out, targets } => xcheck::crosscheck::report::command(&out, targets),
         Cmd::Fuzz { seconds } => {
-            xcheck::fuzz::command(seconds.unwrap_or_else(xcheck::fuzz::seconds_from_env))
+            xcheck::ci::fuzz::command(seconds.unwrap_or_else(xcheck::ci::fuzz::seconds_from_env))
         }
-        Cmd::Profile { rows } => xcheck::avr::profile_command(rows),
+        Cmd::Profile { rows } => xcheck::ci::avr::profile_command(rows),
         Cmd::Ci => xcheck::ci::run(),
     };
     match result {

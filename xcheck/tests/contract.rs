@@ -94,7 +94,7 @@ proptest! {
     #[test]
     fn both_engines_give_the_same_verdict(configs in proptest::collection::vec(config(), 64)) {
         for c in &configs {
-            let v = xcheck::contract::verdict(c);
+            let v = xcheck::crosscheck::contract::verdict(c);
             prop_assert!(v.is_ok(), "{}", v.unwrap_err());
         }
     }
@@ -121,7 +121,7 @@ fn the_issues_false_refusals_are_judged_alike() {
         c.cycle_time = t;
         c.tick = t / 20.0;
         let vr = c.validate().err();
-        let vx = xcheck::convert::config_q(&c).validate().err();
+        let vx = xcheck::crosscheck::convert::config_q(&c).validate().err();
         assert_eq!(vx, vr, "H={h} g={g}");
         assert_ne!(
             vx.map(|e| e.reason),
@@ -142,19 +142,31 @@ fn ticks_are_judged_on_the_grid() {
     c.cycle_time = 0.1922;
     c.tick = 0.003;
     let gr = c.validate().unwrap();
-    let gx = xcheck::convert::config_q(&c).validate().unwrap();
+    let gx = xcheck::crosscheck::convert::config_q(&c)
+        .validate()
+        .unwrap();
     assert_eq!(gr.ticks_per_step(), gx.ticks_per_step());
-    assert_eq!(xcheck::convert::q(gr.tick()), gx.tick());
+    assert_eq!(xcheck::crosscheck::convert::q(gr.tick()), gx.tick());
     c.cycle_time = 0.5;
     c.tick = 0.0251;
     let vr = c.validate().unwrap_err();
-    assert_eq!(vr, xcheck::convert::config_q(&c).validate().unwrap_err());
+    assert_eq!(
+        vr,
+        xcheck::crosscheck::convert::config_q(&c)
+            .validate()
+            .unwrap_err()
+    );
     assert_eq!(
         (vr.field, vr.reason),
         (Field::Tick, r::Reason::TickDoesNotDivideStep)
     );
     c.tick = 0.5 / 66.0;
     let vr = c.validate().unwrap_err();
-    assert_eq!(vr, xcheck::convert::config_q(&c).validate().unwrap_err());
+    assert_eq!(
+        vr,
+        xcheck::crosscheck::convert::config_q(&c)
+            .validate()
+            .unwrap_err()
+    );
     assert_eq!((vr.field, vr.reason), (Field::Tick, r::Reason::TickCount));
 }

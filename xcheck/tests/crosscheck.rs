@@ -7,9 +7,9 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config as PConfig, RngSeed};
-use xcheck::budget::{self, Budget, Limits};
-use xcheck::cases::{self, Action, Case, Measure, Rng, Step};
-use xcheck::compare::{Errors, Quantity, LSB};
+use xcheck::crosscheck::budget::{self, Budget, Maxima};
+use xcheck::crosscheck::cases::{self, Action, Case, Measure, Rng, Segment};
+use xcheck::crosscheck::compare::{Errors, Quantity};
 
 fn proptest_config() -> PConfig {
     let cases = std::env::var("GAIT_PROPTEST_CASES")
@@ -27,27 +27,27 @@ fn proptest_config() -> PConfig {
     }
 }
 
-fn step() -> impl Strategy<Value = Step> {
+fn step() -> impl Strategy<Value = Segment> {
     (0u8..10, -2.0..2.0f64, -2.0..2.0f64, -2.0..2.0f64, 1u16..120).prop_map(
-        |(a, f, s, t, ticks)| Step {
+        |(a, f, s, t, ticks)| Segment {
             action: match a {
                 0 => Action::Stop,
                 1 => Action::Start,
-                _ => Action::None,
+                _ => Action::Walk,
             },
             // Up to twice the Drake limits (0.3, 0.1, 1.0).
             command: [0.6 * f / 2.0, 0.2 * s / 2.0, 2.0 * t / 2.0]
-                .map(|v| xcheck::convert::q(v).to_bits()),
+                .map(|v| xcheck::crosscheck::convert::q(v).to_bits()),
             ticks,
         },
     )
 }
 
-fn sequence() -> impl Strategy<Value = Vec<Step>> {
+fn sequence() -> impl Strategy<Value = Vec<Segment>> {
     proptest::collection::vec(step(), 1..14).prop_map(|mut v| {
         v.insert(
             0,
-            Step {
+            Segment {
                 action: Action::Start,
                 command: [0, 0, 0],
                 ticks: 7,
@@ -57,20 +57,11 @@ fn sequence() -> impl Strategy<Value = Vec<Step>> {
     })
 }
 
-fn within(errors: &Errors, limits: &Limits, what: &str) -> Result<(), TestCaseError> {
-    for q in Quantity::ALL {
-        let st = errors.get(q);
-        let lim = budget::si(limits, q);
-        prop_assert!(
-            st.max() <= lim + 1e-12,
-            "{what} {}: {:.2} LSB over the budget of {:.0} at {}",
-            q.key(),
-            st.max() / LSB,
-            lim / LSB,
-            st.worst
-        );
+fn within(errors: &Errors, maxima: &Maxima, what: &str) -> Result<(), TestCaseError> {
+    match budget::check(errors, maxima) {
+        Ok(()) => Ok(()),
+        Err(over) => Err(TestCaseError::fail(format!("{what} {over}"))),
     }
-    Ok(())
 }
 
 proptest! {
@@ -155,11 +146,11 @@ fn drift_over_a_long_walk_is_within_budget() {
 #[test]
 fn limit_flags_that_differ_are_measured() {
     use gait_fixed::{Command, Limits, Walker};
-    use xcheck::compare::{limit_edge, Pair};
-    use xcheck::convert;
+    use xcheck::crosscheck::compare::{limit_edge, Pair};
+    use xcheck::crosscheck::convert;
     let pair = Pair::new(gait_fixed::Config::drake()).unwrap();
     let mut w = Walker::new(&pair.fixed);
-    let q = xcheck::convert::q;
+    let q = xcheck::crosscheck::convert::q;
     w.command(Command::new(q(0.1), q(0.0), q(0.0))).unwrap();
     w.start().unwrap();
     let from = loop {

@@ -1,9 +1,9 @@
 //! Cases the fuzzers found, kept so they run on every CI run. Each says
 //! what it found and what was done about it.
 
-use xcheck::budget::{self, Budget};
-use xcheck::cases::{self, FuzzSteps};
-use xcheck::compare::{Errors, Quantity, LSB};
+use xcheck::crosscheck::budget::{self, Budget};
+use xcheck::crosscheck::cases::{self, FuzzSteps};
+use xcheck::crosscheck::compare::Errors;
 
 fn within_envelope_budget(seed: u64, steps: &FuzzSteps) {
     check(seed, steps, true)
@@ -15,20 +15,13 @@ fn check(seed: u64, steps: &FuzzSteps, free_running: bool) {
     let out = cases::run_scaled(&case, &mut pc, &mut fr, true).unwrap();
     assert!(out.desync.is_none());
     let b = Budget::load().unwrap();
-    for q in Quantity::ALL {
-        let (p, f) = (pc.get(q).max(), fr.get(q).max());
-        assert!(
-            p <= budget::si(&b.envelope.per_cycle, q) + 1e-12,
-            "per cycle {} {} LSB",
-            q.key(),
-            p / LSB
-        );
-        assert!(
-            !free_running || f <= budget::si(&b.envelope.free_running, q) + 1e-12,
-            "free {} {} LSB",
-            q.key(),
-            f / LSB
-        );
+    if let Err(over) = budget::check(&pc, &b.envelope.per_cycle) {
+        panic!("per cycle {over}");
+    }
+    if free_running {
+        if let Err(over) = budget::check(&fr, &b.envelope.free_running) {
+            panic!("free-running {over}");
+        }
     }
 }
 

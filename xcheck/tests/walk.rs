@@ -1,8 +1,8 @@
 //! The `walk` tool end to end: scenario errors name their line, every
 //! example scenario runs, and the output files carry the promised headers.
 
-use xcheck::output::{CYCLES_HEADER, FOOTSTEPS_HEADER, SAMPLES_HEADER};
-use xcheck::scenario::Scenario;
+use xcheck::walk::output::{CYCLES_HEADER, FOOTSTEPS_HEADER, SAMPLES_HEADER};
+use xcheck::walk::scenario::Scenario;
 use xcheck::walk::{load, walk, EngineKind};
 
 fn line_of_error(text: &str) -> (Option<usize>, String) {
@@ -121,7 +121,11 @@ fn large_and_special_files_are_refused_quickly() {
     assert_eq!(err.line, Some(4 + 3 * 9_999));
     let dir = scratch("large");
     let big = dir.join("big.toml");
-    std::fs::write(&big, " ".repeat(xcheck::scenario::MAX_BYTES as usize + 1)).unwrap();
+    std::fs::write(
+        &big,
+        " ".repeat(xcheck::walk::scenario::MAX_BYTES as usize + 1),
+    )
+    .unwrap();
     let err = load(Some(&big)).unwrap_err();
     assert!(
         err.contains("big.toml") && err.contains("longer than"),

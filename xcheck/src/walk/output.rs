@@ -1,6 +1,6 @@
 //! The CSV files of `walk`, with the headers other tools rely on.
 
-use crate::record::Record;
+use crate::walk::record::Record;
 use std::io;
 
 /// Header of `samples.csv`.

@@ -1,14 +1,30 @@
 //! `cargo xcheck walk`: a scenario in, footsteps, trajectories and plots out.
+//! [`scenario`] reads the file, [`record`] walks it on either engine
+//! ([`engine`] drives both alike), [`output`] and [`plot`] write the
+//! files, [`summary`] sums the walk up.
 
-use crate::engine::Engine;
-use crate::record::{run, Record};
-use crate::scenario::{Scenario, DEMO, MAX_BYTES};
-use crate::summary::Summary;
+pub mod engine;
+#[cfg(feature = "tools")]
+pub mod output;
+#[cfg(feature = "tools")]
+pub mod plot;
+pub mod record;
+pub mod scenario;
+pub mod summary;
+
+use crate::walk::engine::Engine;
+use crate::walk::record::{run, Record};
+use crate::walk::scenario::{Scenario, DEMO, MAX_BYTES};
+#[cfg(feature = "tools")]
+use crate::walk::summary::Summary;
 use std::io::Read;
-use std::path::{Path, PathBuf};
+use std::path::Path;
+#[cfg(feature = "tools")]
+use std::path::PathBuf;
 
 /// Which engine runs the scenario.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "tools", derive(clap::ValueEnum))]
 pub enum EngineKind {
     /// The f64 reference.
     F64,
@@ -59,10 +75,10 @@ pub fn record(scenario: &Scenario, engine: EngineKind) -> Result<Record, String>
             run(scenario, &gait, &mut walker).map_err(|e| e.to_string())
         }
         EngineKind::Fixed => {
-            let fixed = crate::convert::config_q(&scenario.config)
+            let fixed = crate::crosscheck::convert::config_q(&scenario.config)
                 .validate()
                 .map_err(|e| config(&e))?;
-            let reference = crate::convert::config(&fixed)
+            let reference = crate::crosscheck::convert::config(&fixed)
                 .validate()
                 .map_err(|e| config(&e))?;
             let mut walker = gait_fixed::Walker::new(&fixed);
@@ -71,6 +87,7 @@ pub fn record(scenario: &Scenario, engine: EngineKind) -> Result<Record, String>
     }
 }
 
+#[cfg(feature = "tools")]
 /// The output files of `walk`, in the order they are written.
 pub const OUTPUTS: [&str; 5] = [
     "samples.csv",
@@ -80,6 +97,7 @@ pub const OUTPUTS: [&str; 5] = [
     "timeline.svg",
 ];
 
+#[cfg(feature = "tools")]
 /// The whole `walk` command: reads and walks the scenario, writes its
 /// files into `out` (all of them, or none: see [`write_all`]), and returns
 /// the summary and the text to print.
@@ -93,12 +111,13 @@ pub fn walk(
         .as_ref()
         .map_or("built-in demo".to_string(), |p| p.display().to_string());
     let rec = record(&scenario, engine).map_err(|e| format!("{source}: {e}"))?;
-    let mut files = crate::output::csv_files(&rec).map_err(|e| format!("CSV: {e}"))?;
+    let mut files = crate::walk::output::csv_files(&rec).map_err(|e| format!("CSV: {e}"))?;
     let title = format!("{} ({:?} engine)", scenario.name, engine).to_lowercase();
-    let svg = crate::plot::top_view(&rec, &scenario.config, &title)
+    let svg = crate::walk::plot::top_view(&rec, &scenario.config, &title)
         .map_err(|e| format!("walk.svg: {e}"))?;
     files.push(("walk.svg", svg.into_bytes()));
-    let svg = crate::plot::timeline(&rec, &title).map_err(|e| format!("timeline.svg: {e}"))?;
+    let svg =
+        crate::walk::plot::timeline(&rec, &title).map_err(|e| format!("timeline.svg: {e}"))?;
     files.push(("timeline.svg", svg.into_bytes()));
     write_all(out, &files)?;
     let summary = Summary::of(&rec);

@@ -1,39 +1,18 @@
 //! Cross-check cases: a configuration and a command sequence, run on both
-//! engines, compared per cycle and free-running ([`crate::compare`]).
+//! engines, compared per cycle and free-running ([`crate::crosscheck::compare`]).
 
-use crate::compare::{self, Errors, Pair, Quantity};
-use crate::convert;
+use crate::crosscheck::compare::{self, Errors, Pair, Quantity};
+use crate::crosscheck::convert;
 use fixed::types::I16F16;
 use gait_f64 as r;
 use gait_fixed as x;
 
-/// What a step does before its ticks.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Action {
-    /// Only the command.
-    None,
-    /// Start (or cancel a stop).
-    Start,
-    /// Ask for a stop.
-    Stop,
-}
+pub use gait_golden::{Action, Segment};
 
-/// One step of a command sequence.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Step {
-    /// The action.
-    pub action: Action,
-    /// The command, Q16.16 bits of forward, side, turn.
-    pub command: [i32; 3],
-    /// Ticks to run after it.
-    pub ticks: u16,
-}
-
-impl Step {
-    fn command(&self) -> x::Command {
-        let [f, s, t] = self.command.map(I16F16::from_bits);
-        x::Command::new(f, s, t)
-    }
+/// A segment's command.
+fn command(segment: &Segment) -> x::Command {
+    let [f, s, t] = segment.command.map(I16F16::from_bits);
+    x::Command::new(f, s, t)
 }
 
 /// A configuration and a command sequence.
@@ -42,7 +21,7 @@ pub struct Case {
     /// The fixed configuration (the reference gets the same values).
     pub config: x::Config,
     /// The sequence.
-    pub steps: Vec<Step>,
+    pub steps: Vec<Segment>,
     /// The values as a user writes them, when the reference walker is
     /// given those instead of the fixed engine's grid values.
     pub decimal: Option<Decimal>,
@@ -89,7 +68,7 @@ impl Case {
         for st in &self.steps {
             let [f, sd, t] = st.command.map(I16F16::from_bits);
             let a = match st.action {
-                Action::None => "",
+                Action::Walk => "",
                 Action::Start => "start ",
                 Action::Stop => "stop ",
             };
@@ -243,7 +222,7 @@ fn run_pair(
     let desc = case.describe();
     let mut cut_plans = 0;
     for (k, st) in case.steps.iter().enumerate() {
-        let cx = st.command();
+        let cx = command(st);
         let cr = match &case.decimal {
             Some(d) => d.commands[k],
             None => convert::command(cx),
@@ -253,7 +232,7 @@ fn run_pair(
             out.desync = Some(format!("step {k}: command fixed {a:?}, f64 {b:?}"));
         }
         let (a, b) = match st.action {
-            Action::None => (Ok(()), Ok(())),
+            Action::Walk => (Ok(()), Ok(())),
             Action::Start => (wx.start(), wr.start()),
             Action::Stop => (wx.stop(), wr.stop()),
         };
@@ -378,7 +357,7 @@ pub fn fuzz_case(seed: u64, steps: &FuzzSteps, class: Class) -> Result<Case, Str
             (convert::config_q(&c), Some(c))
         }
     };
-    let mut all = vec![Step {
+    let mut all = vec![Segment {
         action: Action::Start,
         command: [0, 0, 0],
         ticks: 7,
@@ -398,11 +377,11 @@ pub fn fuzz_case(seed: u64, steps: &FuzzSteps, class: Class) -> Result<Case, Str
             let [f, s, t] = bits.map(|b| f64::from(b) / 65536.0);
             (bits, r::Command::new(f, s, t))
         };
-        all.push(Step {
+        all.push(Segment {
             action: match a % 8 {
                 0 => Action::Stop,
                 1 => Action::Start,
-                _ => Action::None,
+                _ => Action::Walk,
             },
             command: bits,
             ticks: u16::from(*t),
@@ -613,7 +592,7 @@ pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, S
         let action = match (k, rng.int(0, 9)) {
             (0, _) | (_, 1) => Action::Start,
             (_, 0) => Action::Stop,
-            _ => Action::None,
+            _ => Action::Walk,
         };
         let mut c = |m: f64| decimals(rng.range(-2.0 * m, 2.0 * m), 2);
         let command = r::Command::new(
@@ -622,7 +601,7 @@ pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, S
             c(config.max_turn),
         );
         let q = convert::command_q(command).map_err(|a| format!("{a:?} not finite"))?;
-        steps.push(Step {
+        steps.push(Segment {
             action,
             command: [q.forward, q.side, q.turn].map(I16F16::to_bits),
             ticks: rng.int(1, u64::from(max_ticks)) as u16,
@@ -638,9 +617,9 @@ pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, S
 
 /// A random command sequence of `len` steps: commands up to twice the
 /// limits, starts and stops at random ticks (mid-start and mid-stop too).
-pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> Vec<Step> {
+pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> Vec<Segment> {
     let f = |v: I16F16| convert::f(v);
-    let mut out = vec![Step {
+    let mut out = vec![Segment {
         action: Action::Start,
         command: [0, 0, 0],
         ticks: rng.int(1, u64::from(max_ticks)) as u16,
@@ -649,7 +628,7 @@ pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> V
         let action = match rng.int(0, 9) {
             0 => Action::Stop,
             1 => Action::Start,
-            _ => Action::None,
+            _ => Action::Walk,
         };
         let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-2.0 * m, 2.0 * m)).to_bits();
         let command = [
@@ -657,7 +636,7 @@ pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> V
             c(rng, f(config.max_side)),
             c(rng, f(config.max_turn)),
         ];
-        out.push(Step {
+        out.push(Segment {
             action,
             command,
             ticks: rng.int(1, u64::from(max_ticks)) as u16,
@@ -682,7 +661,7 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), String> {
             .map_err(|e| e.to_string())?
             .ticks_per_cycle(),
     );
-    let mut steps = vec![Step {
+    let mut steps = vec![Segment {
         action: Action::Start,
         command: [0, 0, 0],
         ticks: per as u16,
@@ -691,8 +670,8 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), String> {
     while left > 0 {
         let n = (rng.int(2, 8) as u32).min(left);
         let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-m, m)).to_bits();
-        steps.push(Step {
-            action: Action::None,
+        steps.push(Segment {
+            action: Action::Walk,
             command: [c(&mut rng, 0.25), c(&mut rng, 0.02), c(&mut rng, 0.3)],
             ticks: (n * per) as u16,
         });

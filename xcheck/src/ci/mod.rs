@@ -8,17 +8,21 @@
 //! report cases: `GAIT_REPORT_CASES` (default 300 per class); fuzzing:
 //! `GAIT_FUZZ_SECONDS` per target (default 60).
 
+pub mod avr;
+pub mod fuzz;
+pub mod targets;
+
 use std::process::Command;
 use std::time::Instant;
 
-enum Action {
+enum Work {
     Run(&'static str, Vec<&'static str>),
     Call(fn() -> Result<(), String>),
 }
 
 struct Step {
     name: &'static str,
-    action: Action,
+    work: Work,
 }
 
 fn succeeds(program: &str, args: &[&str]) -> bool {
@@ -113,11 +117,11 @@ fn ensure_tools() -> Result<(), String> {
 }
 
 fn fuzz() -> Result<(), String> {
-    crate::fuzz::command(crate::fuzz::seconds_from_env())
+    crate::ci::fuzz::command(crate::ci::fuzz::seconds_from_env())
 }
 
 fn report() -> Result<(), String> {
-    crate::report::command(std::path::Path::new("target/xcheck"), true)
+    crate::crosscheck::report::command(std::path::Path::new("target/xcheck"), true)
 }
 
 /// Runs every step.
@@ -126,11 +130,11 @@ pub fn run() -> Result<(), String> {
     let steps = vec![
         Step {
             name: "format",
-            action: Action::Run("cargo", vec!["fmt", "--all", "--", "--check"]),
+            work: Work::Run("cargo", vec!["fmt", "--all", "--", "--check"]),
         },
         Step {
             name: "clippy",
-            action: Action::Run(
+            work: Work::Run(
                 "cargo",
                 vec![
                     "clippy",
@@ -144,28 +148,28 @@ pub fn run() -> Result<(), String> {
         },
         Step {
             name: "tests",
-            action: Action::Run("cargo", vec!["test", "--workspace", "--release"]),
+            work: Work::Run("cargo", vec!["test", "--workspace", "--release"]),
         },
         Step {
             name: "fuzz",
-            action: Action::Call(fuzz),
+            work: Work::Call(fuzz),
         },
         Step {
             name: "report",
-            action: Action::Call(report),
+            work: Work::Call(report),
         },
     ];
     let mut results = Vec::new();
     for s in &steps {
         println!("ci: {} ...", s.name);
         let t = Instant::now();
-        let ok = match &s.action {
-            Action::Run(p, args) => Command::new(p)
+        let ok = match &s.work {
+            Work::Run(p, args) => Command::new(p)
                 .args(args)
                 .status()
                 .map(|st| st.success())
                 .unwrap_or(false),
-            Action::Call(f) => match f() {
+            Work::Call(f) => match f() {
                 Ok(()) => true,
                 Err(e) => {
                     println!("ci: {}: {e}", s.name);

@@ -8,7 +8,7 @@
 //! - free-running: both walk the same command sequence from the start; the
 //!   error is the drift a user sees.
 
-use crate::convert;
+use crate::crosscheck::convert;
 use gait_f64 as r;
 use gait_fixed as x;
 use std::collections::BTreeMap;
@@ -224,7 +224,7 @@ impl Pair {
     }
 
     /// The gaits a case runs with.
-    pub fn of(case: &crate::cases::Case) -> Result<Pair, String> {
+    pub fn of(case: &crate::crosscheck::cases::Case) -> Result<Pair, String> {
         match &case.decimal {
             Some(d) => Pair::decimal(&d.config),
             None => Pair::new(case.config),

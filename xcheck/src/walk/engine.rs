@@ -46,7 +46,7 @@ impl Engine for gait_fixed::Walker<'_> {
         "fixed"
     }
     fn command(&mut self, command: Command) -> Result<(), String> {
-        let c = crate::convert::command_q(command)
+        let c = crate::crosscheck::convert::command_q(command)
             .map_err(|a| format!("command refused: {} is not finite", a.name()))?;
         gait_fixed::Walker::command(self, c).map_err(|e| e.to_string())
     }
@@ -59,11 +59,11 @@ impl Engine for gait_fixed::Walker<'_> {
     fn tick(&mut self) -> (Sample, Option<Plan>) {
         let t = gait_fixed::Walker::tick(self);
         (
-            crate::convert::sample(t.sample),
-            t.plan.map(crate::convert::plan),
+            crate::crosscheck::convert::sample(t.sample),
+            t.plan.map(crate::crosscheck::convert::plan),
         )
     }
     fn phase(&self) -> Phase {
-        crate::convert::phase(gait_fixed::Walker::phase(self))
+        crate::crosscheck::convert::phase(gait_fixed::Walker::phase(self))
     }
 }

@@ -1,6 +1,6 @@
 //! The short summary `walk` prints.
 
-use crate::record::Record;
+use crate::walk::record::Record;
 use gait_f64::{Limits, Phase, Support};
 use std::collections::BTreeMap;
 use std::fmt;

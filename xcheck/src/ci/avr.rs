@@ -16,7 +16,7 @@
 //! with a 2-byte PC (calls and returns take one cycle less), where the
 //! reference's output is checked bit for bit against the host's.
 
-use crate::targets::Spread;
+use crate::ci::targets::Spread;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -629,15 +629,15 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
 /// Builds and runs everything: the golden run on the ATmega2560 (with its
 /// baseline for sizes) and both engines on the ATmega1280.
 pub fn all() -> Result<Outcome, String> {
-    let (want, vectors) = crate::targets::expected()?;
+    let (want, vectors) = crate::ci::targets::expected()?;
     let fixed = build(CHIP, "")?;
     let baseline = build(CHIP, "baseline")?;
     let embed = build(CHIP, "embed")?;
     let (text, cycles) = simulate(&fixed, CHIP)?;
     let (got, (walker_bytes, gait_bytes)) = split(&text, &['#', 'P', 'S', 'E']);
     let (products, _) = split(&text, &['M']);
-    let (bt, bd, bb) = crate::targets::sizes("avr-size", &baseline)?;
-    let (t, d, b) = crate::targets::sizes("avr-size", &embed)?;
+    let (bt, bd, bb) = crate::ci::targets::sizes("avr-size", &baseline)?;
+    let (t, d, b) = crate::ci::targets::sizes("avr-size", &embed)?;
     let dis = run(Command::new("avr-objdump")
         .args(["-d", "--no-show-raw-insn"])
         .arg(&fixed))?;
@@ -698,7 +698,7 @@ mod tests {
             }
             ticks
         };
-        let (fixed, _) = crate::targets::expected().unwrap();
+        let (fixed, _) = crate::ci::targets::expected().unwrap();
         let reference = reference_expected().unwrap();
         let a = plan_ticks(&fixed, 'P', 'S');
         assert!(a.len() > 100);

@@ -5,9 +5,9 @@
 //! Cases: `GAIT_REPORT_CASES` per class (default 300), from fixed seeds,
 //! so a run is reproducible; the drift walk is 1,000 cycles.
 
-use crate::budget::{self, Budget, Limits};
-use crate::cases::{self, Case, Measure, Rng};
-use crate::compare::{Errors, Quantity, LSB};
+use crate::crosscheck::budget::{self, Budget, Maxima};
+use crate::crosscheck::cases::{self, Case, Measure, Rng};
+use crate::crosscheck::compare::{Errors, Quantity, LSB};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -95,10 +95,10 @@ pub struct Report {
     pub budget: Budget,
 }
 
-fn check(errors: &Errors, limits: &Limits) -> Vec<(Quantity, bool)> {
+fn check(errors: &Errors, maxima: &Maxima) -> Vec<(Quantity, bool)> {
     Quantity::ALL
         .iter()
-        .map(|&q| (q, errors.get(q).max() <= budget::si(limits, q) + 1e-12))
+        .map(|&q| (q, budget::within(errors, maxima, q)))
         .collect()
 }
 
@@ -150,7 +150,7 @@ impl Report {
             && self.drift.0 <= b.drift.max_m
     }
 
-    fn rows(&self) -> Vec<(&'static str, &'static str, &Errors, &Limits)> {
+    fn rows(&self) -> Vec<(&'static str, &'static str, &Errors, &Maxima)> {
         let b = &self.budget;
         vec![
             (
@@ -214,7 +214,7 @@ impl Report {
         for (class, kind, e, limits) in self.rows() {
             for q in Quantity::ALL {
                 let st = e.get(q);
-                let ok = st.max() <= budget::si(limits, q) + 1e-12;
+                let ok = budget::within(e, limits, q);
                 let worst: String = st.worst.chars().take(160).collect();
                 let _ = writeln!(
                     s,
@@ -293,12 +293,12 @@ pub fn cases_from_env() -> usize {
         .unwrap_or(300)
 }
 
-fn spread(s: &crate::targets::Spread) -> Value {
+fn spread(s: &crate::ci::targets::Spread) -> Value {
     json!({ "min": s.min, "median": s.median, "max": s.max })
 }
 
 /// `targets.*` of report.json and its table.
-fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
+fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
     let mut m = Map::new();
     let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the feet out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\nA plan is `plan_cycle` alone; a tick is a `Walker::tick` that does not plan; a planning tick is a whole `Walker::tick` that plans (planning input, plan, sample, step on: the longest call a robot's control loop makes).\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | planning tick instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for o in all {
@@ -347,11 +347,11 @@ fn targets_section(all: &[crate::targets::Outcome]) -> (Value, String) {
 }
 
 /// `targets.avr` of report.json and its table.
-fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
+fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
     let p = &o.peer;
     let (plan_ratio, tick_ratio) = p.ratio();
     let v = json!({
-        "chip": crate::avr::CHIP,
+        "chip": crate::ci::avr::CHIP,
         "bit_exact": o.bit_exact,
         "vectors": o.vectors,
         "plan_cycles": spread(&o.plan_cycles),
@@ -372,7 +372,7 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
         "walker_bytes": o.walker_bytes,
         "gait_bytes": o.gait_bytes,
         "stack_argument_functions": o.stack_args,
-        "f64_chip": crate::avr::PEER_CHIP,
+        "f64_chip": crate::ci::avr::PEER_CHIP,
         "f64_plan_cycles": spread(&p.f64_plan_cycles),
         "f64_tick_cycles": spread(&p.f64_tick_cycles),
         "f64_ratio": { "plan": plan_ratio, "tick": tick_ratio },
@@ -387,8 +387,8 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
     let row = |chip: &str,
                engine: &str,
                exact: bool,
-               a: &crate::targets::Spread,
-               b: &crate::targets::Spread| {
+               a: &crate::ci::targets::Spread,
+               b: &crate::ci::targets::Spread| {
         format!(
             "| {chip} | {engine} | {exact} | {} / {} / {} | {} / {} / {} |\n",
             a.min, a.median, a.max, b.min, b.median, b.max
@@ -396,25 +396,25 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
     };
     let mut md = format!(
         "\nAVR in simavr: exact cycles from the simulator's cycle counter (GPIOR0 markers around each plan and each tick that does not plan, minus an empty span). gait-fixed runs the golden vectors on the {chip}; the f64 reference (soft-float, libm) cannot run correctly there (LLVM reads stack arguments one byte off on a 3-byte-PC chip, see `gait_fixed::avr`), so both engines are also timed on the {peer}, the same core with a 2-byte PC, for the ratio.\n\n| chip | engine | output checked | plan cycles min / median / max | tick cycles min / median / max |\n| --- | --- | --- | --- | --- |\n",
-        chip = crate::avr::CHIP,
-        peer = crate::avr::PEER_CHIP
+        chip = crate::ci::avr::CHIP,
+        peer = crate::ci::avr::PEER_CHIP
     );
     md.push_str(&row(
-        crate::avr::CHIP,
+        crate::ci::avr::CHIP,
         "gait-fixed",
         o.bit_exact,
         &o.plan_cycles,
         &o.tick_cycles,
     ));
     md.push_str(&row(
-        crate::avr::PEER_CHIP,
+        crate::ci::avr::PEER_CHIP,
         "gait-fixed",
         p.fixed_bit_exact,
         &p.fixed_plan_cycles,
         &p.fixed_tick_cycles,
     ));
     md.push_str(&row(
-        crate::avr::PEER_CHIP,
+        crate::ci::avr::PEER_CHIP,
         "gait-f64",
         p.f64_matches_host,
         &p.f64_plan_cycles,
@@ -423,11 +423,11 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
     let _ = write!(
         md,
         "\nA whole tick that plans (`Walker::tick`: planning input, plan, sample, step on) on the {}: {} / {} / {} cycles (min / median / max).\n\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
-        crate::avr::CHIP,
+        crate::ci::avr::CHIP,
         o.planning_tick_cycles.min,
         o.planning_tick_cycles.median,
         o.planning_tick_cycles.max,
-        crate::avr::PRODUCTS,
+        crate::ci::avr::PRODUCTS,
         o.mul_cycles,
         o.worst_plan,
         o.worst_tick,
@@ -442,13 +442,13 @@ fn avr_section(o: &crate::avr::Outcome) -> (Value, String) {
     let _ = write!(
         md,
         "\nBefore and after, the building blocks in the same loops on the {} (cycles per call): a Q16.16 multiply with the `fixed` crate {:.0} (`wrapping_mul`) or {:.0} (`saturating_mul`), the engine's `math::mul` {:.0}; a sine and cosine with `cordic::sin_cos` {:.0}, the engine's `Angle::sin_cos` {:.0} (over {} angles in [-1, 1) rad).\n",
-        crate::avr::CHIP,
+        crate::ci::avr::CHIP,
         b.fixed_mul,
         b.fixed_saturating_mul,
         o.mul_cycles,
         b.cordic_sin_cos,
         b.sin_cos,
-        crate::avr::SINES,
+        crate::ci::avr::SINES,
     );
     (v, md)
 }
@@ -463,21 +463,21 @@ pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
     let mut doc = r.json();
     let mut chips_ok = true;
     if targets {
-        let all = crate::targets::cortex_m_all()?;
+        let all = crate::ci::targets::cortex_m_all()?;
         chips_ok = all
             .iter()
             .all(|o| o.bit_exact && o.float_symbols.is_empty());
         let (v, table) = targets_section(&all);
         doc["targets"] = v;
         md.push_str(&table);
-        let avr = crate::avr::all()?;
+        let avr = crate::ci::avr::all()?;
         println!(
             "targets: avr bit_exact={} plan {:?} tick {:?} planning tick {:?} cycles; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
             avr.bit_exact,
             avr.plan_cycles,
             avr.tick_cycles,
             avr.planning_tick_cycles,
-            crate::avr::PEER_CHIP,
+            crate::ci::avr::PEER_CHIP,
             avr.peer.f64_plan_cycles,
             avr.peer.f64_tick_cycles,
             avr.peer.f64_matches_host,

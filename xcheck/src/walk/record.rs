@@ -1,7 +1,7 @@
 //! Running a scenario on an engine and keeping everything it produced.
 
-use crate::engine::Engine;
-use crate::scenario::{Action, Scenario, ScenarioError, MAX_CYCLES};
+use crate::walk::engine::Engine;
+use crate::walk::scenario::{Action, Scenario, ScenarioError, MAX_CYCLES};
 use gait_f64::{Gait, Phase, Plan, Sample};
 
 /// The outputs of one run.
@@ -60,7 +60,7 @@ pub fn run(
         match seg.action {
             Action::Start => engine.start().map_err(err)?,
             Action::Stop => engine.stop().map_err(err)?,
-            Action::Walk | Action::Stand => {}
+            Action::Walk => {}
         }
         match seg.action {
             Action::Stop => {

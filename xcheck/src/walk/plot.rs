@@ -1,6 +1,6 @@
 //! `walk.svg` (top view, like Fig. 11) and `timeline.svg` (Figs. 7-9).
 
-use crate::record::Record;
+use crate::walk::record::Record;
 use gait_f64::{zmp::foot_corners, Config, Vec2};
 use plotters::prelude::*;
 

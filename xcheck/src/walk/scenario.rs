@@ -39,19 +39,22 @@ pub struct Scenario {
     pub segments: Vec<Segment>,
 }
 
-/// What a segment does.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Action {
-    /// Set the command and walk for `cycles`.
-    #[default]
-    Walk,
-    /// Set the command, start, and run the one-cycle start step.
-    Start,
-    /// Set the command, ask for a stop and run until standing.
-    Stop,
-    /// Run `cycles` with the command set (standing, if stopped).
-    Stand,
+/// What a segment does: the walker's requests, as the golden scenarios
+/// and the cross-check name them. In a file, `action` is `start` (start,
+/// then the one-cycle start step), `walk` (the default: walk `cycles`
+/// with the command set), `stand` (the same words for a robot that has
+/// stopped: the command waits for the next start) or `stop` (ramp down,
+/// stop and run until standing).
+pub use gait_golden::Action;
+
+/// The action a file names.
+fn action(name: &str) -> Option<Action> {
+    match name {
+        "walk" | "stand" => Some(Action::Walk),
+        "start" => Some(Action::Start),
+        "stop" => Some(Action::Stop),
+        _ => None,
+    }
 }
 
 /// One segment of a scenario.
@@ -110,7 +113,7 @@ enum Value {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSegment {
-    action: Option<Spanned<Action>>,
+    action: Option<Spanned<String>>,
     cycles: Option<Spanned<i64>>,
     forward: Option<Spanned<f64>>,
     side: Option<Spanned<f64>>,
@@ -192,9 +195,9 @@ impl Scenario {
     /// length.
     ///
     /// ```
-    /// let s = xcheck::scenario::Scenario::parse("[[segment]]\naction = \"start\"\n").unwrap();
+    /// let s = xcheck::walk::scenario::Scenario::parse("[[segment]]\naction = \"start\"\n").unwrap();
     /// assert_eq!(s.segments.len(), 1);
-    /// let e = xcheck::scenario::Scenario::parse("[[segment]]\ncycles = -1\n").unwrap_err();
+    /// let e = xcheck::walk::scenario::Scenario::parse("[[segment]]\ncycles = -1\n").unwrap_err();
     /// assert_eq!(e.line, Some(2));
     /// ```
     pub fn parse(text: &str) -> Result<Scenario, ScenarioError> {
@@ -239,8 +242,19 @@ impl Scenario {
                 line: Some(line),
                 message: format!("segment {}: {message}", i + 1),
             };
-            let action = r.action.as_ref().map_or(Action::Walk, |a| *a.get_ref());
             let action_line = line_of(r.action.as_ref().map(|a| a.span()));
+            let action = match &r.action {
+                None => Action::Walk,
+                Some(a) => self::action(a.get_ref()).ok_or_else(|| {
+                    err(
+                        action_line,
+                        format!(
+                            "action must be start, walk, stand or stop, not {:?}",
+                            a.get_ref()
+                        ),
+                    )
+                })?,
+            };
             let mut command = [0.0; 3];
             for (k, (name, v)) in [
                 ("forward", &r.forward),
@@ -259,10 +273,10 @@ impl Scenario {
                 }
             }
             let cycles = match (action, &r.cycles) {
-                (Action::Walk | Action::Stand, None) => {
+                (Action::Walk, None) => {
                     return Err(err(action_line, "needs `cycles`".into()));
                 }
-                (Action::Walk | Action::Stand, Some(n)) => {
+                (Action::Walk, Some(n)) => {
                     let line = lines.of(n.span().start);
                     match u32::try_from(*n.get_ref()) {
                         Ok(c) if c >= 1 && u64::from(c) <= MAX_CYCLES => c,
@@ -308,4 +322,4 @@ impl Scenario {
 /// The built-in scenario: the paper's demonstration. Start, walk forward,
 /// an S-shaped curve (left then right, Figs. 11-12), a side step, stop,
 /// walk backwards, stop.
-pub const DEMO: &str = include_str!("../scenarios/demo.toml");
+pub const DEMO: &str = include_str!("../../scenarios/demo.toml");

@@ -6,10 +6,10 @@ use gait_fixed as x;
 use r::{ConfigError, Field};
 
 /// The fixed engine's configuration for `c`: each value at its nearest
-/// Q16.16 value, saturating (NaN to 0: [`crate::convert::q`]), and the first field no Q16.16
+/// Q16.16 value, saturating (NaN to 0: [`crate::crosscheck::convert::q`]), and the first field no Q16.16
 /// value stands for (NaN, infinite, or past +-32768).
 pub fn representable(c: &r::Config) -> (x::Config, Option<Field>) {
-    let q = crate::convert::config_q(c);
+    let q = crate::crosscheck::convert::config_q(c);
     let mut first = None;
     for f in Field::ALL {
         let v = c.get(f);
