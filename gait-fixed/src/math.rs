@@ -188,7 +188,7 @@ mod tests {
     /// a pseudo-random sample.
     #[test]
     fn mul_is_acc_round() {
-        let mut x = 0x0123_4567u32;
+        let mut lcg = gait_types::Lcg::new(0x0123_4567);
         let edges = [
             0,
             1,
@@ -202,7 +202,7 @@ mod tests {
         ];
         let mut v: std::vec::Vec<i32> = edges.to_vec();
         for _ in 0..3000 {
-            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let x = lcg.next_u32();
             v.push((x as i32) >> (x % 24));
         }
         for (k, &a) in v.iter().enumerate() {
@@ -220,9 +220,9 @@ mod tests {
     /// up), on operands near the module's bound.
     #[test]
     fn fine_products_round_once() {
-        let mut x = 0x5bd1_e995u32;
+        let mut lcg = gait_types::Lcg::new(0x5bd1_e995);
         for _ in 0..5000 {
-            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let x = lcg.next_u32();
             let (a, b) = ((x as i32) >> 3, (x.rotate_left(11) as i32) >> 4);
             let (u, v) = (
                 (x.rotate_left(5) as i32) >> 1,

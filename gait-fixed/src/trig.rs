@@ -201,9 +201,9 @@ mod tests {
         // sqrt(2)/2 = 0.70710678118654752 in Q30: 759250124.99
         assert!((i64::from(s.to_bits()) - 759_250_125).abs() <= 4);
         assert!((i64::from(c.to_bits()) - 759_250_125).abs() <= 4);
-        let mut a = 0x1234_5678u32;
+        let mut lcg = gait_types::Lcg::new(0x1234_5678);
         for _ in 0..2000 {
-            a = a.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let a = lcg.next_u32();
             let b = a.rotate_left(7) >> 3;
             let (sa, ca) = Angle(a).sin_cos();
             let (sb, cb) = Angle(b).sin_cos();

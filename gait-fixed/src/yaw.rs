@@ -44,12 +44,11 @@ mod tests {
     /// up to a quarter turn either way.
     #[test]
     fn com_yaw_is_the_exact_fraction_of_the_turn() {
-        let mut x = 0x9e37_79b9u32;
+        let mut lcg = gait_types::Lcg::new(0x9e37_79b9);
         for ticks in 2..=64u16 {
             let fraction = ((1u64 << 32) / u64::from(ticks)) as u32;
             for _ in 0..40 {
-                x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-                let turn = (x as i32) >> 1; // |turn| <= 2^30
+                let turn = (lcg.next_u32() as i32) >> 1; // |turn| <= 2^30
                 for j in 0..=ticks {
                     let p = i128::from(turn) * i128::from(j) * i128::from(fraction);
                     let want = ((p + (1 << 31)) >> 32) as i32;

@@ -76,9 +76,9 @@ fn constants_and_tables_are_within_half_an_lsb() {
 /// sin and cos of binary angles within 1e-8 of libm.
 #[test]
 fn trig_is_within_1e8() {
-    let mut a = 12345u32;
+    let mut lcg = gait_types::Lcg::new(12345);
     for _ in 0..20_000 {
-        a = a.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+        let a = lcg.next_u32();
         let (s, c) = x::Angle(a).sin_cos();
         let rad = f64::from(a) * std::f64::consts::TAU / 4_294_967_296.0;
         assert!((s.to_num::<f64>() - libm::sin(rad)).abs() < 1e-8);
@@ -196,9 +196,9 @@ fn refusals_change_nothing_and_wild_commands_are_safe() {
     let before = w.clone();
     assert_eq!(w.start(), Err(x::WalkError::AlreadyMoving));
     assert_eq!(w, before);
-    let mut seed = 99u32;
+    let mut lcg = gait_types::Lcg::new(99);
     for _ in 0..400 {
-        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        let seed = lcg.next_u32();
         let b = |k: u32| I16F16::from_bits(seed.rotate_left(k) as i32);
         w.command(x::Command::new(b(0), b(11), b(22))).unwrap();
         for _ in 0..7 {

@@ -21,9 +21,9 @@ fn sine_table_is_correctly_rounded() {
 /// sin and cos over the whole circle: within 2.5 units of 2^-30.
 #[test]
 fn sine_and_cosine_within_two_and_a_half_units() {
-    let mut a = 0x9e37_79b9u32;
+    let mut lcg = gait_types::Lcg::new(0x9e37_79b9);
     for i in 0..20_000u32 {
-        a = a.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        let a = lcg.next_u32();
         let u = if i < 64 { i << 24 } else { a };
         let (s, c) = Angle(u).sin_cos();
         let x = f64::from(u) / 4_294_967_296.0 * 2.0 * core::f64::consts::PI;

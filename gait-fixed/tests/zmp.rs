@@ -60,11 +60,8 @@ fn at_any_heading_it_is_the_rectangle_test() {
     let g = c.validate().unwrap();
     let share = g.point_mass_share().to_num::<f64>();
     let (l, w) = (c.foot_length.to_num::<f64>(), c.foot_width.to_num::<f64>());
-    let mut x = 0x1234_5678u32;
-    let mut next = || {
-        x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-        x
-    };
+    let mut lcg = gait_types::Lcg::new(0x1234_5678);
+    let mut next = || lcg.next_u32();
     let (mut on, mut off) = (0, 0);
     for _ in 0..20_000 {
         let heading = Angle(next());

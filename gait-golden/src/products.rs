@@ -51,14 +51,14 @@ pub const fn timed_operands() -> [i32; TIMED + 1] {
         -0x1_0000,
     ];
     let mut v = [0i32; TIMED + 1];
-    let mut x = 0x2545_F491u32;
+    let mut x = gait_types::Lcg::new(0x2545_F491);
     let mut k = 0;
     while k < v.len() {
-        x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        x = x.step();
         v[k] = if k < edges.len() {
             edges[k]
         } else {
-            (x as i32) >> (x % 16)
+            (x.value() as i32) >> (x.value() % 16)
         };
         k += 1;
     }

@@ -19,30 +19,14 @@ pub fn gait() -> Result<Gait, gait_f64::ConfigError> {
 /// The f64 configuration with exactly the values of a validated fixed one
 /// (Q16.16 bits / 2^16); the tick is the one the fixed tables use, T/(2n).
 pub fn config(g: &gait_fixed::Gait) -> Config {
-    let f = |v: fixed::types::I16F16| f64::from(v.to_bits()) / 65536.0;
-    let c = g.config();
-    Config {
-        com_height: f(c.com_height),
-        gravity: f(c.gravity),
-        omega_factor: f(c.omega_factor),
-        cycle_time: f(c.cycle_time),
-        tick: f(c.cycle_time) / f64::from(g.ticks_per_cycle()),
-        foot_separation: f(c.foot_separation),
-        step_height: f(c.step_height),
-        yaw_split: match c.yaw_split {
-            gait_fixed::YawSplit::Quarter => gait_f64::YawSplit::Quarter,
-            gait_fixed::YawSplit::Half => gait_f64::YawSplit::Half,
-        },
-        foot_length: f(c.foot_length),
-        foot_width: f(c.foot_width),
-        min_foot_gap: f(c.min_foot_gap),
-        max_forward: f(c.max_forward),
-        max_side: f(c.max_side),
-        max_turn: f(c.max_turn),
-        max_forward_change: f(c.max_forward_change),
-        max_side_change: f(c.max_side_change),
-        max_turn_change: f(c.max_turn_change),
+    let fixed = g.config();
+    let mut c = Config::drake();
+    for f in gait_fixed::Field::ALL {
+        c.set(f, f64::from(fixed.get(f).to_bits()) / 65536.0);
     }
+    c.tick = c.cycle_time / f64::from(g.ticks_per_cycle());
+    c.yaw_split = fixed.yaw_split;
+    c
 }
 
 /// A segment's command in f64 (Q16.16 bits / 2^16, exact).

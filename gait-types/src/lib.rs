@@ -20,6 +20,7 @@
 #![forbid(unsafe_code)]
 
 mod config;
+mod lcg;
 mod limits;
 mod walk;
 
@@ -27,6 +28,7 @@ pub use config::{
     spacing_fits, tick_divides, ticks_per_step, ConfigError, Field, Reason, YawSplit,
     MAX_TICKS_PER_STEP, PHASE_RANGE,
 };
+pub use lcg::Lcg;
 pub use limits::Limits;
 pub use walk::{Axis, CycleKind, Phase, Support, WalkError};
 

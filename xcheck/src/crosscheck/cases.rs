@@ -43,25 +43,11 @@ impl Case {
     /// the steps.
     pub fn describe(&self) -> String {
         let c = &self.config;
-        let mut s = format!(
-            "H={} g={} f={} T={} tick={} D={} split={:?} foot={}x{} gap={} max=({},{},{}) change=({},{},{});",
-            c.com_height,
-            c.gravity,
-            c.omega_factor,
-            c.cycle_time,
-            c.tick,
-            c.foot_separation,
-            c.yaw_split,
-            c.foot_length,
-            c.foot_width,
-            c.min_foot_gap,
-            c.max_forward,
-            c.max_side,
-            c.max_turn,
-            c.max_forward_change,
-            c.max_side_change,
-            c.max_turn_change
-        );
+        let mut s = String::new();
+        for f in x::Field::ALL {
+            s.push_str(&format!("{}={} ", f.name(), c.get(f)));
+        }
+        s.push_str(&format!("yaw_split={};", c.yaw_split.name()));
         if let Some(d) = &self.decimal {
             s.push_str(&format!(" decimal {:?};", d.config));
         }
@@ -433,29 +419,35 @@ pub fn config(rng: &mut Rng) -> x::Config {
         let n = rng.int(4, 20) as f64;
         let d = rng.range(0.05, 0.2);
         let width = rng.range(0.02, d * 0.6);
-        let c = x::Config {
-            com_height: q(rng.range(0.12, 0.6)),
-            gravity: q(9.81),
-            omega_factor: q(rng.range(0.5, 1.0)),
-            cycle_time: q(t),
-            tick: q(t / 2.0 / n),
-            foot_separation: q(d),
-            step_height: q(rng.range(0.0, 0.06)),
-            yaw_split: if rng.int(0, 1) == 0 {
-                x::YawSplit::Quarter
-            } else {
-                x::YawSplit::Half
-            },
-            foot_length: q(rng.range(0.05, 0.2)),
-            foot_width: q(width),
-            min_foot_gap: q(rng.range(0.0, (d - width) * 0.8)),
-            max_forward: q(rng.range(0.05, 0.6)),
-            max_side: q(rng.range(0.02, 0.2)),
-            max_turn: q(rng.range(0.2, 1.2)),
-            max_forward_change: q(rng.range(0.01, 0.2)),
-            max_side_change: q(rng.range(0.01, 0.1)),
-            max_turn_change: q(rng.range(0.05, 0.6)),
-        };
+        use x::Field::*;
+        let mut c = x::Config::drake();
+        for (field, value) in [
+            (ComHeight, rng.range(0.12, 0.6)),
+            (Gravity, 9.81),
+            (OmegaFactor, rng.range(0.5, 1.0)),
+            (CycleTime, t),
+            (Tick, t / 2.0 / n),
+            (FootSeparation, d),
+            (StepHeight, rng.range(0.0, 0.06)),
+        ] {
+            c.set(field, q(value));
+        }
+        // Drawn here, where it always was: the seeds of the regressions
+        // name the same configurations.
+        c.yaw_split = split(rng);
+        for (field, value) in [
+            (FootLength, rng.range(0.05, 0.2)),
+            (FootWidth, width),
+            (MinFootGap, rng.range(0.0, (d - width) * 0.8)),
+            (MaxForward, rng.range(0.05, 0.6)),
+            (MaxSide, rng.range(0.02, 0.2)),
+            (MaxTurn, rng.range(0.2, 1.2)),
+            (MaxForwardChange, rng.range(0.01, 0.2)),
+            (MaxSideChange, rng.range(0.01, 0.1)),
+            (MaxTurnChange, rng.range(0.05, 0.6)),
+        ] {
+            c.set(field, q(value));
+        }
         if Pair::new(c).is_ok() {
             return c;
         }
@@ -476,33 +468,47 @@ pub fn config_validated(rng: &mut Rng) -> x::Config {
         let n = rng.int(2, u64::from(x::config::MAX_TICKS_PER_STEP)) as f64;
         let d = rng.range(0.02, 0.5);
         let width = rng.range(0.01, d.min(0.3));
-        let c = x::Config {
-            com_height: q(log(rng, 0.05, 2.0)),
-            gravity: q(rng.range(1.0, 30.0)),
-            omega_factor: q(rng.range(0.1, 1.5)),
-            cycle_time: q(t),
-            tick: q(t / 2.0 / n),
-            foot_separation: q(d),
-            step_height: q(rng.range(0.0, 0.2)),
-            yaw_split: if rng.int(0, 1) == 0 {
-                x::YawSplit::Quarter
-            } else {
-                x::YawSplit::Half
-            },
-            foot_length: q(rng.range(0.01, 0.5)),
-            foot_width: q(width),
-            min_foot_gap: q(rng.range(0.0, (d - width).min(0.2))),
-            max_forward: q(rng.range(0.0, 2.0)),
-            max_side: q(rng.range(0.0, 1.0)),
-            max_turn: q(rng.range(0.0, (std::f64::consts::FRAC_PI_2 / t).min(4.0))),
-            max_forward_change: q(rng.range(0.001, 2.0)),
-            max_side_change: q(rng.range(0.001, 1.0)),
-            max_turn_change: q(rng.range(0.001, 4.0)),
-        };
+        use x::Field::*;
+        let mut c = x::Config::drake();
+        for (field, value) in [
+            (ComHeight, log(rng, 0.05, 2.0)),
+            (Gravity, rng.range(1.0, 30.0)),
+            (OmegaFactor, rng.range(0.1, 1.5)),
+            (CycleTime, t),
+            (Tick, t / 2.0 / n),
+            (FootSeparation, d),
+            (StepHeight, rng.range(0.0, 0.2)),
+        ] {
+            c.set(field, q(value));
+        }
+        // Drawn here, where it always was: the seeds of the regressions
+        // name the same configurations.
+        c.yaw_split = split(rng);
+        for (field, value) in [
+            (FootLength, rng.range(0.01, 0.5)),
+            (FootWidth, width),
+            (MinFootGap, rng.range(0.0, (d - width).min(0.2))),
+            (MaxForward, rng.range(0.0, 2.0)),
+            (MaxSide, rng.range(0.0, 1.0)),
+            (
+                MaxTurn,
+                rng.range(0.0, (std::f64::consts::FRAC_PI_2 / t).min(4.0)),
+            ),
+            (MaxForwardChange, rng.range(0.001, 2.0)),
+            (MaxSideChange, rng.range(0.001, 1.0)),
+            (MaxTurnChange, rng.range(0.001, 4.0)),
+        ] {
+            c.set(field, q(value));
+        }
         if Pair::new(c).is_ok() {
             return c;
         }
     }
+}
+
+/// Either yaw split, at random.
+fn split(rng: &mut Rng) -> x::YawSplit {
+    x::YawSplit::ALL[rng.int(0, 1) as usize]
 }
 
 /// `v` rounded to `places` decimals, as a user would write it.
@@ -546,33 +552,34 @@ pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, String> {
         let (max_forward, max_forward_change) = limit(rng, 2.0);
         let (max_side, max_side_change) = limit(rng, 1.0);
         let (max_turn, max_turn_change) = limit(rng, (std::f64::consts::FRAC_PI_2 / t).min(4.0));
-        let c = r::Config {
-            com_height: decimals(log(rng, 0.05, 2.0), 3),
-            gravity: if rng.int(0, 3) == 0 {
-                decimals(rng.range(1.0, 30.0), 2)
-            } else {
-                9.81
-            },
-            omega_factor: decimals(rng.range(0.1, 1.5), 2),
-            cycle_time: t,
-            tick: half_ms as f64 / 2000.0,
-            foot_separation: d,
-            step_height: decimals(rng.range(0.0, 0.2), 3),
-            yaw_split: if rng.int(0, 1) == 0 {
-                r::YawSplit::Quarter
-            } else {
-                r::YawSplit::Half
-            },
-            foot_length: decimals(rng.range(0.01, 0.5), 3),
-            foot_width: width,
-            min_foot_gap: gap,
-            max_forward,
-            max_side,
-            max_turn,
-            max_forward_change,
-            max_side_change,
-            max_turn_change,
+        use r::Field::*;
+        let gravity = if rng.int(0, 3) == 0 {
+            decimals(rng.range(1.0, 30.0), 2)
+        } else {
+            9.81
         };
+        let mut c = r::Config::drake();
+        for (field, value) in [
+            (ComHeight, decimals(log(rng, 0.05, 2.0), 3)),
+            (Gravity, gravity),
+            (OmegaFactor, decimals(rng.range(0.1, 1.5), 2)),
+            (CycleTime, t),
+            (Tick, half_ms as f64 / 2000.0),
+            (FootSeparation, d),
+            (StepHeight, decimals(rng.range(0.0, 0.2), 3)),
+            (FootLength, decimals(rng.range(0.01, 0.5), 3)),
+            (FootWidth, width),
+            (MinFootGap, gap),
+            (MaxForward, max_forward),
+            (MaxSide, max_side),
+            (MaxTurn, max_turn),
+            (MaxForwardChange, max_forward_change),
+            (MaxSideChange, max_side_change),
+            (MaxTurnChange, max_turn_change),
+        ] {
+            c.set(field, value);
+        }
+        c.yaw_split = split(rng);
         match Pair::decimal(&c) {
             Ok(_) => return Ok(c),
             Err(e) if e.starts_with("both:") => continue,

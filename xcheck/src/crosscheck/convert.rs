@@ -138,30 +138,14 @@ pub fn cycle_start(c: &x::CycleStart) -> r::CycleStart {
     }
 }
 
-/// An f64 configuration rounded to Q16.16.
+/// An f64 configuration rounded to Q16.16 ([`q`]: saturating, NaN to 0).
 pub fn config_q(c: &r::Config) -> x::Config {
-    x::Config {
-        com_height: q(c.com_height),
-        gravity: q(c.gravity),
-        omega_factor: q(c.omega_factor),
-        cycle_time: q(c.cycle_time),
-        tick: q(c.tick),
-        foot_separation: q(c.foot_separation),
-        step_height: q(c.step_height),
-        yaw_split: match c.yaw_split {
-            r::YawSplit::Quarter => x::YawSplit::Quarter,
-            r::YawSplit::Half => x::YawSplit::Half,
-        },
-        foot_length: q(c.foot_length),
-        foot_width: q(c.foot_width),
-        min_foot_gap: q(c.min_foot_gap),
-        max_forward: q(c.max_forward),
-        max_side: q(c.max_side),
-        max_turn: q(c.max_turn),
-        max_forward_change: q(c.max_forward_change),
-        max_side_change: q(c.max_side_change),
-        max_turn_change: q(c.max_turn_change),
+    let mut out = x::Config::drake();
+    for f in r::Field::ALL {
+        out.set(f, q(c.get(f)));
     }
+    out.yaw_split = c.yaw_split;
+    out
 }
 
 /// The f64 configuration with exactly the values of a validated fixed
