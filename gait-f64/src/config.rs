@@ -1,13 +1,7 @@
-//! The robot's configuration, and its validation into a [`Gait`] that cannot
-//! be invalid.
-//!
-//! Everything that depends only on the configuration is derived once here:
-//! omega (sec. 1.3), cosh and sinh of omega T/2, the inverses of the 2x2 foot
-//! matrices (2.3.5)-(2.3.14), and the start curve (sec. 2.5). The planner and
-//! the tick then never divide by a configuration value again.
+//! The robot's configuration: plain values, and the Q16.16 grid both
+//! engines judge and use them on. [`Config::validate`] (in `derive`) turns
+//! it into a [`crate::Gait`].
 
-use crate::foot_solve::FootMatrix;
-use crate::start::StartCurve;
 pub use gait_types::{ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE};
 
 /// Plain configuration values, in SI units: one per [`Field`] (see there
@@ -83,7 +77,7 @@ pub fn on_grid(v: f64) -> f64 {
 }
 
 /// A grid value as f64, exactly.
-fn value(bits: i32) -> f64 {
+pub(crate) fn value(bits: i32) -> f64 {
     f64::from(bits) / 65536.0
 }
 
@@ -156,130 +150,7 @@ impl Config {
         };
         *slot = value;
     }
-
-    /// Rounds every value to the Q16.16 grid, checks it against its range
-    /// (in [`Field::ALL`] order), then checks the values against each
-    /// other and derives the constants of the gait. The gait keeps the
-    /// grid values ([`Gait::config`]): the fixed engine can hold no other,
-    /// and on the same values both engines accept, refuse and decide alike
-    /// (`gait_types` says how each check between fields decides).
-    pub fn validate(self) -> Result<Gait, ConfigError> {
-        let mut bits = [0i32; Field::ALL.len()];
-        let mut on = self;
-        for field in Field::ALL {
-            let b = grid(self.get(field)).map_err(|r| ConfigError::new(field, r))?;
-            if !field.accepts(b) {
-                return Err(ConfigError::new(field, Reason::OutOfRange));
-            }
-            bits[field.index()] = b;
-            on.set(field, value(b));
-        }
-        let c = on;
-        let bit = |f: Field| bits[f.index()];
-        use Field::*;
-        let omega = libm::sqrt(c.gravity / c.com_height) * c.omega_factor;
-        let half = c.cycle_time / 2.0;
-        let phase = omega * half;
-        let (lo, hi) = PHASE_RANGE;
-        if phase < value(lo.to_bits()) || phase > value(hi.to_bits()) {
-            return Err(ConfigError::new(CycleTime, Reason::PendulumPhase));
-        }
-        let n = gait_types::ticks_per_step(bit(CycleTime), bit(Tick));
-        if !(2..=i64::from(MAX_TICKS_PER_STEP)).contains(&n) {
-            return Err(ConfigError::new(Tick, Reason::TickCount));
-        }
-        if !gait_types::tick_divides(bit(CycleTime), bit(Tick), n) {
-            return Err(ConfigError::new(Tick, Reason::TickDoesNotDivideStep));
-        }
-        if !gait_types::spacing_fits(bit(FootWidth), bit(MinFootGap), bit(FootSeparation)) {
-            return Err(ConfigError::new(MinFootGap, Reason::FeetTooClose));
-        }
-        if c.max_turn * c.cycle_time > MAX_TURN_PER_CYCLE {
-            return Err(ConfigError::new(MaxTurn, Reason::TurnPerCycle));
-        }
-        let cosh = libm::cosh(phase);
-        let sinh = libm::sinh(phase);
-        let feet = FootMatrix::new(omega, cosh, sinh);
-        let start = StartCurve::new(omega, c.cycle_time, c.foot_separation)
-            .ok_or(ConfigError::new(CycleTime, Reason::StartCurveInfeasible))?;
-        let hull = c.foot_separation / 2.0 + c.foot_width / 2.0;
-        if start.max_zmp() > hull {
-            return Err(ConfigError::new(FootWidth, Reason::StartZmpOutside));
-        }
-        Ok(Gait {
-            config: c,
-            omega,
-            cosh,
-            sinh,
-            ticks_per_step: n as u16,
-            feet,
-            start,
-        })
-    }
 }
 
 /// The largest turn of one cycle, max_turn * T (rad).
 pub const MAX_TURN_PER_CYCLE: f64 = core::f64::consts::FRAC_PI_2;
-
-/// A validated configuration and the constants derived from it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Gait {
-    config: Config,
-    omega: f64,
-    cosh: f64,
-    sinh: f64,
-    ticks_per_step: u16,
-    feet: FootMatrix,
-    start: StartCurve,
-}
-
-impl Gait {
-    /// The configuration values, on the Q16.16 grid.
-    pub fn config(&self) -> &Config {
-        &self.config
-    }
-    /// omega = sqrt(g/H) * factor (1/s), sec. 1.3.
-    pub fn omega(&self) -> f64 {
-        self.omega
-    }
-    /// 1 - f^2, the share of the COM offset in the point-mass ZMP.
-    pub fn point_mass_share(&self) -> f64 {
-        1.0 - self.config.omega_factor * self.config.omega_factor
-    }
-    /// The point-mass sqrt(g/H) (1/s), for the point-mass ZMP.
-    pub fn omega_point_mass(&self) -> f64 {
-        self.omega / self.config.omega_factor
-    }
-    /// cosh(omega T/2).
-    pub fn cosh(&self) -> f64 {
-        self.cosh
-    }
-    /// sinh(omega T/2).
-    pub fn sinh(&self) -> f64 {
-        self.sinh
-    }
-    /// Ticks in one step (T/2).
-    pub fn ticks_per_step(&self) -> u16 {
-        self.ticks_per_step
-    }
-    /// Ticks in one cycle (T).
-    pub fn ticks_per_cycle(&self) -> u16 {
-        2 * self.ticks_per_step
-    }
-    /// The length of one tick, T / (2n) (s).
-    pub fn tick(&self) -> f64 {
-        self.config.cycle_time / f64::from(self.ticks_per_cycle())
-    }
-    /// The foot-placement matrices.
-    pub fn feet(&self) -> &FootMatrix {
-        &self.feet
-    }
-    /// The start step's curve.
-    pub fn start(&self) -> &StartCurve {
-        &self.start
-    }
-    /// Centre-to-centre lateral distance the feet keep: width + gap.
-    pub fn min_foot_spacing(&self) -> f64 {
-        self.config.foot_width + self.config.min_foot_gap
-    }
-}

@@ -8,7 +8,7 @@
 //! Error: a few ulp.
 
 use crate::command::Command;
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::vec2::Vec2;
 
 /// v_y of (2.2.1.3): towards the left foot, the next stance.

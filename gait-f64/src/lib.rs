@@ -4,8 +4,26 @@
 //!
 //! It is written to read like the paper, one module per section, with the
 //! paper's equation numbers in the doc comments, and is the yardstick for
-//! every error figure of the fixed-point engine `gait-fixed`. Conventions
-//! (frames, signs, the paper's typos) follow `shared/paper/NOTES.md`.
+//! every error figure of the fixed-point engine `gait-fixed`, which has
+//! the same pipeline, module names and public names. Conventions (frames,
+//! signs, the paper's typos) follow `shared/paper/NOTES.md`.
+//!
+//! # The pipeline
+//!
+//! 1. [`Config::validate`], once: each value at its Q16.16 grid point
+//!    against its range, the checks between values (`gait-types`), then
+//!    what depends only on the configuration ([`gait`]: omega of sec. 1.3,
+//!    cosh and sinh of omega T/2, the foot matrices of [`foot_solve`]
+//!    (2.3.5)-(2.3.14), the start curve of [`start`], sec. 2.5), into a
+//!    [`Gait`] that cannot be invalid.
+//! 2. [`plan_cycle`], once a cycle ([`plan`]): the command within its
+//!    [`limits`], the [`waypoint`] on the arc (sec. 2.1), the
+//!    [`end_velocity`] (sec. 2.2), the stances of the [`foot_solve`]
+//!    (2.3.14), their [`yaw`]s (2.3.16)-(2.3.17), the foot gap and the
+//!    [`zmp`] check, into a [`Plan`] with the [`Limits`] that acted.
+//! 3. [`Walker::tick`], once a control period ([`walker`]): the COM on the
+//!    [`pendulum`] (2.3.1)-(2.3.4), the [`swing`] foot (sec. 2.4), the
+//!    start and stop steps, into a [`Sample`].
 //!
 //! ```
 //! use gait_f64::{Command, Config, Phase, Walker};
@@ -21,7 +39,7 @@
 //! while walker.phase() != Phase::Standing {
 //!     walker.tick();
 //! }
-//! assert!(plans >= 19);
+//! assert_eq!(plans, 20);
 //! ```
 #![no_std]
 
@@ -30,8 +48,10 @@ extern crate std;
 
 pub mod command;
 pub mod config;
+mod derive;
 pub mod end_velocity;
 pub mod foot_solve;
+pub mod gait;
 pub mod limits;
 pub mod pendulum;
 pub mod plan;
@@ -44,7 +64,8 @@ pub mod yaw;
 pub mod zmp;
 
 pub use command::{Axis, Command};
-pub use config::{Config, ConfigError, Field, Gait, Reason, YawSplit};
+pub use config::{Config, ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP};
+pub use gait::Gait;
 pub use limits::Limits;
 pub use pendulum::ComState;
 pub use plan::{plan_cycle, CycleKind, CycleStart, Plan, Pose};

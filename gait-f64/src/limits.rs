@@ -36,7 +36,7 @@
 //! |change| / max_change cycles, rounded up.
 
 use crate::command::Command;
-use crate::config::Gait;
+use crate::gait::Gait;
 pub use gait_types::Limits;
 
 /// Clamps `value` to [lo, hi], flagging `limit` when it acted.

@@ -7,8 +7,8 @@
 //! the paper.
 
 use crate::command::Command;
-use crate::config::Gait;
 use crate::end_velocity;
+use crate::gait::Gait;
 use crate::limits::{self, Limits};
 use crate::pendulum::{propagate_with, ComState};
 use crate::vec2::Vec2;

@@ -6,7 +6,7 @@
 
 use crate::command::Command;
 use crate::config::on_grid;
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::pendulum::{propagate, ComState};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
 use crate::swing::{self, Foot};

@@ -5,7 +5,7 @@
 //! p + (1 - f^2)(x - p) for omega factor f: how far a real robot's ZMP
 //! would move inside the foot. Method: direct evaluation.
 
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::vec2::Vec2;
 
 /// The point-mass ZMP p + (1 - f^2)(x - p) of `gait` for the COM at `com`

@@ -3,10 +3,8 @@
 //! `foot_solve`, `end_velocity` and `start` modules, evaluated once, as
 //! `const fn`s so that a firmware can validate at compile time.
 
-use crate::config::{
-    Config, ConfigError, Field, FootConstants, Gait, Reason, Tables, MAX_TICKS_PER_STEP,
-    PHASE_RANGE, ZERO_STEP_TABLE, ZERO_TABLE,
-};
+use crate::config::{Config, ConfigError, Field, Reason, MAX_TICKS_PER_STEP, PHASE_RANGE};
+use crate::gait::{FootConstants, Gait, Tables, ZERO_STEP_TABLE, ZERO_TABLE};
 use crate::wide::{q, W};
 use fixed::types::I16F16;
 
@@ -229,8 +227,38 @@ const fn fill_start(t: &mut Tables, s: &Start, n: i64) -> Option<()> {
     Some(())
 }
 
+impl Config {
+    /// Checks every value and derives the constants and tables of the gait.
+    /// The checks and their order are the reference engine's: the fields
+    /// in [`Field::ALL`] order against their ranges, then the checks
+    /// between fields (`gait_types` says how each decides on grid values).
+    ///
+    /// A `const fn`: a firmware can validate when it is compiled, and carry
+    /// neither the validation code nor its stack in the chip:
+    ///
+    /// ```
+    /// use gait_fixed::{Config, Gait};
+    /// const GAIT: Gait = match Config::drake().validate() {
+    ///     Ok(g) => g,
+    ///     Err(_) => panic!("invalid gait configuration"),
+    /// };
+    /// assert_eq!(GAIT.ticks_per_cycle(), 20);
+    /// ```
+    pub const fn validate(self) -> Result<Gait, ConfigError> {
+        let mut i = 0;
+        while i < Field::ALL.len() {
+            let field = Field::ALL[i];
+            if !field.accepts(self.get(field).to_bits()) {
+                return Err(ConfigError::new(field, Reason::OutOfRange));
+            }
+            i += 1;
+        }
+        derive(self)
+    }
+}
+
 /// Derives the gait of a configuration whose fields are in range.
-pub(crate) const fn derive(c: Config) -> Result<Gait, ConfigError> {
+const fn derive(c: Config) -> Result<Gait, ConfigError> {
     use Field::*;
     let omega0 = t!(
         t!(w(c.gravity).div(w(c.com_height)), ComHeight).sqrt(),

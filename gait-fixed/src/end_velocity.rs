@@ -7,7 +7,7 @@
 //! 1/2 LSB more in Q16.16.
 
 use crate::command::Command;
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::mac::{mac, shr30};
 use crate::math::narrow;
 use crate::vec2::{Fine, Unit};

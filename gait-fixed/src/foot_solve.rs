@@ -13,7 +13,7 @@
 //! is from the origin.
 //! The four functions are always inlined (each has one caller): promoted to
 //! values, their vector arguments would not fit AVR's argument registers
-//! ([`crate::avr`]). Method: constants from validation, one exact sum of
+//! (docs/AVR-TOOLCHAIN.md). Method: constants from validation, one exact sum of
 //! products per component, one rounding. The chord, end velocity and stop
 //! offset come in Q8.24 ([`Fine`]): the gains grow as 1/(wT/2)^2 when the
 //! pendulum barely moves in a step (m11 = -1/(wT/2)^2 to first order, 100
@@ -26,7 +26,7 @@
 //! 3.2; the validated class measures small phases per unit of the gain,
 //! `amplification` in xcheck's cases).
 
-use crate::config::FootConstants;
+use crate::gait::FootConstants;
 use crate::math::Acc;
 use crate::vec2::{Fine, Vec2};
 use fixed::types::I16F16;

@@ -5,7 +5,7 @@
 //! for bit whenever their inputs agree.
 
 use crate::command::Command;
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::math::clamp;
 use fixed::types::I16F16;
 pub use gait_types::Limits;

@@ -15,7 +15,7 @@
 //! reference, which places its stances without rounding, `cargo xcheck
 //! report` measures the COM per cycle (3.9 LSB at most for Drake).
 
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::math::{add, sub, Acc};
 use crate::vec2::Vec2;
 use fixed::types::I16F16;
@@ -38,7 +38,7 @@ impl ComState {
 
 /// One axis (`y`: the y axis) of [`at`]. The state and stances come by
 /// reference and the axis as a flag: no copy of them is built for the
-/// call, and no argument goes on the stack (see [`crate::avr`]).
+/// call, and no argument goes on the stack (see docs/AVR-TOOLCHAIN.md).
 fn axis(
     g: &Gait,
     j: usize,

@@ -9,7 +9,7 @@
 //! cycles and instructions on each chip.
 
 use crate::command::Command;
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::limits::{self, Limits};
 use crate::pendulum::{self, ComState};
 use crate::trig::{turn_units, Angle};
@@ -102,7 +102,7 @@ impl Plan {
 
 /// Moves `foot` along `across` so that it is at least `spacing` on the
 /// positive side of `other`; returns whether it moved. Always inlined: its
-/// 22 bytes of arguments would not fit AVR's argument registers ([`crate::avr`]).
+/// 22 bytes of arguments would not fit AVR's argument registers (docs/AVR-TOOLCHAIN.md).
 #[inline(always)]
 fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16) -> bool {
     let gap = (*foot - other).along(across);
@@ -194,7 +194,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let mid = pendulum::at(gait, n, &start, &left, &right);
     let end = pendulum::at(gait, 2 * n, &start, &left, &right);
     // Written out, not a closure: with its 32 bytes of vectors a closure
-    // that stays a call would take stack arguments on AVR (crate::avr).
+    // that stays a call would take stack arguments on AVR (docs/AVR-TOOLCHAIN.md).
     let ok = zmp::on_foot(gait, start.position - left, heading_left)
         && zmp::on_foot(gait, mid.position - left, heading_left)
         && zmp::on_foot(gait, mid.position - right, heading_right)

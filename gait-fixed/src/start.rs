@@ -9,7 +9,7 @@
 //! swing in tables, so a start tick is a few table reads and products.
 //! Error: the tables' 1/2 LSB and one rounding per product: below 1 LSB.
 
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::math::{add, mul, sub};
 use fixed::types::I16F16;
 

@@ -3,7 +3,7 @@
 //! runs at the first tick of each cycle.
 
 use crate::command::Command;
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::pendulum::{self, ComState};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
 use crate::swing::{self, Foot};

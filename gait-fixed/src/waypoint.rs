@@ -29,7 +29,7 @@ pub fn chord_yaw(yaw: Angle, turn: i32) -> Angle {
 /// [`chord_yaw`], in Q16.16 and in Q8.24 (for the foot solve), each rounded
 /// once from the same Q32.32 sum (|chord| below 128 m: at most 2 m/s
 /// over 4 s). Always inlined (one caller): its 28 bytes of arguments
-/// would not fit AVR's argument registers ([`crate::avr`]).
+/// would not fit AVR's argument registers (docs/AVR-TOOLCHAIN.md).
 #[inline(always)]
 pub fn chord(period: I16F16, dir: Unit, command: Command, turn: i32) -> (Vec2, Fine) {
     let half = turn / 2;

@@ -6,7 +6,7 @@
 //! (two products each, not rounded) with limits from validation: no
 //! rounding at all, so it errs only by the stored share and unit vectors.
 
-use crate::config::Gait;
+use crate::gait::Gait;
 use crate::math::{add, mul};
 use crate::vec2::{Unit, Vec2};
 

@@ -1,5 +1,5 @@
 //! `cargo xcheck walk`: a scenario in, footsteps, trajectories and plots out.
-//! [`scenario`] reads the file, [`record`] walks it on either engine
+//! [`scenario`] reads the file, [`record`](mod@record) walks it on either engine
 //! ([`engine`] drives both alike), [`output`] and [`plot`] write the
 //! files, [`summary`] sums the walk up.
 

@@ -1,0 +1,68 @@
+//! A validated configuration and the constants derived from it.
+
+use crate::config::Config;
+use crate::foot_solve::FootMatrix;
+use crate::start::StartCurve;
+
+/// A validated configuration and the constants derived from it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gait {
+    pub(crate) config: Config,
+    pub(crate) omega: f64,
+    pub(crate) cosh: f64,
+    pub(crate) sinh: f64,
+    pub(crate) ticks_per_step: u16,
+    pub(crate) feet: FootMatrix,
+    pub(crate) start: StartCurve,
+}
+
+impl Gait {
+    /// The configuration values, on the Q16.16 grid.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+    /// omega = sqrt(g/H) * factor (1/s), sec. 1.3.
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+    /// 1 - f^2, the share of the COM offset in the point-mass ZMP.
+    pub fn point_mass_share(&self) -> f64 {
+        1.0 - self.config.omega_factor * self.config.omega_factor
+    }
+    /// The point-mass sqrt(g/H) (1/s), for the point-mass ZMP.
+    pub fn omega_point_mass(&self) -> f64 {
+        self.omega / self.config.omega_factor
+    }
+    /// cosh(omega T/2).
+    pub fn cosh(&self) -> f64 {
+        self.cosh
+    }
+    /// sinh(omega T/2).
+    pub fn sinh(&self) -> f64 {
+        self.sinh
+    }
+    /// Ticks in one step (T/2).
+    pub fn ticks_per_step(&self) -> u16 {
+        self.ticks_per_step
+    }
+    /// Ticks in one cycle (T).
+    pub fn ticks_per_cycle(&self) -> u16 {
+        2 * self.ticks_per_step
+    }
+    /// The length of one tick, T / (2n) (s).
+    pub fn tick(&self) -> f64 {
+        self.config.cycle_time / f64::from(self.ticks_per_cycle())
+    }
+    /// The foot-placement matrices.
+    pub fn feet(&self) -> &FootMatrix {
+        &self.feet
+    }
+    /// The start step's curve.
+    pub fn start(&self) -> &StartCurve {
+        &self.start
+    }
+    /// Centre-to-centre lateral distance the feet keep: width + gap.
+    pub fn min_foot_spacing(&self) -> f64 {
+        self.config.foot_width + self.config.min_foot_gap
+    }
+}
