@@ -133,21 +133,19 @@ pub struct Walker<'g> {
     stance: Stance,
     /// The cycle being walked and the one planned to follow it, as
     /// `cycles[now]` and the other: a new cycle begins by flipping `now`,
-    /// not by copying the 76-byte cycle (on AVR the ticks that ended a
-    /// cycle were about 1,400 cycles slower than the others).
+    /// not by copying a 76-byte cycle in the tick that ends one.
     cycles: [Cycle; 2],
     now: bool,
     /// The number of the cycle being walked (`cycles[now]`); the next is
     /// one more.
     cycle: u32,
     /// Left of the right foot's heading while starting: set by
-    /// [`Walker::start`], so that no start tick needs a sine and cosine
-    /// (one was the slowest tick on AVR).
+    /// [`Walker::start`], so that no start tick needs a sine and cosine.
     start_across: Unit,
     /// The end state (2.3.3)-(2.3.4) of the last cycle planned: the next
     /// plan's start, or the stance a stop ends in. Kept from the plan
-    /// rather than recomputed from the cycle: 12 products per plan, and
-    /// the tick that ended a stop was the slowest on AVR.
+    /// rather than recomputed from the cycle (12 products) in the tick
+    /// that ends a stop.
     end: ComState,
     previous_right: Pose,
     target: Command,
@@ -345,10 +343,8 @@ impl<'g> Walker<'g> {
     /// The sample at the clock, then one tick on.
     pub fn tick(&mut self) -> Tick {
         // Two arms, so that a tick that does not plan builds no plan to
-        // move: on AVR, copying the 132-byte Option<Plan> made memcpy 36%
-        // of a tick (the ATmega2560 tick median fell 10,009 -> 6,499 cycles).
-        // The sample is built in the Tick returned: bound to a local first,
-        // it was copied out (a 74-byte memcpy, 19% of the AVR ticks).
+        // move (a 132-byte Option<Plan>). The sample is built in the Tick
+        // returned: bound to a local first, LLVM copies it out.
         match self.planning_input() {
             Some(from) => {
                 let plan = self.plan_next(&from);
@@ -500,7 +496,6 @@ impl<'g> Walker<'g> {
     }
 }
 
-// The walker's state fits 256 bytes on every target (the budget for
-// a chip with a few KB of RAM): 252 bytes with 4-byte pointers, measured on
-// the chips by `cargo xcheck report --targets`.
+// The walker's state fits 256 bytes on every target, for a chip with a few
+// KB of RAM (`cargo xcheck report --targets` gives its size on each chip).
 const _: () = assert!(core::mem::size_of::<Walker<'static>>() <= 256);

@@ -30,8 +30,9 @@ enum Cmd {
         /// Output folder.
         #[arg(long, default_value = "target/xcheck")]
         out: PathBuf,
-        /// Also build and run the Cortex-M firmware in QEMU (needs the
-        /// thumbv6m/thumbv7m targets and qemu-system-arm).
+        /// Also build and run the firmware on the chips: Cortex-M0 and M3 in
+        /// QEMU, the ATmega2560 in simavr (`cargo xcheck ci` installs what
+        /// they need).
         #[arg(long)]
         targets: bool,
     },
