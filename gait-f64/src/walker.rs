@@ -12,6 +12,7 @@ use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
 use crate::swing::{self, Foot};
 use crate::vec2::Vec2;
 use crate::yaw;
+use gait_types::{Activity, Mode};
 pub use gait_types::{Phase, Support, WalkError};
 
 /// Everything the robot needs at one control tick.
@@ -65,13 +66,6 @@ struct Stance {
     com: Vec2,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Mode {
-    Standing,
-    Starting,
-    Cycling,
-}
-
 /// The gait generator of one robot.
 ///
 /// ```
@@ -90,8 +84,7 @@ pub struct Walker<'g> {
     gait: &'g Gait,
     tick: u32,
     step: u16,
-    mode: Mode,
-    stopping: bool,
+    activity: Activity,
     stance: Stance,
     current: Plan,
     next: Plan,
@@ -153,8 +146,7 @@ impl<'g> Walker<'g> {
             gait,
             tick: 0,
             step: 0,
-            mode: Mode::Standing,
-            stopping: false,
+            activity: Activity::STANDING,
             stance: Stance {
                 left,
                 right,
@@ -174,12 +166,7 @@ impl<'g> Walker<'g> {
 
     /// What the walker is doing.
     pub fn phase(&self) -> Phase {
-        match (self.mode, self.stopping) {
-            (Mode::Standing, _) => Phase::Standing,
-            (_, true) => Phase::Stopping,
-            (Mode::Starting, false) => Phase::Starting,
-            (Mode::Cycling, false) => Phase::Walking,
-        }
+        self.activity.phase()
     }
 
     /// The command the walker heads for (before limits).
@@ -206,38 +193,23 @@ impl<'g> Walker<'g> {
     /// Starts walking from standing, or cancels a stop that is not yet
     /// committed to its stop cycle.
     pub fn start(&mut self) -> Result<(), WalkError> {
-        match self.mode {
-            Mode::Standing => {
-                self.mode = Mode::Starting;
-                self.step = 0;
-                Ok(())
-            }
-            _ if !self.stopping => Err(WalkError::AlreadyMoving),
-            _ if self.stop_committed() => Err(WalkError::StopCommitted),
-            _ => {
-                self.stopping = false;
-                Ok(())
-            }
+        let committed = self.stop_committed();
+        if self.activity.start(committed)? {
+            self.step = 0;
         }
+        Ok(())
     }
 
     /// Asks for a stop: the command ramps to zero, then a stop cycle brings
     /// the COM to rest and both feet down.
     pub fn stop(&mut self) -> Result<(), WalkError> {
-        match (self.mode, self.stopping) {
-            (Mode::Standing, _) => Err(WalkError::NotMoving),
-            (_, true) => Err(WalkError::AlreadyStopping),
-            _ => {
-                self.stopping = true;
-                Ok(())
-            }
-        }
+        self.activity.stop()
     }
 
     /// Whether the stop cycle is under way or planned.
     fn stop_committed(&self) -> bool {
         let next_fresh = self.step > 0;
-        match self.mode {
+        match self.activity.mode() {
             Mode::Standing => false,
             Mode::Starting => next_fresh && self.next.final_left.is_some(),
             Mode::Cycling => {
@@ -264,7 +236,7 @@ impl<'g> Walker<'g> {
     /// What the next [`Walker::tick`] will plan from, if it plans: the
     /// planner's input, for tools that replay or check a plan.
     pub fn planning_input(&self) -> Option<CycleStart> {
-        match self.mode {
+        match self.activity.mode() {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
             Mode::Cycling if self.step == 0 && self.current.final_left.is_none() => {
                 Some(self.current.successor())
@@ -275,14 +247,14 @@ impl<'g> Walker<'g> {
 
     /// Whether a stop was asked for and is under way.
     pub fn is_stopping(&self) -> bool {
-        self.stopping && self.mode != Mode::Standing
+        self.activity.is_stopping()
     }
 
     /// The sample at the clock, then one tick on.
     pub fn tick(&mut self) -> Tick {
         let from = self.planning_input();
         let plan = from.map(|from| {
-            self.next = plan_cycle(self.gait, &from, self.target, self.stopping);
+            self.next = plan_cycle(self.gait, &from, self.target, self.activity.stopping());
             self.next
         });
         let sample = self.sample();
@@ -292,7 +264,7 @@ impl<'g> Walker<'g> {
 
     fn advance(&mut self) {
         self.tick = self.tick.wrapping_add(1);
-        if self.mode == Mode::Standing {
+        if self.activity.mode() == Mode::Standing {
             return;
         }
         self.step += 1;
@@ -300,11 +272,11 @@ impl<'g> Walker<'g> {
             return;
         }
         self.step = 0;
-        match (self.mode, self.current.final_left) {
+        match (self.activity.mode(), self.current.final_left) {
             (Mode::Starting, _) => {
                 self.previous_right = self.stance.right;
                 self.current = self.next;
-                self.mode = Mode::Cycling;
+                self.activity.begin_cycling();
             }
             (_, Some(left)) => {
                 self.stance = Stance {
@@ -312,8 +284,7 @@ impl<'g> Walker<'g> {
                     right: self.current.right,
                     com: self.current.end.position,
                 };
-                self.mode = Mode::Standing;
-                self.stopping = false;
+                self.activity.stand();
                 self.target = Command::ZERO;
             }
             _ => {
@@ -324,7 +295,7 @@ impl<'g> Walker<'g> {
     }
 
     fn sample(&self) -> Sample {
-        match self.mode {
+        match self.activity.mode() {
             Mode::Standing => self.standing_sample(),
             Mode::Starting => self.start_sample(),
             Mode::Cycling => self.cycle_sample(),

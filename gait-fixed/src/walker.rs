@@ -11,6 +11,7 @@ use crate::trig::Angle;
 use crate::vec2::{Unit, Vec2};
 use crate::{start, yaw, zmp};
 use fixed::types::I16F16;
+use gait_types::{Activity, Mode};
 pub use gait_types::{Phase, Support, WalkError};
 
 /// Everything the robot needs at one control tick.
@@ -102,13 +103,6 @@ struct Stance {
     com: Vec2,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-enum Mode {
-    Standing,
-    Starting,
-    Cycling,
-}
-
 /// The gait generator of one robot.
 ///
 /// ```
@@ -128,8 +122,7 @@ pub struct Walker<'g> {
     gait: &'g Gait,
     tick: u32,
     step: u16,
-    mode: Mode,
-    stopping: bool,
+    activity: Activity,
     stance: Stance,
     /// The cycle being walked and the one planned to follow it, as
     /// `cycles[now]` and the other: a new cycle begins by flipping `now`,
@@ -195,8 +188,7 @@ impl<'g> Walker<'g> {
             gait,
             tick: 0,
             step: 0,
-            mode: Mode::Standing,
-            stopping: false,
+            activity: Activity::STANDING,
             stance: Stance {
                 left,
                 right,
@@ -238,12 +230,7 @@ impl<'g> Walker<'g> {
 
     /// What the walker is doing.
     pub fn phase(&self) -> Phase {
-        match (self.mode, self.stopping) {
-            (Mode::Standing, _) => Phase::Standing,
-            (_, true) => Phase::Stopping,
-            (Mode::Starting, false) => Phase::Starting,
-            (Mode::Cycling, false) => Phase::Walking,
-        }
+        self.activity.phase()
     }
 
     /// The command the walker heads for (before limits).
@@ -267,37 +254,22 @@ impl<'g> Walker<'g> {
     /// Starts walking from standing, or cancels a stop that is not yet
     /// committed to its stop cycle.
     pub fn start(&mut self) -> Result<(), WalkError> {
-        match self.mode {
-            Mode::Standing => {
-                self.mode = Mode::Starting;
-                self.step = 0;
-                self.start_across = Unit::of(self.stance.right.yaw).left();
-                Ok(())
-            }
-            _ if !self.stopping => Err(WalkError::AlreadyMoving),
-            _ if self.stop_committed() => Err(WalkError::StopCommitted),
-            _ => {
-                self.stopping = false;
-                Ok(())
-            }
+        let committed = self.stop_committed();
+        if self.activity.start(committed)? {
+            self.step = 0;
+            self.start_across = Unit::of(self.stance.right.yaw).left();
         }
+        Ok(())
     }
 
     /// Asks for a stop.
     pub fn stop(&mut self) -> Result<(), WalkError> {
-        match (self.mode, self.stopping) {
-            (Mode::Standing, _) => Err(WalkError::NotMoving),
-            (_, true) => Err(WalkError::AlreadyStopping),
-            _ => {
-                self.stopping = true;
-                Ok(())
-            }
-        }
+        self.activity.stop()
     }
 
     fn stop_committed(&self) -> bool {
         let next_fresh = self.step > 0;
-        match self.mode {
+        match self.activity.mode() {
             Mode::Standing => false,
             Mode::Starting => next_fresh && self.next().final_left.is_some(),
             Mode::Cycling => {
@@ -325,7 +297,7 @@ impl<'g> Walker<'g> {
     /// What the next [`Walker::tick`] will plan from, if it plans: the
     /// planner's input, for tools that replay or check a plan.
     pub fn planning_input(&self) -> Option<CycleStart> {
-        match self.mode {
+        match self.activity.mode() {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
             Mode::Cycling if self.step == 0 && self.current().final_left.is_none() => Some(
                 self.current()
@@ -337,7 +309,7 @@ impl<'g> Walker<'g> {
 
     /// Whether a stop was asked for and is under way.
     pub fn is_stopping(&self) -> bool {
-        self.stopping && self.mode != Mode::Standing
+        self.activity.is_stopping()
     }
 
     /// The sample at the clock, then one tick on.
@@ -369,7 +341,7 @@ impl<'g> Walker<'g> {
     /// Plans the cycle after the current one and keeps it as the next.
     #[inline(never)]
     fn plan_next(&mut self, from: &CycleStart) -> Plan {
-        let plan = plan_cycle(self.gait, from, self.target, self.stopping);
+        let plan = plan_cycle(self.gait, from, self.target, self.activity.stopping());
         let next = Cycle::of(&plan);
         self.end = plan.end;
         if self.now {
@@ -382,7 +354,7 @@ impl<'g> Walker<'g> {
 
     fn advance(&mut self) {
         self.tick = self.tick.wrapping_add(1);
-        if self.mode == Mode::Standing {
+        if self.activity.mode() == Mode::Standing {
             return;
         }
         self.step += 1;
@@ -390,12 +362,12 @@ impl<'g> Walker<'g> {
             return;
         }
         self.step = 0;
-        match (self.mode, self.current().final_left) {
+        match (self.activity.mode(), self.current().final_left) {
             (Mode::Starting, _) => {
                 self.previous_right = self.stance.right;
                 self.now = !self.now;
                 self.cycle = self.cycle.wrapping_add(1);
-                self.mode = Mode::Cycling;
+                self.activity.begin_cycling();
             }
             (_, Some(left)) => {
                 self.stance = Stance {
@@ -403,8 +375,7 @@ impl<'g> Walker<'g> {
                     right: self.current().right,
                     com: self.end.position,
                 };
-                self.mode = Mode::Standing;
-                self.stopping = false;
+                self.activity.stand();
                 self.target = Command::ZERO;
             }
             _ => {
@@ -416,7 +387,7 @@ impl<'g> Walker<'g> {
     }
 
     fn sample(&self) -> Sample {
-        match self.mode {
+        match self.activity.mode() {
             Mode::Standing => self.standing_sample(),
             Mode::Starting => self.start_sample(),
             Mode::Cycling => self.cycle_sample(),

@@ -137,3 +137,110 @@ impl core::fmt::Display for WalkError {
         }
     }
 }
+
+/// What a walker is running: the steady stance, the start step, or
+/// cycles (walking ones, then the stop cycle).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// Both feet down, COM at rest.
+    Standing,
+    /// The start step (sec. 2.5).
+    Starting,
+    /// Walking cycles, and the stop cycle.
+    Cycling,
+}
+
+/// The walker's state machine, which both engines share: what it runs and
+/// whether a stop was asked for, and how `start` and `stop` change that.
+///
+/// ```
+/// use gait_types::{Activity, Mode, Phase, WalkError};
+/// let mut a = Activity::STANDING;
+/// assert_eq!(a.stop(), Err(WalkError::NotMoving));
+/// assert_eq!(a.start(false), Ok(true));
+/// assert_eq!(a.phase(), Phase::Starting);
+/// a.stop().unwrap();
+/// assert_eq!(a.start(true), Err(WalkError::StopCommitted));
+/// assert_eq!(a.start(false), Ok(false));
+/// a.begin_cycling();
+/// assert_eq!((a.mode(), a.phase()), (Mode::Cycling, Phase::Walking));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Activity {
+    mode: Mode,
+    stopping: bool,
+}
+
+impl Activity {
+    /// Standing, no stop asked for.
+    pub const STANDING: Activity = Activity {
+        mode: Mode::Standing,
+        stopping: false,
+    };
+
+    /// What the walker runs.
+    pub const fn mode(self) -> Mode {
+        self.mode
+    }
+
+    /// Whether a stop was asked for (what the planner is told).
+    pub const fn stopping(self) -> bool {
+        self.stopping
+    }
+
+    /// Whether a stop was asked for and is under way.
+    pub const fn is_stopping(self) -> bool {
+        self.stopping && !matches!(self.mode, Mode::Standing)
+    }
+
+    /// What the walker is doing.
+    pub const fn phase(self) -> Phase {
+        match (self.mode, self.stopping) {
+            (Mode::Standing, _) => Phase::Standing,
+            (_, true) => Phase::Stopping,
+            (Mode::Starting, false) => Phase::Starting,
+            (Mode::Cycling, false) => Phase::Walking,
+        }
+    }
+
+    /// A start: from standing it begins the start step (`Ok(true)`: the
+    /// walker starts its step count); while stopping it cancels the stop
+    /// unless the stop cycle is committed (`stop_committed`), `Ok(false)`.
+    /// Refused, changing nothing, while moving without a stop.
+    pub fn start(&mut self, stop_committed: bool) -> Result<bool, WalkError> {
+        match self.mode {
+            Mode::Standing => {
+                self.mode = Mode::Starting;
+                Ok(true)
+            }
+            _ if !self.stopping => Err(WalkError::AlreadyMoving),
+            _ if stop_committed => Err(WalkError::StopCommitted),
+            _ => {
+                self.stopping = false;
+                Ok(false)
+            }
+        }
+    }
+
+    /// A stop: refused, changing nothing, while standing or stopping.
+    pub fn stop(&mut self) -> Result<(), WalkError> {
+        match (self.mode, self.stopping) {
+            (Mode::Standing, _) => Err(WalkError::NotMoving),
+            (_, true) => Err(WalkError::AlreadyStopping),
+            _ => {
+                self.stopping = true;
+                Ok(())
+            }
+        }
+    }
+
+    /// The start step ended: cycles from now on.
+    pub fn begin_cycling(&mut self) {
+        self.mode = Mode::Cycling;
+    }
+
+    /// The stop cycle ended: standing, no stop pending.
+    pub fn stand(&mut self) {
+        *self = Activity::STANDING;
+    }
+}
