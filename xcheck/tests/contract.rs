@@ -7,23 +7,12 @@
 
 use gait_f64 as r;
 use proptest::prelude::*;
-use proptest::test_runner::{Config as PConfig, RngSeed};
 use r::Field;
 
-fn proptest_config() -> PConfig {
-    let cases = std::env::var("GAIT_PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(48);
-    let seed = std::env::var("GAIT_PROPTEST_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(20_261_215);
-    PConfig {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        ..PConfig::default()
-    }
+mod common;
+
+fn proptest_config() -> proptest::test_runner::Config {
+    common::proptest_config(20_261_215)
 }
 
 const LSB: f64 = 1.0 / 65536.0;

@@ -6,25 +6,14 @@
 //! `proptest-regressions/` and replays it first on every later run.
 
 use proptest::prelude::*;
-use proptest::test_runner::{Config as PConfig, RngSeed};
 use xcheck::crosscheck::budget::{self, Budget, Maxima};
 use xcheck::crosscheck::cases::{self, Action, Case, Measure, Rng, Segment};
 use xcheck::crosscheck::compare::{Errors, Quantity};
 
-fn proptest_config() -> PConfig {
-    let cases = std::env::var("GAIT_PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(48);
-    let seed = std::env::var("GAIT_PROPTEST_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(20_261_214);
-    PConfig {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        ..PConfig::default()
-    }
+mod common;
+
+fn proptest_config() -> proptest::test_runner::Config {
+    common::proptest_config(20_261_214)
 }
 
 fn step() -> impl Strategy<Value = Segment> {
