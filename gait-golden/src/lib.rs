@@ -4,13 +4,15 @@
 //!
 //! A scenario is a configuration and a list of segments (set a command,
 //! optionally start or stop, then tick). Replaying it emits one line per
-//! plan (`P` and 31 words) and one per tick (`S` and 19 words), each word
-//! the raw bits of a Q16.16 value, an angle, a counter or a flag set, in
-//! 8 lower-case hex digits. The committed files `vectors/<name>.txt` hold
-//! these lines; equal text means equal bits.
+//! plan (`P` and 33 words) and one per tick (`S` and 20 words), each word
+//! one quantity: the raw bits of a Q16.16 value, an angle, a counter, a
+//! code or a flag set, in 8 lower-case hex digits ([`protocol`] names each
+//! word's place and decodes a line). The committed files
+//! `vectors/<name>.txt` hold these lines; equal text means equal bits.
 #![no_std]
 
 pub mod products;
+pub mod protocol;
 #[cfg(feature = "f64")]
 pub mod reference;
 
@@ -139,11 +141,12 @@ fn b(x: I16F16) -> u32 {
     x.to_bits() as u32
 }
 
-/// The words of a sample line.
-pub fn sample_words(s: &Sample) -> [u32; 19] {
+/// The words of a sample line, in the order of [`protocol::sample`].
+pub fn sample_words(s: &Sample) -> [u32; protocol::sample::WORDS] {
     [
         s.tick,
-        phase_code(s.phase) | support_code(s.support) << 4,
+        phase_code(s.phase),
+        support_code(s.support),
         b(s.com.position.x),
         b(s.com.position.y),
         b(s.com.velocity.x),
@@ -164,10 +167,10 @@ pub fn sample_words(s: &Sample) -> [u32; 19] {
     ]
 }
 
-/// The words of a plan line.
-pub fn plan_words(p: &Plan) -> [u32; 31] {
-    let (fl, flag) = match p.final_left {
-        Some(f) => (f, 1 << 16),
+/// The words of a plan line, in the order of [`protocol::plan`].
+pub fn plan_words(p: &Plan) -> [u32; protocol::plan::WORDS] {
+    let (fl, stop) = match p.final_left {
+        Some(f) => (f, 1),
         None => (Default::default(), 0),
     };
     [
@@ -201,7 +204,9 @@ pub fn plan_words(p: &Plan) -> [u32; 31] {
         b(p.end.velocity.y),
         b(fl.position.x),
         b(fl.position.y),
-        fl.yaw.0 ^ u32::from(p.limits.bits()) ^ flag,
+        fl.yaw.0,
+        u32::from(p.limits.bits()),
+        stop,
     ]
 }
 
@@ -249,14 +254,14 @@ pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write
             Action::Stop => w.stop().is_err(),
         };
         if refused {
-            write_line(out, 'E', &[w.clock()])?;
+            write_line(out, protocol::REFUSED, &[w.clock()])?;
         }
         for _ in 0..seg.ticks {
             let t = w.tick();
             if let Some(p) = &t.plan {
-                write_line(out, 'P', &plan_words(p))?;
+                write_line(out, protocol::PLAN, &plan_words(p))?;
             }
-            write_line(out, 'S', &sample_words(&t.sample))?;
+            write_line(out, protocol::SAMPLE, &sample_words(&t.sample))?;
         }
     }
     Ok(())

@@ -85,14 +85,22 @@ pub fn replay(gait: &Gait, scenario: &Scenario, out: &mut impl Write) -> fmt::Re
     let mut w = Walker::new(gait);
     for seg in scenario.segments {
         if begin(&mut w, seg) {
-            write_line(out, 'e', &[u64::from(w.clock())])?;
+            write_line(
+                out,
+                crate::protocol::REFERENCE_REFUSED,
+                &[u64::from(w.clock())],
+            )?;
         }
         for _ in 0..seg.ticks {
             let t = w.tick();
             if let Some(p) = &t.plan {
-                write_line(out, 'p', &plan_words(p))?;
+                write_line(out, crate::protocol::REFERENCE_PLAN, &plan_words(p))?;
             }
-            write_line(out, 's', &sample_words(&t.sample))?;
+            write_line(
+                out,
+                crate::protocol::REFERENCE_SAMPLE,
+                &sample_words(&t.sample),
+            )?;
         }
     }
     Ok(())

@@ -2,6 +2,7 @@
 //! file bit for bit. `GAIT_GOLDEN_BLESS=1 cargo test -p gait-golden`
 //! rewrites the files; do that only with a reason in the commit.
 
+use gait_golden::protocol::{decode, plan, sample, PLAN, SAMPLE};
 use std::path::PathBuf;
 
 #[test]
@@ -50,18 +51,21 @@ fn scenarios_exercise_what_they_claim() {
     for s in &gait_golden::SCENARIOS {
         let mut text = String::new();
         gait_golden::replay(&gait, s, &mut text).unwrap();
-        let plans = text.lines().filter(|l| l.starts_with('P')).count();
-        assert!(plans >= 10, "{}: {plans} plans", s.name);
+        let plans: Vec<[u64; plan::WORDS]> = text
+            .lines()
+            .filter(|l| l.starts_with(PLAN))
+            .map(|l| decode(l, PLAN).unwrap())
+            .collect();
+        assert!(plans.len() >= 10, "{}: {} plans", s.name, plans.len());
         // The last sample stands still.
-        let last = text.lines().rev().find(|l| l.starts_with('S')).unwrap();
-        let flags = u32::from_str_radix(last.split(' ').nth(2).unwrap(), 16).unwrap();
-        assert_eq!(flags & 0xF, 0, "{} ends standing", s.name);
+        let last = text.lines().rev().find(|l| l.starts_with(SAMPLE)).unwrap();
+        let last: [u64; sample::WORDS] = decode(last, SAMPLE).unwrap();
+        assert_eq!(last[sample::PHASE], 0, "{} ends standing", s.name);
+        // Every stop cycle has its final left foot, and only those.
+        let stops = plans.iter().filter(|p| p[plan::STOP] == 1).count();
+        assert!(stops >= 1, "{}: no stop cycle", s.name);
         if s.name == "limits" {
-            let limited = text
-                .lines()
-                .filter(|l| l.starts_with('P'))
-                .map(|l| u32::from_str_radix(l.rsplit(' ').next().unwrap(), 16).unwrap() & 0xFF)
-                .fold(0, |a, b| a | b);
+            let limited = plans.iter().map(|p| p[plan::LIMITS]).fold(0, |a, b| a | b);
             // Every speed, change and gap limit acted at least once.
             assert_eq!(limited & 0x7F, 0x7F, "limits seen: {limited:#x}");
         }

@@ -11,12 +11,13 @@
 //!
 //! gait-fixed runs on the ATmega2560. The f64 reference cannot: LLVM reads
 //! stack-passed arguments one byte off on a 3-byte-PC chip (see
-//! `gait_fixed::avr`), and gait-f64 and libm have such functions. So the
+//! docs/AVR-TOOLCHAIN.md), and gait-f64 and libm have such functions. So the
 //! peer comparison runs both engines on the ATmega1280, the same AVR core
 //! with a 2-byte PC (calls and returns take one cycle less), where the
 //! reference's output is checked bit for bit against the host's.
 
 use crate::ci::targets::Spread;
+use gait_golden::protocol::{COUNTS, FIXED_LINES, PRODUCT, REFERENCE_LINES};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -25,26 +26,33 @@ pub const CHIP: &str = "atmega2560";
 /// The chip of the peer comparison (2-byte PC).
 pub const PEER_CHIP: &str = "atmega1280";
 
-/// Marker values written to GPIOR0 (as `src/main.rs` of the firmware).
+/// The firmware's markers (`gait_golden::protocol::marker`), as the
+/// runner logs them.
 mod marker {
-    pub const PLAN_START: u64 = 1;
-    pub const PLAN_END: u64 = 2;
-    pub const TICK_START: u64 = 3;
-    pub const TICK_END: u64 = 4;
-    pub const EMPTY_START: u64 = 5;
-    pub const EMPTY_END: u64 = 6;
-    pub const MUL_START: u64 = 7;
-    pub const MUL_END: u64 = 8;
-    pub const PLANNING_TICK_START: u64 = 9;
-    pub const PLANNING_TICK_END: u64 = 10;
+    use gait_golden::protocol::marker as m;
+    pub const PLAN_START: u64 = m::PLAN_START as u64;
+    pub const PLAN_END: u64 = m::PLAN_END as u64;
+    pub const TICK_START: u64 = m::TICK_START as u64;
+    pub const TICK_END: u64 = m::TICK_END as u64;
+    pub const EMPTY_START: u64 = m::EMPTY_START as u64;
+    pub const EMPTY_END: u64 = m::EMPTY_END as u64;
+    pub const MUL_START: u64 = m::MUL_START as u64;
+    pub const MUL_END: u64 = m::MUL_END as u64;
+    pub const PLANNING_TICK_START: u64 = m::PLANNING_TICK_START as u64;
+    pub const PLANNING_TICK_END: u64 = m::PLANNING_TICK_END as u64;
     /// Start markers of the building blocks, each ended by its value + 1:
     /// the `fixed` crate's wrapping and saturating multiplies,
     /// `cordic::sin_cos`, the engine's `Angle::sin_cos`.
-    pub const BLOCKS: [u64; 4] = [11, 13, 15, 17];
+    pub const BLOCKS: [u64; 4] = [
+        m::BLOCKS[0].0 as u64,
+        m::BLOCKS[1].0 as u64,
+        m::BLOCKS[2].0 as u64,
+        m::BLOCKS[3].0 as u64,
+    ];
 }
 
-/// Sines and cosines per building-block span (`SINES` in the firmware).
-pub const SINES: usize = 16;
+/// Sines and cosines per building-block span.
+pub const SINES: usize = gait_golden::protocol::marker::SINES;
 
 /// Q16.16 multiplies the firmware times.
 pub const PRODUCTS: usize = gait_golden::products::TIMED;
@@ -322,30 +330,38 @@ fn run(cmd: &mut Command) -> Result<std::process::Output, String> {
         .map_err(|e| format!("{:?}: {e}", cmd.get_program()))
 }
 
-/// Builds the firmware for `cpu` with `features`, each build in its own
-/// target directory; returns the ELF.
-fn build(cpu: &str, features: &str) -> Result<PathBuf, String> {
-    let name = if features.is_empty() {
-        cpu.to_string()
+/// Builds firmware `bin` (`src/bin/<bin>.rs`) for `cpu`; each chip has
+/// its own target directory (and the f64 peer, with its feature, another);
+/// returns the ELF.
+fn build(cpu: &str, bin: &str) -> Result<PathBuf, String> {
+    let peer = bin == "f64";
+    let name = if peer {
+        format!("{cpu}-f64")
     } else {
-        format!("{cpu}-{}", features.replace(',', "-"))
+        cpu.to_string()
     };
     let target_dir = dir().join("target").join(&name);
-    let out = run(Command::new("cargo")
-        .current_dir(dir())
+    let mut cmd = Command::new("cargo");
+    cmd.current_dir(dir())
         .env_remove("RUSTFLAGS")
-        .args(["+nightly", "build", "--release", "--features", features])
+        .args(["+nightly", "build", "--release", "--bin", bin])
+        .args(if peer {
+            &["--features", "f64"][..]
+        } else {
+            &[]
+        })
         .arg("--target-dir")
         .arg(&target_dir)
         .arg("--config")
-        .arg(format!("build.rustflags=[\"-C\", \"target-cpu={cpu}\"]")))?;
+        .arg(format!("build.rustflags=[\"-C\", \"target-cpu={cpu}\"]"));
+    let out = run(&mut cmd)?;
     if !out.status.success() {
         return Err(format!(
-            "avr {name}: build failed\n{}",
+            "avr {name} {bin}: build failed\n{}",
             String::from_utf8_lossy(&out.stderr)
         ));
     }
-    Ok(target_dir.join("avr-none/release/gait-target-avr.elf"))
+    Ok(target_dir.join(format!("avr-none/release/{bin}.elf")))
 }
 
 /// Builds runner.c against Debian's libsimavr (once per change).
@@ -389,7 +405,11 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
     }
     let text: String = String::from_utf8_lossy(&out.stdout)
         .lines()
-        .filter(|l| l.starts_with(['#', 'P', 'S', 'E', 'M', 'C', 'p', 's', 'e']))
+        .filter(|l| {
+            l.starts_with(FIXED_LINES)
+                || l.starts_with(REFERENCE_LINES)
+                || l.starts_with([PRODUCT, COUNTS])
+        })
         .flat_map(|l| [l, "\n"])
         .collect();
     let markers = std::fs::read_to_string(&log).map_err(|e| format!("{}: {e}", log.display()))?;
@@ -401,7 +421,7 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
 /// tick] cycles)`, from runner.c's per-address counts and the ELF's
 /// symbols (`avr-nm`).
 pub fn profile() -> Result<Vec<(String, [u64; 3])>, String> {
-    let elf = build(CHIP, "")?;
+    let elf = build(CHIP, "golden")?;
     let path = elf.with_extension("profile.txt");
     let out = run(Command::new(runner()?)
         .env("AVR_PROFILE", &path)
@@ -501,10 +521,10 @@ fn reference_expected() -> Result<String, String> {
     let gait = gait_golden::reference::gait().map_err(|e| format!("{e:?}"))?;
     let mut out = S(String::new());
     for s in &gait_golden::SCENARIOS {
-        out.0.push_str(&format!("# {}\n", s.name));
+        gait_golden::protocol::scenario_line(&mut out, s.name).map_err(|e| e.to_string())?;
         gait_golden::reference::replay(&gait, s, &mut out).map_err(|e| e.to_string())?;
     }
-    out.0.push_str("# end\n");
+    out.0.push_str(gait_golden::protocol::END);
     Ok(out.0)
 }
 
@@ -630,12 +650,12 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
 /// baseline for sizes) and both engines on the ATmega1280.
 pub fn all() -> Result<Outcome, String> {
     let (want, vectors) = crate::ci::targets::expected()?;
-    let fixed = build(CHIP, "")?;
+    let fixed = build(CHIP, "golden")?;
     let baseline = build(CHIP, "baseline")?;
     let embed = build(CHIP, "embed")?;
     let (text, cycles) = simulate(&fixed, CHIP)?;
-    let (got, (walker_bytes, gait_bytes)) = split(&text, &['#', 'P', 'S', 'E']);
-    let (products, _) = split(&text, &['M']);
+    let (got, (walker_bytes, gait_bytes)) = split(&text, &FIXED_LINES);
+    let (products, _) = split(&text, &[PRODUCT]);
     let (bt, bd, bb) = crate::ci::targets::sizes("avr-size", &baseline)?;
     let (t, d, b) = crate::ci::targets::sizes("avr-size", &embed)?;
     let dis = run(Command::new("avr-objdump")
@@ -643,11 +663,11 @@ pub fn all() -> Result<Outcome, String> {
         .arg(&fixed))?;
     let stack_args = stack_arg_readers(&String::from_utf8_lossy(&dis.stdout));
     let labels = schedule();
-    let peer_fixed = build(PEER_CHIP, "")?;
+    let peer_fixed = build(PEER_CHIP, "golden")?;
     let (peer_text, peer_cycles) = simulate(&peer_fixed, PEER_CHIP)?;
     let reference = build(PEER_CHIP, "f64")?;
     let (ref_text, ref_cycles) = simulate(&reference, PEER_CHIP)?;
-    let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &['#', 'p', 's', 'e']);
+    let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &REFERENCE_LINES);
     Ok(Outcome {
         bit_exact: got == want && products == product_lines(),
         mul_cycles: cycles.products.unwrap_or(0) as f64 / PRODUCTS as f64,
@@ -664,7 +684,7 @@ pub fn all() -> Result<Outcome, String> {
         gait_bytes,
         stack_args,
         peer: Peer {
-            fixed_bit_exact: split(&peer_text, &['#', 'P', 'S', 'E']).0 == want,
+            fixed_bit_exact: split(&peer_text, &FIXED_LINES).0 == want,
             f64_matches_host: ref_got == reference_expected()?,
             fixed_plan_cycles: Spread::of(peer_cycles.plans),
             fixed_tick_cycles: Spread::of(peer_cycles.ticks),
@@ -687,7 +707,7 @@ mod tests {
         let plan_ticks = |text: &str, plan: char, sample: char| {
             let (mut ticks, mut t) = (Vec::new(), 0);
             for l in text.lines() {
-                if l.starts_with('#') {
+                if l.starts_with(gait_golden::protocol::COMMENT) {
                     t = 0;
                     ticks.push(u32::MAX);
                 } else if l.starts_with(plan) {
@@ -700,9 +720,10 @@ mod tests {
         };
         let (fixed, _) = crate::ci::targets::expected().unwrap();
         let reference = reference_expected().unwrap();
-        let a = plan_ticks(&fixed, 'P', 'S');
+        use gait_golden::protocol::{PLAN, REFERENCE_PLAN, REFERENCE_SAMPLE, SAMPLE};
+        let a = plan_ticks(&fixed, PLAN, SAMPLE);
         assert!(a.len() > 100);
-        assert_eq!(a, plan_ticks(&reference, 'p', 's'));
+        assert_eq!(a, plan_ticks(&reference, REFERENCE_PLAN, REFERENCE_SAMPLE));
     }
 
     #[test]

@@ -112,14 +112,17 @@ pub fn sizes(tool: &str, elf: &Path) -> Result<(i64, i64, i64), String> {
     }
 }
 
-fn build(dir: &Path, b: &Board, features: &str) -> Result<(), String> {
+/// Builds the board's three firmwares (`src/bin/`: golden, embed,
+/// baseline).
+fn build(dir: &Path, b: &Board) -> Result<(), String> {
     let out = run(Command::new("cargo").current_dir(dir).args([
         "build",
         "--release",
+        "--bins",
         "--target",
         b.target,
         "--features",
-        features,
+        b.feature,
     ]))?;
     if out.status.success() {
         Ok(())
@@ -141,13 +144,13 @@ pub fn expected() -> Result<(String, usize), String> {
     let dir = root().join("gait-golden/vectors");
     let mut s = String::new();
     for n in gait_golden::SCENARIOS.iter().map(|sc| sc.name) {
-        s.push_str(&format!("# {n}\n"));
+        gait_golden::protocol::scenario_line(&mut s, n).map_err(|e| e.to_string())?;
         s.push_str(
             &std::fs::read_to_string(dir.join(format!("{n}.txt")))
                 .map_err(|e| format!("{n}: {e}"))?,
         );
     }
-    s.push_str("# end\n");
+    s.push_str(gait_golden::protocol::END);
     Ok((s, gait_golden::SCENARIOS.len()))
 }
 
@@ -179,12 +182,11 @@ fn run(cmd: &mut Command) -> Result<std::process::Output, String> {
 /// Builds and runs one board.
 pub fn board(b: &Board) -> Result<Outcome, String> {
     let dir = root().join("xcheck/targets/cortex-m");
-    let elf = dir.join(format!("target/{}/release/gait-target-cortex-m", b.target));
-    build(&dir, b, &format!("{},baseline", b.feature))?;
-    let (bt, bd, bb) = sizes("size", &elf)?;
-    build(&dir, b, &format!("{},embed", b.feature))?;
-    let (t, d, bss) = sizes("size", &elf)?;
-    build(&dir, b, b.feature)?;
+    let bin = |name: &str| dir.join(format!("target/{}/release/{name}", b.target));
+    build(&dir, b)?;
+    let (bt, bd, bb) = sizes("size", &bin("baseline"))?;
+    let (t, d, bss) = sizes("size", &bin("embed"))?;
+    let elf = bin("golden");
     let nm = run(Command::new("nm").arg(&elf))?;
     let float_symbols = String::from_utf8_lossy(&nm.stdout)
         .lines()

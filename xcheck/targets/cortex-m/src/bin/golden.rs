@@ -1,88 +1,28 @@
-//! gait-fixed on a Cortex-M: validates the Drake configuration on the chip,
-//! replays every golden scenario and writes its lines to the host over
-//! semihosting, where `cargo xcheck ci` compares them with the committed
-//! vectors. This is also the embedding example: a firmware needs only
-//! `Config::validate`, `Walker::command/start/stop` and `Walker::tick`.
+//! The golden scenarios on the chip, then each plan and tick counted (see
+//! the crate's documentation).
 #![no_std]
 #![no_main]
 
 use core::fmt::{self, Write};
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hio};
-
-/// Line-buffered semihosting output (one host call per line).
-struct Host {
-    out: hio::HostStream,
-    buf: [u8; 320],
-    len: usize,
-}
-
-impl Write for Host {
-    fn write_str(&mut self, s: &str) -> fmt::Result {
-        for &b in s.as_bytes() {
-            if self.len == self.buf.len() {
-                self.flush()?;
-            }
-            self.buf[self.len] = b;
-            self.len += 1;
-            if b == b'\n' {
-                self.flush()?;
-            }
-        }
-        Ok(())
-    }
-}
-
-impl Host {
-    fn flush(&mut self) -> fmt::Result {
-        let r = self
-            .out
-            .write_all(&self.buf[..self.len])
-            .map_err(|_| fmt::Error);
-        self.len = 0;
-        r
-    }
-}
-
-fn exit(ok: bool) -> ! {
-    debug::exit(if ok {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
-    });
-    loop {
-        cortex_m::asm::nop();
-    }
-}
+use gait_target_cortex_m::{exit, Host};
 
 #[entry]
 fn main() -> ! {
-    let Ok(out) = hio::hstdout() else { exit(false) };
-    let mut host = Host {
-        out,
-        buf: [0; 320],
-        len: 0,
-    };
-    let ok = run(&mut host).is_ok();
-    let _ = host.flush();
-    exit(ok)
+    gait_target_cortex_m::entry(run)
 }
 
-#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn run(host: &mut Host) -> fmt::Result {
     // Validated at compile time: no validation code or stack on the chip.
     let gait = &gait_golden::GAIT;
     for s in &gait_golden::SCENARIOS {
-        host.write_str("# ")?;
-        host.write_str(s.name)?;
-        host.write_char('\n')?;
+        gait_golden::protocol::scenario_line(host, s.name)?;
         gait_golden::replay(gait, s, host)?;
     }
-    host.write_str("# end\n")?;
+    host.write_str(gait_golden::protocol::END)?;
     measure(gait, host)
 }
 
-#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// SysTick, free-running down-counter over its full 24 bits.
 fn systick() -> cortex_m::peripheral::SYST {
     let mut p = cortex_m::Peripherals::take().unwrap_or_else(|| exit(false));
@@ -94,12 +34,10 @@ fn systick() -> cortex_m::peripheral::SYST {
     p.SYST
 }
 
-#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn elapsed(start: u32) -> u32 {
     start.wrapping_sub(cortex_m::peripheral::SYST::get_current()) & 0x00FF_FFFF
 }
 
-#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// `n` iterations of a two-instruction loop (subs, bne).
 #[inline(never)]
 fn spin(n: u32) {
@@ -109,7 +47,6 @@ fn spin(n: u32) {
     }
 }
 
-#[cfg(not(any(feature = "baseline", feature = "embed")))]
 /// Counts SysTick ticks per plan and per tick over every golden scenario
 /// and writes them as `C plan N` / `C tick N` lines, after a calibration
 /// line `C calibrate TICKS INSTRUCTIONS` from the loop above (QEMU runs
@@ -166,7 +103,6 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     host.write_str("C end\n")
 }
 
-#[cfg(not(any(feature = "baseline", feature = "embed")))]
 fn line(host: &mut Host, what: &str, n: u32, extra: Option<u32>) -> fmt::Result {
     host.write_str("C ")?;
     host.write_str(what)?;
@@ -188,32 +124,4 @@ fn line(host: &mut Host, what: &str, n: u32, extra: Option<u32>) -> fmt::Result 
         }
     }
     host.write_char('\n')
-}
-
-/// The baseline: the I/O of `embed` without the engine.
-#[cfg(feature = "baseline")]
-fn run(host: &mut Host) -> fmt::Result {
-    for k in 0..1000 {
-        core::hint::black_box([k; 6]);
-    }
-    host.write_str("# end\n")
-}
-
-/// Only walks, as a robot's firmware would: command, start, one tick per
-/// control period, the feet to the servos. Minus the baseline, the
-/// engine's flash and RAM.
-#[cfg(feature = "embed")]
-fn run(host: &mut Host) -> fmt::Result {
-    let feet = |f: [i32; 6]| {
-        core::hint::black_box(f);
-    };
-    if !gait_golden::walk_forward(&gait_golden::GAIT, 1000, feet) {
-        return host.write_str("# refused\n");
-    }
-    host.write_str("# end\n")
-}
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    exit(false)
 }

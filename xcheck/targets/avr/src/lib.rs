@@ -1,0 +1,108 @@
+//! What the AVR firmwares share: the USART0 writer, the GPIOR0 cycle
+//! markers (`gait_golden::protocol::marker`), the servo outputs, the entry
+//! and the halt simavr ends on. Each firmware is a binary in `src/bin/`:
+//!
+//! - `golden`: every golden scenario's lines on USART0, which the host
+//!   compares bit for bit with the committed vectors, then the scenarios
+//!   again with each plan and each tick between two markers (the runner
+//!   logs each marker write with simavr's cycle counter, so the spans are
+//!   exact cycle counts), the product check and the building blocks;
+//! - `f64` (feature `f64`): the same with the reference engine gait-f64
+//!   (soft-float, libm), the peer to beat;
+//! - `embed`: only walks, as a robot's firmware would (command, start, one
+//!   tick per control period, the feet to the servos), and `baseline` does
+//!   the same I/O without the engine: their difference is the engine's
+//!   flash and RAM.
+#![no_std]
+#![feature(asm_experimental_arch)]
+
+use core::fmt::{self, Write};
+pub use gait_golden::protocol::marker;
+
+const UCSR0A: *mut u8 = 0xC0 as *mut u8;
+const UCSR0B: *mut u8 = 0xC1 as *mut u8;
+const UDR0: *mut u8 = 0xC6 as *mut u8;
+/// General-purpose I/O register 0 (data address 0x3E): the cycle markers.
+const GPIOR0: *mut u8 = 0x3E as *mut u8;
+/// General-purpose I/O register 1 (0x4A): where the servo targets go.
+const GPIOR1: *mut u8 = 0x4A as *mut u8;
+
+/// USART0, polled.
+pub struct Uart;
+
+impl Write for Uart {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        for &b in s.as_bytes() {
+            // SAFETY: memory-mapped USART0 registers of the ATmega2560.
+            unsafe {
+                while core::ptr::read_volatile(UCSR0A) & (1 << 5) == 0 {}
+                core::ptr::write_volatile(UDR0, b);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Writes marker `v` to GPIOR0, with nothing moved across it.
+pub fn mark(v: u8) {
+    core::sync::atomic::compiler_fence(core::sync::atomic::Ordering::SeqCst);
+    // SAFETY: GPIOR0 is a plain register with no side effect on the chip.
+    unsafe { core::ptr::write_volatile(GPIOR0, v) };
+    core::sync::atomic::compiler_fence(core::sync::atomic::Ordering::SeqCst);
+}
+
+/// Where a firmware would send the servo targets.
+pub fn servos(words: [i32; 6]) {
+    for w in words {
+        for b in w.to_le_bytes() {
+            // SAFETY: GPIOR1, a plain register.
+            unsafe { core::ptr::write_volatile(GPIOR1, b) };
+        }
+    }
+}
+
+/// Enables the transmitter, runs `run`, then halts (simavr ends there).
+pub fn entry(run: fn(&mut Uart) -> fmt::Result) -> ! {
+    // SAFETY: enable the transmitter.
+    unsafe { core::ptr::write_volatile(UCSR0B, 1 << 3) };
+    let mut uart = Uart;
+    if run(&mut uart).is_err() {
+        let _ = uart.write_str("# error\n");
+    }
+    halt()
+}
+
+/// Sleeps with interrupts off: simavr ends the simulation there.
+pub fn halt() -> ! {
+    // SAFETY: disables interrupts and sleeps; nothing runs after.
+    unsafe { core::arch::asm!("cli", "sleep") };
+    loop {}
+}
+
+/// Writes `C sizes WALKER GAIT` (bytes on the chip).
+pub fn sizes(out: &mut Uart, walker: usize, gait: usize) -> fmt::Result {
+    out.write_str("C sizes")?;
+    for v in [walker, gait] {
+        out.write_char(' ')?;
+        let mut digits = [0u8; 5];
+        let mut n = v;
+        let mut k = digits.len();
+        loop {
+            k -= 1;
+            digits[k] = b'0' + (n % 10) as u8;
+            n /= 10;
+            if n == 0 || k == 0 {
+                break;
+            }
+        }
+        for &d in &digits[k..] {
+            out.write_char(char::from(d))?;
+        }
+    }
+    out.write_char('\n')
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    loop {}
+}
