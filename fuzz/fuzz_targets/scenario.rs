@@ -20,7 +20,7 @@ fuzz_target!(|data: &[u8]| {
                 xcheck::walk::EngineKind::Fixed,
             ] {
                 if let Err(e) = xcheck::walk::record(&s, engine) {
-                    assert!(!e.is_empty());
+                    assert!(!e.to_string().is_empty());
                 }
             }
         }

@@ -72,7 +72,9 @@ fn main() -> ExitCode {
             scenario,
             engine,
             out,
-        } => xcheck::walk::walk(scenario, engine, &out).and_then(|(_, text)| print(&text)),
+        } => xcheck::walk::walk(scenario, engine, &out)
+            .map_err(|e| e.to_string())
+            .and_then(|(_, text)| print(&text)),
         Cmd::Report { out, targets } => xcheck::crosscheck::report::command(&out, targets),
         Cmd::Fuzz { seconds } => {
             xcheck::ci::fuzz::command(seconds.unwrap_or_else(xcheck::ci::fuzz::seconds_from_env))

@@ -38,14 +38,18 @@ fn malformed_scenarios_name_the_line_and_the_problem() {
 fn refused_requests_name_the_segment() {
     let text = "[[segment]]\naction = \"stop\"\n";
     let s = Scenario::parse(text).unwrap();
-    let err = xcheck::walk::record(&s, EngineKind::F64).unwrap_err();
+    let err = xcheck::walk::record(&s, EngineKind::F64)
+        .unwrap_err()
+        .to_string();
     assert!(err.starts_with("line 2: segment 1"), "{err}");
     assert!(err.contains("standing"), "{err}");
     // The walk tool names the file too.
     let dir = scratch("refusal");
     let file = dir.join("stop-first.toml");
     std::fs::write(&file, text).unwrap();
-    let err = walk(Some(file.clone()), EngineKind::F64, &dir.join("out")).unwrap_err();
+    let err = walk(Some(file.clone()), EngineKind::F64, &dir.join("out"))
+        .unwrap_err()
+        .to_string();
     assert!(
         err.starts_with(&format!("{}: line 2: segment 1", file.display())),
         "{err}"
@@ -101,7 +105,9 @@ fn messages_name_the_field_line_and_say_what_is_missing() {
 fn the_cycle_limit_counts_the_stops() {
     let text = "[config]\nmax_forward_change = 0.001\n[[segment]]\naction = \"start\"\nforward = 0.3\n[[segment]]\ncycles = 9998\nforward = 0.3\n[[segment]]\naction = \"stop\"\n";
     let s = Scenario::parse(text).unwrap();
-    let err = xcheck::walk::record(&s, EngineKind::Fixed).unwrap_err();
+    let err = xcheck::walk::record(&s, EngineKind::Fixed)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("runs over 10000 cycles"), "{err}");
     assert!(err.starts_with("line 10: segment 3"), "{err}");
 }
@@ -126,12 +132,14 @@ fn large_and_special_files_are_refused_quickly() {
         " ".repeat(xcheck::walk::scenario::MAX_BYTES as usize + 1),
     )
     .unwrap();
-    let err = load(Some(&big)).unwrap_err();
+    let err = load(Some(&big)).unwrap_err().to_string();
     assert!(
         err.contains("big.toml") && err.contains("longer than"),
         "{err}"
     );
-    let err = load(Some(std::path::Path::new("/dev/zero"))).unwrap_err();
+    let err = load(Some(std::path::Path::new("/dev/zero")))
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("not a regular file"), "{err}");
     let fifo = dir.join("fifo");
     if std::process::Command::new("mkfifo")
@@ -140,10 +148,12 @@ fn large_and_special_files_are_refused_quickly() {
         .map(|s| s.success())
         .unwrap_or(false)
     {
-        let err = load(Some(&fifo)).unwrap_err();
+        let err = load(Some(&fifo)).unwrap_err().to_string();
         assert!(err.contains("not a regular file"), "{err}");
     }
-    let err = load(Some(&dir.join("missing.toml"))).unwrap_err();
+    let err = load(Some(&dir.join("missing.toml")))
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("missing.toml"), "{err}");
     std::fs::remove_dir_all(dir).unwrap();
 }
@@ -156,7 +166,7 @@ fn outputs_are_all_written_or_none() {
     let dir = scratch("atomic");
     std::fs::write(dir.join("samples.csv"), "previous").unwrap();
     std::fs::create_dir(dir.join("walk.svg")).unwrap();
-    let err = walk(None, EngineKind::F64, &dir).unwrap_err();
+    let err = walk(None, EngineKind::F64, &dir).unwrap_err().to_string();
     assert!(
         err.contains("walk.svg") && err.contains("is a folder"),
         "{err}"
@@ -178,7 +188,7 @@ fn outputs_are_all_written_or_none() {
     let left = std::fs::read_dir(&dir).unwrap().count();
     assert_eq!(left, xcheck::walk::OUTPUTS.len());
     let file = dir.join("samples.csv");
-    let err = walk(None, EngineKind::F64, &file).unwrap_err();
+    let err = walk(None, EngineKind::F64, &file).unwrap_err().to_string();
     assert!(
         err.contains("samples.csv: exists and is not a folder"),
         "{err}"

@@ -1,6 +1,7 @@
 //! `xcheck/budget.toml`: the allowed error of each quantity.
 
 use crate::crosscheck::compare::{Errors, Quantity, LSB};
+use crate::crosscheck::Error;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -47,8 +48,8 @@ pub const FILE: &str = include_str!("../../budget.toml");
 
 impl Budget {
     /// Parses the committed budget; every quantity must have a value.
-    pub fn load() -> Result<Budget, String> {
-        let b: Budget = toml::from_str(FILE).map_err(|e| format!("budget.toml: {e}"))?;
+    pub fn load() -> Result<Budget, Error> {
+        let b: Budget = toml::from_str(FILE).map_err(|e| Error::Budget(e.to_string()))?;
         for (name, limits) in [
             ("drake.per_cycle", &b.drake.per_cycle),
             ("drake.free_running", &b.drake.free_running),
@@ -59,7 +60,7 @@ impl Budget {
         ] {
             for q in Quantity::ALL {
                 if !limits.contains_key(q.key()) {
-                    return Err(format!("budget.toml: {name} has no {}", q.key()));
+                    return Err(Error::Budget(format!("{name} has no {}", q.key())));
                 }
             }
         }

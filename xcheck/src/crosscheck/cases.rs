@@ -2,7 +2,7 @@
 //! engines, compared per cycle and free-running ([`crate::crosscheck::compare`]).
 
 use crate::crosscheck::compare::{self, Errors, Pair, Quantity};
-use crate::crosscheck::convert;
+use crate::crosscheck::{convert, Error};
 use fixed::types::I16F16;
 use gait_f64 as r;
 use gait_fixed as x;
@@ -153,7 +153,7 @@ pub fn run_measured(
     per_cycle: &mut Errors,
     free: &mut Errors,
     measure: Measure,
-) -> Result<Outcome, String> {
+) -> Result<Outcome, Error> {
     let pair = Pair::of(case)?;
     let (mut pc, mut fr) = (Errors::default(), Errors::default());
     let walkable = measure == Measure::Walkable;
@@ -177,7 +177,7 @@ pub fn run_scaled(
     per_cycle: &mut Errors,
     free: &mut Errors,
     normalize: bool,
-) -> Result<Outcome, String> {
+) -> Result<Outcome, Error> {
     let measure = if normalize {
         Measure::Scaled
     } else {
@@ -188,7 +188,7 @@ pub fn run_scaled(
 
 /// Runs `case` on both engines, adding per-cycle errors to `per_cycle`
 /// and free-running errors to `free`.
-pub fn run(case: &Case, per_cycle: &mut Errors, free: &mut Errors) -> Result<Outcome, String> {
+pub fn run(case: &Case, per_cycle: &mut Errors, free: &mut Errors) -> Result<Outcome, Error> {
     run_scaled(case, per_cycle, free, false)
 }
 
@@ -199,7 +199,7 @@ fn run_pair(
     free: &mut Errors,
     cut_at_gap: bool,
     walkable_only: bool,
-) -> Result<Outcome, String> {
+) -> Result<Outcome, Error> {
     let mut wx = x::Walker::new(&pair.fixed);
     let mut wr = r::Walker::new(&pair.reference);
     let mut out = Outcome::default();
@@ -333,7 +333,7 @@ pub enum Class {
 /// in units of 4 LSB (in hundredths for [`Class::Decimal`]): up to 2 m/s
 /// and 2 rad/s, beyond every limit of the envelope. `Err` when the two
 /// engines' verdicts on the drawn decimal configuration differ.
-pub fn fuzz_case(seed: u64, steps: &FuzzSteps, class: Class) -> Result<Case, String> {
+pub fn fuzz_case(seed: u64, steps: &FuzzSteps, class: Class) -> Result<Case, Error> {
     let mut rng = Rng::new(seed);
     let (config, decimal) = match class {
         Class::Envelope => (config(&mut rng), None),
@@ -356,7 +356,7 @@ pub fn fuzz_case(seed: u64, steps: &FuzzSteps, class: Class) -> Result<Case, Str
                 f64::from(c[1]) / 100.0,
                 f64::from(c[2]) / 100.0,
             );
-            let cx = convert::command_q(cr).map_err(|a| format!("{a:?}"))?;
+            let cx = convert::command_q(cr).map_err(Error::NotFinite)?;
             ([cx.forward, cx.side, cx.turn].map(I16F16::to_bits), cr)
         } else {
             let bits = c.map(|v| i32::from(v) * 4);
@@ -524,7 +524,7 @@ fn decimals(v: f64, places: i32) -> f64 {
 /// whole multiples of their change limits (0.3 and 0.05), where a ramp
 /// that misses its target by a rounding walks one cycle more. `Err` when
 /// the two engines' verdicts on a drawn configuration differ.
-pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, String> {
+pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, Error> {
     let log = |rng: &mut Rng, lo: f64, hi: f64| rng.range(f64::ln(lo), f64::ln(hi)).exp();
     loop {
         let n = rng.int(2, u64::from(x::config::MAX_TICKS_PER_STEP));
@@ -582,7 +582,7 @@ pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, String> {
         c.yaw_split = split(rng);
         match Pair::decimal(&c) {
             Ok(_) => return Ok(c),
-            Err(e) if e.starts_with("both:") => continue,
+            Err(Error::BothRefused(_)) => continue,
             Err(e) => return Err(e),
         }
     }
@@ -591,7 +591,7 @@ pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, String> {
 /// A random case in decimals: [`config_decimal`] and `len` steps of
 /// commands in hundredths up to twice the limits, with starts and stops
 /// at random ticks, as [`steps`] draws them.
-pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, String> {
+pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, Error> {
     let config = config_decimal(rng)?;
     let mut steps = Vec::with_capacity(len);
     let mut commands = Vec::with_capacity(len);
@@ -607,7 +607,7 @@ pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, S
             c(config.max_side),
             c(config.max_turn),
         );
-        let q = convert::command_q(command).map_err(|a| format!("{a:?} not finite"))?;
+        let q = convert::command_q(command).map_err(Error::NotFinite)?;
         steps.push(Segment {
             action,
             command: [q.forward, q.side, q.turn].map(I16F16::to_bits),
@@ -659,13 +659,16 @@ pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> V
 /// plans in which the foot-gap limit acts included (unlike [`run`]'s
 /// cases): it acts now and then in such a walk (returned as the third
 /// value), and the drift says what that does to a long walk.
-pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), String> {
+pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), Error> {
     let config = x::Config::drake();
     let mut rng = Rng::new(seed);
     let per = u32::from(
         config
             .validate()
-            .map_err(|e| e.to_string())?
+            .map_err(|error| Error::Refused {
+                engine: "fixed",
+                error,
+            })?
             .ticks_per_cycle(),
     );
     let mut steps = vec![Segment {
@@ -694,7 +697,7 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), String> {
     let mut free = Errors::default();
     let out = run_pair(&pair, &case, &mut per_cycle, &mut free, false, false)?;
     if let Some(d) = out.desync {
-        return Err(format!("drift walk desynchronised: {d}"));
+        return Err(Error::Desync(format!("the drift walk: {d}")));
     }
     Ok((free.get(Quantity::ComPosition).max(), free, out.gap_plans))
 }

@@ -8,7 +8,7 @@
 //! - free-running: both walk the same command sequence from the start; the
 //!   error is the drift a user sees.
 
-use crate::crosscheck::convert;
+use crate::crosscheck::{convert, Error};
 use gait_f64 as r;
 use gait_fixed as x;
 use std::collections::BTreeMap;
@@ -198,33 +198,39 @@ pub struct Pair {
 
 impl Pair {
     /// Both gaits of a fixed configuration.
-    pub fn new(c: x::Config) -> Result<Pair, String> {
-        let fixed = c.validate().map_err(|e| format!("fixed: {e}"))?;
+    pub fn new(c: x::Config) -> Result<Pair, Error> {
+        let fixed = c.validate().map_err(|error| Error::Refused {
+            engine: "fixed",
+            error,
+        })?;
         let reference = convert::config(&fixed)
             .validate()
-            .map_err(|e| format!("f64: {e}"))?;
+            .map_err(|error| Error::Refused {
+                engine: "f64",
+                error,
+            })?;
         Ok(Pair { fixed, reference })
     }
 
     /// Both gaits of a decimal configuration: the reference validates it
     /// as given, the fixed engine its nearest Q16.16 values. The two
     /// verdicts must be the same.
-    pub fn decimal(c: &r::Config) -> Result<Pair, String> {
+    pub fn decimal(c: &r::Config) -> Result<Pair, Error> {
         let fixed = convert::config_q(c).validate();
         let reference = c.validate();
         match (fixed, reference) {
             (Ok(fixed), Ok(reference)) => Ok(Pair { fixed, reference }),
-            (Err(a), Err(b)) if a == b => Err(format!("both: {a}")),
-            (a, b) => Err(format!(
-                "verdicts differ: fixed {:?}, f64 {:?} for {c:?}",
-                a.err(),
-                b.err()
-            )),
+            (Err(a), Err(b)) if a == b => Err(Error::BothRefused(a)),
+            (a, b) => Err(Error::Verdicts {
+                fixed: a.err(),
+                reference: b.err(),
+                config: Box::new(*c),
+            }),
         }
     }
 
     /// The gaits a case runs with.
-    pub fn of(case: &crate::crosscheck::cases::Case) -> Result<Pair, String> {
+    pub fn of(case: &crate::crosscheck::cases::Case) -> Result<Pair, Error> {
         match &case.decimal {
             Some(d) => Pair::decimal(&d.config),
             None => Pair::new(case.config),

@@ -1,6 +1,7 @@
 //! The one contract of the two engines, as checks a test or a fuzz target
 //! calls: the same verdict on every configuration.
 
+use crate::crosscheck::Error;
 use gait_f64 as r;
 use gait_fixed as x;
 use r::{ConfigError, Field};
@@ -25,11 +26,15 @@ pub fn representable(c: &r::Config) -> (x::Config, Option<Field>) {
 /// differs. Where a value has no Q16.16 value, the reference must refuse
 /// it (or an earlier field) for the reason [`r::config::grid`] gives, and
 /// the fixed engine must agree on any earlier field.
-pub fn verdict(c: &r::Config) -> Result<Option<ConfigError>, String> {
+pub fn verdict(c: &r::Config) -> Result<Option<ConfigError>, Error> {
     let vr = c.validate().err();
     let (q, unrepresentable) = representable(c);
     let vx = q.validate().err();
-    let differ = || format!("fixed {vx:?}, f64 {vr:?} for {c:?}");
+    let differ = || Error::Verdicts {
+        fixed: vx,
+        reference: vr,
+        config: Box::new(*c),
+    };
     match (unrepresentable, vr) {
         (None, _) if vx == vr => Ok(vr),
         (None, _) => Err(differ()),

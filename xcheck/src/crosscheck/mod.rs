@@ -11,3 +11,58 @@ pub mod contract;
 pub mod convert;
 #[cfg(feature = "tools")]
 pub mod report;
+
+use gait_f64::{Axis, Config, ConfigError};
+use std::fmt;
+
+/// Why a cross-check could not run, or found the engines apart.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// One engine refused a configuration the other accepted, or the
+    /// configuration a case needs: which engine (`fixed`, `f64`), and why.
+    Refused {
+        /// The engine.
+        engine: &'static str,
+        /// Its verdict.
+        error: ConfigError,
+    },
+    /// Both engines refused the configuration, alike.
+    BothRefused(ConfigError),
+    /// The two engines' verdicts on a configuration differ.
+    Verdicts {
+        /// The fixed engine's.
+        fixed: Option<ConfigError>,
+        /// The reference's.
+        reference: Option<ConfigError>,
+        /// The configuration.
+        config: Box<Config>,
+    },
+    /// A command component is not finite.
+    NotFinite(Axis),
+    /// `budget.toml` is malformed or lacks a value.
+    Budget(String),
+    /// A walk the check needs went apart on a discrete decision.
+    Desync(String),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Refused { engine, error } => write!(f, "{engine}: {error}"),
+            Error::BothRefused(e) => write!(f, "both: {e}"),
+            Error::Verdicts {
+                fixed,
+                reference,
+                config,
+            } => write!(
+                f,
+                "verdicts differ: fixed {fixed:?}, f64 {reference:?} for {config:?}"
+            ),
+            Error::NotFinite(a) => write!(f, "{} is not finite", a.name()),
+            Error::Budget(m) => write!(f, "budget.toml: {m}"),
+            Error::Desync(m) => write!(f, "desynchronised: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}

@@ -8,6 +8,7 @@
 use crate::crosscheck::budget::{self, Budget, Maxima};
 use crate::crosscheck::cases::{self, Case, Measure, Rng};
 use crate::crosscheck::compare::{Errors, Quantity, LSB};
+use crate::crosscheck::Error;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -48,7 +49,7 @@ pub enum Class {
 }
 
 /// Runs `n` cases of one class.
-pub fn class(n: usize, seed: u64, which: Class, bar: &ProgressBar) -> Result<ClassFigures, String> {
+pub fn class(n: usize, seed: u64, which: Class, bar: &ProgressBar) -> Result<ClassFigures, Error> {
     let mut f = ClassFigures::default();
     for i in 0..n {
         let mut rng = Rng::new(seed + i as u64);
@@ -104,14 +105,15 @@ fn check(errors: &Errors, maxima: &Maxima) -> Vec<(Quantity, bool)> {
 
 impl Report {
     /// Runs it.
-    pub fn run(cases_per_class: usize) -> Result<Report, String> {
+    pub fn run(cases_per_class: usize) -> Result<Report, Error> {
         let budget = Budget::load()?;
         let bar = ProgressBar::new(3 * cases_per_class as u64 + 1);
-        bar.set_style(
+        // A constant template: it parses, or the bar keeps its default look.
+        if let Ok(style) =
             ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} {elapsed}")
-                .map_err(|e| e.to_string())?
-                .progress_chars("=> "),
-        );
+        {
+            bar.set_style(style.progress_chars("=> "));
+        }
         bar.set_message("drake");
         let drake = class(cases_per_class, 1_000, Class::Drake, &bar)?;
         bar.set_message("envelope");
@@ -457,7 +459,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
 /// failures, and fails if any figure is over budget or, with `targets`, if
 /// a firmware is not bit-exact.
 pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
-    let r = Report::run(cases_from_env())?;
+    let r = Report::run(cases_from_env()).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut md = r.markdown();
     let mut doc = r.json();

@@ -1,18 +1,18 @@
 //! One interface to both gait engines, in the reference's units and types,
 //! so that every tool and check drives them alike.
 
-use gait_f64::{Command, Phase, Plan, Sample};
+use gait_f64::{Command, Phase, Plan, Sample, WalkError};
 
 /// A walker of either engine, seen in f64.
 pub trait Engine {
     /// `f64` or `fixed`.
     fn name(&self) -> &'static str;
-    /// Sets the command; the engine's refusal, as text.
-    fn command(&mut self, command: Command) -> Result<(), String>;
+    /// Sets the command; the engine's refusal.
+    fn command(&mut self, command: Command) -> Result<(), WalkError>;
     /// Starts walking (or cancels a stop).
-    fn start(&mut self) -> Result<(), String>;
+    fn start(&mut self) -> Result<(), WalkError>;
     /// Asks for a stop.
-    fn stop(&mut self) -> Result<(), String>;
+    fn stop(&mut self) -> Result<(), WalkError>;
     /// One tick: the sample, and the plan made at it if any.
     fn tick(&mut self) -> (Sample, Option<Plan>);
     /// What the walker is doing.
@@ -23,14 +23,14 @@ impl Engine for gait_f64::Walker<'_> {
     fn name(&self) -> &'static str {
         "f64"
     }
-    fn command(&mut self, command: Command) -> Result<(), String> {
-        gait_f64::Walker::command(self, command).map_err(|e| e.to_string())
+    fn command(&mut self, command: Command) -> Result<(), WalkError> {
+        gait_f64::Walker::command(self, command)
     }
-    fn start(&mut self) -> Result<(), String> {
-        gait_f64::Walker::start(self).map_err(|e| e.to_string())
+    fn start(&mut self) -> Result<(), WalkError> {
+        gait_f64::Walker::start(self)
     }
-    fn stop(&mut self) -> Result<(), String> {
-        gait_f64::Walker::stop(self).map_err(|e| e.to_string())
+    fn stop(&mut self) -> Result<(), WalkError> {
+        gait_f64::Walker::stop(self)
     }
     fn tick(&mut self) -> (Sample, Option<Plan>) {
         let t = gait_f64::Walker::tick(self);
@@ -45,16 +45,15 @@ impl Engine for gait_fixed::Walker<'_> {
     fn name(&self) -> &'static str {
         "fixed"
     }
-    fn command(&mut self, command: Command) -> Result<(), String> {
-        let c = crate::crosscheck::convert::command_q(command)
-            .map_err(|a| format!("command refused: {} is not finite", a.name()))?;
-        gait_fixed::Walker::command(self, c).map_err(|e| e.to_string())
+    fn command(&mut self, command: Command) -> Result<(), WalkError> {
+        let c = crate::crosscheck::convert::command_q(command).map_err(WalkError::NotFinite)?;
+        gait_fixed::Walker::command(self, c)
     }
-    fn start(&mut self) -> Result<(), String> {
-        gait_fixed::Walker::start(self).map_err(|e| e.to_string())
+    fn start(&mut self) -> Result<(), WalkError> {
+        gait_fixed::Walker::start(self)
     }
-    fn stop(&mut self) -> Result<(), String> {
-        gait_fixed::Walker::stop(self).map_err(|e| e.to_string())
+    fn stop(&mut self) -> Result<(), WalkError> {
+        gait_fixed::Walker::stop(self)
     }
     fn tick(&mut self) -> (Sample, Option<Plan>) {
         let t = gait_fixed::Walker::tick(self);

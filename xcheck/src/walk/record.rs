@@ -56,10 +56,12 @@ pub fn run(
                 "the walk runs over {MAX_CYCLES} cycles, its stops included"
             ))
         };
-        engine.command(seg.command).map_err(err)?;
+        engine
+            .command(seg.command)
+            .map_err(|e| err(e.to_string()))?;
         match seg.action {
-            Action::Start => engine.start().map_err(err)?,
-            Action::Stop => engine.stop().map_err(err)?,
+            Action::Start => engine.start().map_err(|e| err(e.to_string()))?,
+            Action::Stop => engine.stop().map_err(|e| err(e.to_string()))?,
             Action::Walk => {}
         }
         match seg.action {
