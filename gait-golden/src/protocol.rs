@@ -33,6 +33,23 @@ pub const COMMENT: char = '#';
 /// The last line of a replay.
 pub const END: &str = "# end\n";
 
+/// What a [`COUNTS`] line counts: its second word.
+pub mod counts {
+    /// `C sizes WALKER GAIT`: the bytes of a `Walker` and a `Gait`.
+    pub const SIZES: &str = "sizes";
+    /// `C calibrate TICKS INSTRUCTIONS`: SysTick ticks of a loop of known
+    /// length (Cortex-M).
+    pub const CALIBRATE: &str = "calibrate";
+    /// `C plan N`: one plan (Cortex-M, SysTick ticks).
+    pub const PLAN: &str = "plan";
+    /// `C tick N`: one tick that does not plan.
+    pub const TICK: &str = "tick";
+    /// `C planning-tick N`: one whole tick that plans.
+    pub const PLANNING_TICK: &str = "planning-tick";
+    /// `C end`: the last count.
+    pub const END: &str = "end";
+}
+
 /// The tags of gait-fixed's replay, comments included.
 pub const FIXED_LINES: [char; 4] = [COMMENT, PLAN, SAMPLE, REFUSED];
 /// The tags of gait-f64's replay, comments included.

@@ -496,7 +496,12 @@ fn split(text: &str, tags: &[char]) -> (String, (u64, u64)) {
     let mut kept = String::new();
     let mut sizes = (0, 0);
     for l in text.lines() {
-        if let Some(rest) = l.strip_prefix("C sizes ") {
+        let sizes_line = l
+            .strip_prefix(COUNTS)
+            .and_then(|r| r.strip_prefix(' '))
+            .and_then(|r| r.strip_prefix(gait_golden::protocol::counts::SIZES))
+            .and_then(|r| r.strip_prefix(' '));
+        if let Some(rest) = sizes_line {
             let v: Vec<u64> = rest.split(' ').filter_map(|x| x.parse().ok()).collect();
             if let [w, g] = v[..] {
                 sizes = (w, g);

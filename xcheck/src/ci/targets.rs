@@ -3,6 +3,7 @@
 //! compare what they print with the committed golden vectors, byte for
 //! byte; check the ELF for soft-float routines.
 
+use gait_golden::protocol::{counts, COUNTS};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -219,13 +220,16 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
     for l in text.lines() {
         let f: Vec<&str> = l.split(' ').collect();
         let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
-        match (f.first().copied(), f.get(1).copied()) {
-            (Some("C"), Some("calibrate")) => calibration = (num(2), num(3).max(1)),
-            (Some("C"), Some("sizes")) => on_chip = (num(2), num(3)),
-            (Some("C"), Some("plan")) => plans.push(num(2)),
-            (Some("C"), Some("tick")) => ticks.push(num(2)),
-            (Some("C"), Some("planning-tick")) => planning.push(num(2)),
-            (Some("C"), _) => {}
+        let counted = f
+            .first()
+            .is_some_and(|t| t.len() == 1 && t.starts_with(COUNTS));
+        match (counted, f.get(1).copied()) {
+            (true, Some(counts::CALIBRATE)) => calibration = (num(2), num(3).max(1)),
+            (true, Some(counts::SIZES)) => on_chip = (num(2), num(3)),
+            (true, Some(counts::PLAN)) => plans.push(num(2)),
+            (true, Some(counts::TICK)) => ticks.push(num(2)),
+            (true, Some(counts::PLANNING_TICK)) => planning.push(num(2)),
+            (true, _) => {}
             _ => {
                 got.push_str(l);
                 got.push('\n');

@@ -81,7 +81,9 @@ pub fn halt() -> ! {
 
 /// Writes `C sizes WALKER GAIT` (bytes on the chip).
 pub fn sizes(out: &mut Uart, walker: usize, gait: usize) -> fmt::Result {
-    out.write_str("C sizes")?;
+    out.write_char(gait_golden::protocol::COUNTS)?;
+    out.write_char(' ')?;
+    out.write_str(gait_golden::protocol::counts::SIZES)?;
     for v in [walker, gait] {
         out.write_char(' ')?;
         let mut digits = [0u8; 5];

@@ -5,6 +5,7 @@
 
 use core::fmt::{self, Write};
 use cortex_m_rt::entry;
+use gait_golden::protocol::counts;
 use gait_target_cortex_m::{exit, Host};
 
 #[entry]
@@ -60,14 +61,10 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     let t = cortex_m::peripheral::SYST::get_current();
     spin(4000);
     let b = elapsed(t);
-    line(host, "calibrate", b.wrapping_sub(a), Some(4000))?;
+    line(host, counts::CALIBRATE, &[b.wrapping_sub(a), 4000])?;
     let walker = core::mem::size_of::<gait_fixed::Walker>() as u32;
-    line(
-        host,
-        "sizes",
-        walker,
-        Some(core::mem::size_of::<gait_fixed::Gait>() as u32),
-    )?;
+    let gait_bytes = core::mem::size_of::<gait_fixed::Gait>() as u32;
+    line(host, counts::SIZES, &[walker, gait_bytes])?;
     for s in &gait_golden::SCENARIOS {
         let mut w = gait_fixed::Walker::new(gait);
         for seg in s.segments {
@@ -86,27 +83,28 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
                     let p = gait_fixed::plan_cycle(gait, &from, target, stopping);
                     let n = elapsed(t);
                     core::hint::black_box(p);
-                    line(host, "plan", n, None)?;
+                    line(host, counts::PLAN, &[n])?;
                 }
                 let t = cortex_m::peripheral::SYST::get_current();
                 let out = w.tick();
                 let n = elapsed(t);
                 core::hint::black_box(out);
                 if planning.is_none() {
-                    line(host, "tick", n, None)?;
+                    line(host, counts::TICK, &[n])?;
                 } else {
-                    line(host, "planning-tick", n, None)?;
+                    line(host, counts::PLANNING_TICK, &[n])?;
                 }
             }
         }
     }
-    host.write_str("C end\n")
+    line(host, counts::END, &[])
 }
 
-fn line(host: &mut Host, what: &str, n: u32, extra: Option<u32>) -> fmt::Result {
-    host.write_str("C ")?;
+fn line(host: &mut Host, what: &str, numbers: &[u32]) -> fmt::Result {
+    host.write_char(gait_golden::protocol::COUNTS)?;
+    host.write_char(' ')?;
     host.write_str(what)?;
-    for v in core::iter::once(n).chain(extra) {
+    for &v in numbers {
         host.write_char(' ')?;
         let mut buf = [0u8; 10];
         let mut i = buf.len();
