@@ -2,7 +2,8 @@
 //! ([`cases`]), compared per cycle and free-running ([`compare`], exact
 //! conversions in [`convert`]), held to `budget.toml` ([`budget`]) and
 //! written up by [`report`]; [`contract`] holds the two engines to one
-//! verdict on every configuration.
+//! verdict on every configuration; [`walkable`] measures a walk's ZMP
+//! margin and foot gaps with geometry of its own.
 
 pub mod budget;
 pub mod cases;
@@ -11,6 +12,7 @@ pub mod contract;
 pub mod convert;
 #[cfg(feature = "tools")]
 pub mod report;
+pub mod walkable;
 
 use gait_f64::{Axis, Config, ConfigError};
 use std::fmt;

@@ -4,7 +4,7 @@ use crate::walk::record::Record;
 use std::io;
 
 /// Header of `samples.csv`.
-pub const SAMPLES_HEADER: &str = "t,phase,support,com_x,com_y,com_vx,com_vy,yaw,zmp_x,zmp_y,left_x,left_y,left_z,left_yaw,right_x,right_y,right_z,right_yaw";
+pub const SAMPLES_HEADER: &str = "t,phase,support,com_x,com_y,com_vx,com_vy,yaw,zmp_x,zmp_y,left_x,left_y,left_z,left_yaw,right_x,right_y,right_z,right_yaw,zmp_real_x,zmp_real_y,zmp_margin,foot_gap";
 /// Header of `footsteps.csv`.
 pub const FOOTSTEPS_HEADER: &str = "cycle,foot,t_land,x,y,yaw";
 /// Header of `cycles.csv`.
@@ -52,6 +52,10 @@ pub fn csv_files(rec: &Record) -> io::Result<Vec<(&'static str, Vec<u8>)>> {
             s.right.z,
             s.right.yaw,
         ] {
+            row.push(num(v));
+        }
+        let m = rec.walkability(s);
+        for v in [m.zmp_real.x, m.zmp_real.y, m.zmp_margin, m.foot_gap] {
             row.push(num(v));
         }
         w.write_record(&row)?;

@@ -15,9 +15,16 @@ pub struct Record {
     pub tick: f64,
     /// Cycle time (s).
     pub cycle_time: f64,
+    /// Foot length and width (m).
+    pub foot: (f64, f64),
 }
 
 impl Record {
+    /// What sample `s` says about walkability.
+    pub fn walkability(&self, s: &gait_f64::Sample) -> crate::crosscheck::walkable::Measures {
+        crate::crosscheck::walkable::measure(s, self.foot.0, self.foot.1)
+    }
+
     /// Time of a tick index (s).
     pub fn time(&self, tick: u32) -> f64 {
         f64::from(tick) * self.tick
@@ -37,6 +44,7 @@ pub fn run(
     let mut rec = Record {
         tick: gait.tick(),
         cycle_time: gait.config().cycle_time,
+        foot: (gait.config().foot_length, gait.config().foot_width),
         ..Record::default()
     };
     let tick = |engine: &mut dyn Engine, rec: &mut Record| {

@@ -27,6 +27,15 @@ pub struct Summary {
     pub max_zmp_excursion: f64,
     /// Time spent walking (not standing) (s).
     pub moving: f64,
+    /// The smallest margin of the point-mass ZMP inside the support
+    /// polygon, and the time it happened (m, s; negative: outside).
+    pub worst_zmp_margin: (f64, f64),
+    /// The smallest gap between the footprints with both feet down, and
+    /// when (m, s; negative: overlapping).
+    pub smallest_foot_gap: (f64, f64),
+    /// The smallest gap between the footprints while a foot swings, and
+    /// when (m, s; negative: overlapping).
+    pub smallest_swing_gap: (f64, f64),
 }
 
 impl Summary {
@@ -50,7 +59,22 @@ impl Summary {
         let mut farthest: f64 = 0.0;
         let mut excursion: f64 = 0.0;
         let mut moving = 0usize;
+        let lowest = (f64::INFINITY, 0.0);
+        let (mut zmp, mut gap, mut swing) = (lowest, lowest, lowest);
+        let lower = |worst: &mut (f64, f64), v: f64, t: f64| {
+            if v < worst.0 {
+                *worst = (v, t);
+            }
+        };
         for s in &rec.samples {
+            let m = rec.walkability(s);
+            let t = rec.time(s.tick);
+            lower(&mut zmp, m.zmp_margin, t);
+            if m.both_down {
+                lower(&mut gap, m.foot_gap, t);
+            } else {
+                lower(&mut swing, m.foot_gap, t);
+            }
             farthest = farthest.max((s.com.position - origin).norm());
             let stance = match s.support {
                 Support::Left => Some(s.left.position),
@@ -77,6 +101,9 @@ impl Summary {
             limits,
             max_zmp_excursion: excursion,
             moving: moving as f64 * rec.tick,
+            worst_zmp_margin: zmp,
+            smallest_foot_gap: gap,
+            smallest_swing_gap: swing,
         }
     }
 }
@@ -115,10 +142,28 @@ impl fmt::Display for Summary {
                 acted.join(", ")
             }
         )?;
-        write!(
+        writeln!(
             f,
             "max ZMP       {:.1} mm from the stance foot centre (point-mass omega)",
             self.max_zmp_excursion * 1000.0
+        )?;
+        let mm = |(v, t): (f64, f64)| {
+            if v.is_finite() {
+                format!("{:.1} mm at {t:.3} s", v * 1000.0)
+            } else {
+                "none".into()
+            }
+        };
+        writeln!(
+            f,
+            "ZMP margin    {} (smallest; negative: outside the support polygon)",
+            mm(self.worst_zmp_margin)
+        )?;
+        write!(
+            f,
+            "foot gap      {} with both feet down, {} while one swings (smallest)",
+            mm(self.smallest_foot_gap),
+            mm(self.smallest_swing_gap)
         )
     }
 }
