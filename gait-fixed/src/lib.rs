@@ -84,6 +84,8 @@ extern crate std;
 pub mod command;
 #[doc(hidden)]
 pub mod config;
+#[doc(hidden)]
+pub mod count;
 mod derive;
 #[doc(hidden)]
 pub mod end_velocity;

@@ -17,6 +17,7 @@
 /// `acc + a * b`, wrapping (never reached; see the module's bound).
 #[inline(always)]
 pub fn mac(acc: i64, a: i32, b: i32) -> i64 {
+    crate::count::product();
     imp::mac(acc, a, b)
 }
 

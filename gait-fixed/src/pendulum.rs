@@ -54,6 +54,7 @@ fn axis(
     let n = usize::from(g.ticks_per_step);
     let off = sub(x0, l);
     if j <= n {
+        crate::count::table_reads(4);
         let x = Acc::ZERO
             .mul(off, t.cosh[j])
             .mul(v0, t.sinh_over_omega[j])
@@ -65,6 +66,7 @@ fn axis(
         (add(l, x), v)
     } else {
         let i = j - n;
+        crate::count::table_reads(6);
         let step = sub(l, r);
         let x = Acc::ZERO
             .mul(step, t.cosh[i])

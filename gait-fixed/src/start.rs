@@ -32,6 +32,7 @@ pub struct Lateral {
 pub fn lateral(g: &Gait, j: u16) -> Lateral {
     let t = &g.tables;
     let j = usize::from(j.min(g.ticks_per_cycle()));
+    crate::count::table_reads(3);
     let (y, zmp) = (t.start_y[j], t.start_zmp[j]);
     Lateral {
         offset: y,
@@ -50,5 +51,6 @@ pub fn left_swing(g: &Gait, j: u16) -> Option<(I16F16, I16F16)> {
         return None;
     }
     let k = usize::from((2 * j.min(2 * n)).saturating_sub(3 * n).min(n));
+    crate::count::table_reads(2);
     Some((g.tables.blend[k], g.tables.height[k]))
 }

@@ -144,6 +144,7 @@ impl Angle {
 
     /// (sin, cos) in Q2.30.
     pub fn sin_cos(self) -> (I2F30, I2F30) {
+        crate::count::sin_cos();
         let quadrant = self.0 >> 30;
         // The fraction of a quarter turn, [0, 2^30).
         let (s, c) = sin_cos_quarter(self.0 & ((1 << 30) - 1));

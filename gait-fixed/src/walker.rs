@@ -434,6 +434,7 @@ impl<'g> Walker<'g> {
         let p = self.current();
         let first_half = self.step < n;
         let i = usize::from(if first_half { self.step } else { self.step - n });
+        crate::count::table_reads(2);
         let (b, z) = (g.tables.blend[i], g.tables.height[i]);
         let com = pendulum::at(g, self.step, &p.start, &p.left.position, &p.right.position);
         let stance = if first_half { &p.left } else { &p.right };

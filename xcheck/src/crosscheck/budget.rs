@@ -29,6 +29,41 @@ pub struct Drift {
     pub max_m: f64,
 }
 
+/// The most one call may cost (`gait_fixed::count`).
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Counted {
+    /// Exact 32x32->64 products.
+    pub products: u32,
+    /// Reads of the per-tick tables.
+    pub table_reads: u32,
+    /// Sine/cosine pairs.
+    pub sin_cos: u32,
+}
+
+impl Counted {
+    /// As the engine's counts.
+    pub fn counts(&self) -> gait_fixed::count::Counts {
+        gait_fixed::count::Counts {
+            products: self.products,
+            table_reads: self.table_reads,
+            sin_cos: self.sin_cos,
+        }
+    }
+}
+
+/// The cost maxima of gait-fixed, for every input.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cost {
+    /// `plan_cycle`.
+    pub plan: Counted,
+    /// A tick that does not plan.
+    pub tick: Counted,
+    /// A whole tick that plans.
+    pub planning_tick: Counted,
+}
+
 /// The whole budget.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -41,6 +76,8 @@ pub struct Budget {
     pub validated: Class,
     /// The long-walk drift.
     pub drift: Drift,
+    /// What a plan and a tick may cost.
+    pub cost: Cost,
 }
 
 /// The committed budget file.

@@ -625,6 +625,18 @@ pub fn decimal_case(rng: &mut Rng, len: usize, max_ticks: u16) -> Result<Case, E
 /// A random command sequence of `len` steps: commands up to twice the
 /// limits, starts and stops at random ticks (mid-start and mid-stop too).
 pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> Vec<Segment> {
+    steps_beyond(rng, config, len, max_ticks, 2.0)
+}
+
+/// [`steps`] with commands up to `factor` times the limits, each
+/// component's sign drawn afresh every step.
+pub fn steps_beyond(
+    rng: &mut Rng,
+    config: &x::Config,
+    len: usize,
+    max_ticks: u16,
+    factor: f64,
+) -> Vec<Segment> {
     let f = |v: I16F16| convert::f(v);
     let mut out = vec![Segment {
         action: Action::Start,
@@ -637,7 +649,7 @@ pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> V
             1 => Action::Start,
             _ => Action::Walk,
         };
-        let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-2.0 * m, 2.0 * m)).to_bits();
+        let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-factor * m, factor * m)).to_bits();
         let command = [
             c(rng, f(config.max_forward)),
             c(rng, f(config.max_side)),

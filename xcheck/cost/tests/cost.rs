@@ -1,0 +1,95 @@
+//! Every plan and tick of gait-fixed within the cost maxima of
+//! `xcheck/budget.toml` (`[cost]`, which says how each is derived from the
+//! code), over random command sequences (commands up to ten times the
+//! limits with their signs flipping, starts and stops at every phase) on
+//! the Drake robot and on configurations from all that validation
+//! accepts. `GAIT_PROPTEST_CASES` cases (default 48) of each.
+
+use gait_fixed::count::Counts;
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngSeed};
+use xcheck::crosscheck::budget::Budget;
+use xcheck::crosscheck::cases::{self, Case, Rng};
+
+fn config() -> Config {
+    let cases = std::env::var("GAIT_PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(48);
+    Config {
+        cases,
+        rng_seed: RngSeed::Fixed(20_261_216),
+        ..Config::default()
+    }
+}
+
+fn within(what: &str, got: Counts, max: Counts) -> Result<(), TestCaseError> {
+    prop_assert!(
+        got.products <= max.products
+            && got.table_reads <= max.table_reads
+            && got.sin_cos <= max.sin_cos,
+        "{what}: {got:?} over the budget's {max:?}"
+    );
+    Ok(())
+}
+
+fn check(case: &Case) -> Result<(), TestCaseError> {
+    let b = Budget::load().unwrap().cost;
+    let cost = xcheck_cost::walk(case).unwrap();
+    within("plan", cost.plan.counts, b.plan.counts())?;
+    within("tick", cost.tick.counts, b.tick.counts())?;
+    within(
+        "planning tick",
+        cost.planning_tick.counts,
+        b.planning_tick.counts(),
+    )?;
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn drake_plans_and_ticks_within_the_cost_maxima(seed in any::<u64>(), far in 1u32..=10) {
+        let config = gait_fixed::Config::drake();
+        let mut rng = Rng::new(seed);
+        let steps = cases::steps_beyond(&mut rng, &config, 16, 60, f64::from(far));
+        check(&Case { config, steps, decimal: None })?;
+    }
+
+    #[test]
+    fn validated_plans_and_ticks_within_the_cost_maxima(seed in any::<u64>(), far in 1u32..=10) {
+        let mut rng = Rng::new(seed);
+        let config = cases::config_validated(&mut rng);
+        let steps = cases::steps_beyond(&mut rng, &config, 16, 60, f64::from(far));
+        check(&Case { config, steps, decimal: None })?;
+    }
+}
+
+/// The walks that reach each maximum (the first to, among 40,000 random
+/// walks drawn as here):
+/// each maximum is reached exactly, so a product added on the longest
+/// path fails here (and a product taken off it says the maxima can come
+/// down), whatever the random cases above happen to draw.
+#[test]
+fn the_longest_paths_reach_the_maxima_exactly() {
+    let b = Budget::load().unwrap().cost;
+    let walk = |k: u64| {
+        let mut rng = Rng::new(k.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let config = if k.is_multiple_of(3) {
+            gait_fixed::Config::drake()
+        } else {
+            cases::config_validated(&mut rng)
+        };
+        let steps = cases::steps_beyond(&mut rng, &config, 16, 60, 1.0 + (k % 10) as f64);
+        xcheck_cost::walk(&Case {
+            config,
+            steps,
+            decimal: None,
+        })
+        .unwrap()
+    };
+    assert_eq!(walk(12).plan.counts, b.plan.counts());
+    assert_eq!(walk(0).tick.counts, b.tick.counts());
+    assert_eq!(walk(12).planning_tick.counts, b.planning_tick.counts());
+}
