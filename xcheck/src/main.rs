@@ -35,6 +35,10 @@ enum Cmd {
         /// they need).
         #[arg(long)]
         targets: bool,
+        /// Write this run's figures into xcheck/baseline.json instead of
+        /// failing on a regression (for a change that means it).
+        #[arg(long)]
+        update_baseline: bool,
     },
     /// Run every cargo-fuzz target for a bounded time.
     Fuzz {
@@ -75,7 +79,11 @@ fn main() -> ExitCode {
         } => xcheck::walk::walk(scenario, engine, &out)
             .map_err(|e| e.to_string())
             .and_then(|(_, text)| print(&text)),
-        Cmd::Report { out, targets } => xcheck::crosscheck::report::command(&out, targets),
+        Cmd::Report {
+            out,
+            targets,
+            update_baseline,
+        } => xcheck::crosscheck::report::command(&out, targets, update_baseline),
         Cmd::Fuzz { seconds } => {
             xcheck::ci::fuzz::command(seconds.unwrap_or_else(xcheck::ci::fuzz::seconds_from_env))
         }

@@ -121,7 +121,7 @@ fn fuzz() -> Result<(), String> {
 }
 
 fn report() -> Result<(), String> {
-    crate::crosscheck::report::command(std::path::Path::new("target/xcheck"), true)
+    crate::crosscheck::report::command(std::path::Path::new("target/xcheck"), true, false)
 }
 
 /// Runs every step.

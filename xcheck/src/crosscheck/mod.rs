@@ -5,6 +5,8 @@
 //! verdict on every configuration; [`walkable`] measures a walk's ZMP
 //! margin and foot gaps with geometry of its own.
 
+#[cfg(feature = "tools")]
+pub mod baseline;
 pub mod budget;
 pub mod cases;
 pub mod compare;

@@ -456,9 +456,12 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
 }
 
 /// The `report` command: writes both files into `dir`, prints the table's
-/// failures, and fails if any figure is over budget or, with `targets`, if
-/// a firmware is not bit-exact.
-pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
+/// failures, and fails if any figure is over budget or regressed against
+/// `xcheck/baseline.json` ([`crate::crosscheck::baseline`]; with
+/// `update_baseline` the file takes this run's figures instead) or, with
+/// `targets`, if a firmware is not bit-exact. With `GITHUB_STEP_SUMMARY`
+/// set, the Markdown report is appended to that file too.
+pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), String> {
     let r = Report::run(cases_from_env()).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut md = r.markdown();
@@ -509,7 +512,37 @@ pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
             doc["fuzz"] = v;
         }
     }
+    let baseline_path = crate::crosscheck::baseline::path();
+    let old: Value = std::fs::read_to_string(&baseline_path)
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or(Value::Null);
+    let rows = crate::crosscheck::baseline::compare(&doc, &old);
+    md.push_str(&crate::crosscheck::baseline::markdown(&rows));
+    let regressions: Vec<&crate::crosscheck::baseline::Row> =
+        rows.iter().filter(|r| r.regressed()).collect();
+    if update_baseline {
+        let new = crate::crosscheck::baseline::updated(&doc, &old);
+        let text = serde_json::to_string_pretty(&new).map_err(|e| e.to_string())? + "\n";
+        std::fs::write(&baseline_path, text)
+            .map_err(|e| format!("{}: {e}", baseline_path.display()))?;
+        println!("report: wrote {}", baseline_path.display());
+    }
     std::fs::write(dir.join("report.md"), &md).map_err(|e| e.to_string())?;
+    if let Some(summary) = std::env::var_os("GITHUB_STEP_SUMMARY") {
+        use std::io::Write as _;
+        let appended = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&summary)
+            .and_then(|mut f| f.write_all(md.as_bytes()));
+        if let Err(e) = appended {
+            return Err(format!(
+                "GITHUB_STEP_SUMMARY {}: {e}",
+                summary.to_string_lossy()
+            ));
+        }
+    }
     let json = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
     std::fs::write(dir.join("report.json"), json).map_err(|e| e.to_string())?;
     for line in md
@@ -524,8 +557,24 @@ pub fn command(dir: &Path, targets: bool) -> Result<(), String> {
             "report: a firmware differs from the golden vectors (or the AVR reference from the host), links float routines, or reads stack arguments on the ATmega2560".into(),
         );
     }
+    if !regressions.is_empty() && !update_baseline {
+        for r in &regressions {
+            println!(
+                "report: {} regressed: {:.6} against {:.6} ({:+.2} %, {:.0} % allowed)",
+                r.key,
+                r.now,
+                r.baseline.unwrap_or(0.0),
+                100.0 * r.change().unwrap_or(0.0),
+                100.0 * r.kind.allowed()
+            );
+        }
+        return Err(format!(
+            "report: {} figure(s) regressed against xcheck/baseline.json (see report.md; a change that means it updates the baseline with --update-baseline)",
+            regressions.len()
+        ));
+    }
     if r.passes() {
-        println!("report: every figure within budget");
+        println!("report: every figure within budget and baseline");
         Ok(())
     } else {
         Err("report: figures over budget (see report.md)".into())
