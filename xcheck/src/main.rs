@@ -83,12 +83,14 @@ fn main() -> ExitCode {
             out,
             targets,
             update_baseline,
-        } => xcheck::crosscheck::report::command(&out, targets, update_baseline),
+        } => xcheck::crosscheck::report::command(&out, targets, update_baseline)
+            .map_err(|e| e.to_string()),
         Cmd::Fuzz { seconds } => {
             xcheck::ci::fuzz::command(seconds.unwrap_or_else(xcheck::ci::fuzz::seconds_from_env))
+                .map_err(|e| e.to_string())
         }
-        Cmd::Profile { rows } => xcheck::ci::avr::profile_command(rows),
-        Cmd::Ci => xcheck::ci::run(),
+        Cmd::Profile { rows } => xcheck::ci::avr::profile_command(rows).map_err(|e| e.to_string()),
+        Cmd::Ci => xcheck::ci::run().map_err(|e| e.to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -17,6 +17,7 @@
 //! reference's output is checked bit for bit against the host's.
 
 use crate::ci::targets::Spread;
+use crate::ci::Error;
 use gait_golden::protocol::{COUNTS, FIXED_LINES, PRODUCT, REFERENCE_LINES};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -93,14 +94,14 @@ pub struct Cycles {
 
 impl Cycles {
     /// Reads the runner's marker log (`<value> <cycle>` per line).
-    pub fn parse(log: &str) -> Result<Cycles, String> {
+    pub fn parse(log: &str) -> Result<Cycles, Error> {
         let mut c = Cycles::default();
         let (mut open, mut empty) = (None::<(u64, u64)>, None::<u64>);
         let mut spans = Vec::new();
         for line in log.lines() {
             let mut f = line.split_whitespace().map(str::parse::<u64>);
             let (Some(Ok(v)), Some(Ok(at))) = (f.next(), f.next()) else {
-                return Err(format!("marker log: bad line {line:?}"));
+                return Err(Error::Parse(format!("marker log: bad line {line:?}")));
             };
             match (v, open) {
                 (
@@ -130,10 +131,14 @@ impl Cycles {
                     }
                     open = None;
                 }
-                _ => return Err(format!("marker log: {v} at cycle {at} out of order")),
+                _ => {
+                    return Err(Error::Parse(format!(
+                        "marker log: {v} at cycle {at} out of order"
+                    )))
+                }
             }
         }
-        let overhead = empty.ok_or("marker log: no empty span")?;
+        let overhead = empty.ok_or(Error::Parse("marker log: no empty span".into()))?;
         for (v, n) in spans {
             let n = n.saturating_sub(overhead);
             match v {
@@ -325,15 +330,17 @@ fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("targets/avr")
 }
 
-fn run(cmd: &mut Command) -> Result<std::process::Output, String> {
-    cmd.output()
-        .map_err(|e| format!("{:?}: {e}", cmd.get_program()))
+fn run(cmd: &mut Command) -> Result<std::process::Output, Error> {
+    cmd.output().map_err(|e| Error::Run {
+        program: cmd.get_program().to_string_lossy().into_owned(),
+        reason: e.to_string(),
+    })
 }
 
 /// Builds firmware `bin` (`src/bin/<bin>.rs`) for `cpu`; each chip has
 /// its own target directory (and the f64 peer, with its feature, another);
 /// returns the ELF.
-fn build(cpu: &str, bin: &str) -> Result<PathBuf, String> {
+fn build(cpu: &str, bin: &str) -> Result<PathBuf, Error> {
     let peer = bin == "f64";
     let name = if peer {
         format!("{cpu}-f64")
@@ -356,38 +363,39 @@ fn build(cpu: &str, bin: &str) -> Result<PathBuf, String> {
         .arg(format!("build.rustflags=[\"-C\", \"target-cpu={cpu}\"]"));
     let out = run(&mut cmd)?;
     if !out.status.success() {
-        return Err(format!(
-            "avr {name} {bin}: build failed\n{}",
-            String::from_utf8_lossy(&out.stderr)
-        ));
+        return Err(Error::Build {
+            what: format!("avr {name} {bin}"),
+            output: String::from_utf8_lossy(&out.stderr).into_owned(),
+        });
     }
     Ok(target_dir.join(format!("avr-none/release/{bin}.elf")))
 }
 
 /// Builds runner.c against Debian's libsimavr (once per change).
-fn runner() -> Result<PathBuf, String> {
+fn runner() -> Result<PathBuf, Error> {
     let src = dir().join("runner.c");
     let bin = dir().join("target/avr-runner");
     let fresh = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
     if fresh(&bin).is_none() || fresh(&bin) < fresh(&src) {
-        std::fs::create_dir_all(dir().join("target")).map_err(|e| e.to_string())?;
+        std::fs::create_dir_all(dir().join("target"))
+            .map_err(|e| Error::io(dir().join("target"), e))?;
         let out = run(Command::new("gcc")
             .args(["-O2", "-Wall", "-o"])
             .arg(&bin)
             .arg(&src)
             .args(["-I/usr/include/simavr", "-l:libsimavr.so.2"]))?;
         if !out.status.success() {
-            return Err(format!(
-                "runner.c: {}",
-                String::from_utf8_lossy(&out.stderr)
-            ));
+            return Err(Error::Build {
+                what: "runner.c".into(),
+                output: String::from_utf8_lossy(&out.stderr).into_owned(),
+            });
         }
     }
     Ok(bin)
 }
 
 /// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers).
-fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
+fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
     let log = elf.with_extension("markers.txt");
     let out = run(Command::new("timeout")
         .arg("900")
@@ -396,12 +404,10 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
         .arg(&log)
         .arg(mcu))?;
     if !out.status.success() {
-        return Err(format!(
-            "simavr {mcu} {}: {}\n{}",
-            elf.display(),
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
-        ));
+        return Err(Error::Run {
+            program: format!("simavr {mcu} {}", elf.display()),
+            reason: format!("{}\n{}", out.status, String::from_utf8_lossy(&out.stderr)),
+        });
     }
     let text: String = String::from_utf8_lossy(&out.stdout)
         .lines()
@@ -412,7 +418,7 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
         })
         .flat_map(|l| [l, "\n"])
         .collect();
-    let markers = std::fs::read_to_string(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+    let markers = std::fs::read_to_string(&log).map_err(|e| Error::io(&log, e))?;
     Ok((text, Cycles::parse(&markers)?))
 }
 
@@ -420,7 +426,7 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), String> {
 /// ATmega2560 firmware, largest first: `(function, [plan, tick, planning
 /// tick] cycles)`, from runner.c's per-address counts and the ELF's
 /// symbols (`avr-nm`).
-pub fn profile() -> Result<Vec<(String, [u64; 3])>, String> {
+pub fn profile() -> Result<Vec<(String, [u64; 3])>, Error> {
     let elf = build(CHIP, "golden")?;
     let path = elf.with_extension("profile.txt");
     let out = run(Command::new(runner()?)
@@ -429,7 +435,10 @@ pub fn profile() -> Result<Vec<(String, [u64; 3])>, String> {
         .arg(elf.with_extension("markers.txt"))
         .arg(CHIP))?;
     if !out.status.success() {
-        return Err(format!("simavr: {}", out.status));
+        return Err(Error::Run {
+            program: "simavr".into(),
+            reason: out.status.to_string(),
+        });
     }
     let nm = run(Command::new("avr-nm").args(["-C", "-S"]).arg(&elf))?;
     let mut symbols: Vec<(u64, u64, String)> = String::from_utf8_lossy(&nm.stdout)
@@ -444,7 +453,7 @@ pub fn profile() -> Result<Vec<(String, [u64; 3])>, String> {
         })
         .collect();
     symbols.sort();
-    let counts = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let counts = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
     let mut per: std::collections::BTreeMap<String, [u64; 3]> = Default::default();
     for line in counts.lines() {
         let mut f = line.split(' ');
@@ -473,7 +482,7 @@ pub fn profile() -> Result<Vec<(String, [u64; 3])>, String> {
 /// The `profile` command: prints the functions that take the most cycles
 /// in plans (`plan_cycle` alone), ticks that do not plan and whole ticks
 /// that plan, with their share.
-pub fn profile_command(rows: usize) -> Result<(), String> {
+pub fn profile_command(rows: usize) -> Result<(), Error> {
     let v = profile()?;
     for (k, label) in ["plans", "ticks", "planning ticks"].iter().enumerate() {
         let total: u64 = v.iter().map(|r| r.1[k]).sum();
@@ -515,7 +524,7 @@ fn split(text: &str, tags: &[char]) -> (String, (u64, u64)) {
 }
 
 /// The reference's lines as the host computes them.
-fn reference_expected() -> Result<String, String> {
+fn reference_expected() -> Result<String, Error> {
     struct S(String);
     impl core::fmt::Write for S {
         fn write_str(&mut self, s: &str) -> core::fmt::Result {
@@ -523,11 +532,16 @@ fn reference_expected() -> Result<String, String> {
             Ok(())
         }
     }
-    let gait = gait_golden::reference::gait().map_err(|e| format!("{e:?}"))?;
+    let gait = gait_golden::reference::gait().map_err(|e| {
+        Error::Check(format!(
+            "the reference refuses the golden configuration: {e}"
+        ))
+    })?;
     let mut out = S(String::new());
     for s in &gait_golden::SCENARIOS {
-        gait_golden::protocol::scenario_line(&mut out, s.name).map_err(|e| e.to_string())?;
-        gait_golden::reference::replay(&gait, s, &mut out).map_err(|e| e.to_string())?;
+        gait_golden::protocol::scenario_line(&mut out, s.name)
+            .and_then(|()| gait_golden::reference::replay(&gait, s, &mut out))
+            .map_err(|e| Error::Parse(e.to_string()))?;
     }
     out.0.push_str(gait_golden::protocol::END);
     Ok(out.0)
@@ -653,7 +667,7 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
 
 /// Builds and runs everything: the golden run on the ATmega2560 (with its
 /// baseline for sizes) and both engines on the ATmega1280.
-pub fn all() -> Result<Outcome, String> {
+pub fn all() -> Result<Outcome, Error> {
     let (want, vectors) = crate::ci::targets::expected()?;
     let fixed = build(CHIP, "golden")?;
     let baseline = build(CHIP, "baseline")?;

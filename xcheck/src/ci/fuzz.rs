@@ -7,16 +7,17 @@
 //!
 //! A long campaign: `cd fuzz && cargo +nightly fuzz run <target> -- -max_total_time=36000 -jobs=2`.
 
+use crate::ci::Error;
 use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// The targets: one per file in `fuzz/fuzz_targets/`, in name order (the
 /// ClusterFuzzLite build, `.clusterfuzzlite/build.sh`, builds the same).
-pub fn targets() -> Result<Vec<String>, String> {
+pub fn targets() -> Result<Vec<String>, Error> {
     let dir = fuzz_dir().join("fuzz_targets");
     let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .map_err(|e| Error::io(&dir, e))?
         .filter_map(|e| {
             let p = e.ok()?.path();
             (p.extension()? == "rs").then(|| p.file_stem()?.to_str().map(String::from))?
@@ -35,7 +36,7 @@ fn ok(cmd: &mut Command) -> bool {
 }
 
 /// Installs cargo-fuzz when missing.
-pub fn ensure_cargo_fuzz() -> Result<(), String> {
+pub fn ensure_cargo_fuzz() -> Result<(), Error> {
     if Command::new("cargo")
         .args(["fuzz", "--version"])
         .output()
@@ -48,13 +49,13 @@ pub fn ensure_cargo_fuzz() -> Result<(), String> {
     if ok(Command::new("cargo").args(["install", "cargo-fuzz", "--locked"])) {
         Ok(())
     } else {
-        Err("run `cargo install cargo-fuzz --locked`".into())
+        Err(Error::Missing("cargo install cargo-fuzz --locked".into()))
     }
 }
 
 /// Runs every target for `seconds`; returns the JSON of the figures and
 /// whether all ran clean.
-pub fn run(seconds: u64) -> Result<(Value, bool), String> {
+pub fn run(seconds: u64) -> Result<(Value, bool), Error> {
     ensure_cargo_fuzz()?;
     let dir = fuzz_dir();
     if !ok(Command::new("cargo").current_dir(&dir).args([
@@ -65,7 +66,10 @@ pub fn run(seconds: u64) -> Result<(Value, bool), String> {
         "--bin",
         "seeds",
     ])) {
-        return Err("could not write the seed corpora".into());
+        return Err(Error::Run {
+            program: "cargo run --bin seeds".into(),
+            reason: "could not write the seed corpora".into(),
+        });
     }
     let mut all = Map::new();
     let mut clean = true;
@@ -82,7 +86,10 @@ pub fn run(seconds: u64) -> Result<(Value, bool), String> {
                 &format!("-max_total_time={seconds}"),
             ])
             .output()
-            .map_err(|e| format!("cargo fuzz: {e}"))?;
+            .map_err(|e| Error::Run {
+                program: "cargo fuzz".into(),
+                reason: e.to_string(),
+            })?;
         let err = String::from_utf8_lossy(&out.stderr);
         // libFuzzer's closing line: "Done 110983 runs in 61 second(s)".
         let done = err.lines().rev().find(|l| l.starts_with("Done "));
@@ -130,18 +137,16 @@ pub fn seconds_from_env() -> u64 {
 }
 
 /// The `fuzz` command: runs, writes `target/xcheck/fuzz.json`.
-pub fn command(seconds: u64) -> Result<(), String> {
+pub fn command(seconds: u64) -> Result<(), Error> {
     let (v, clean) = run(seconds)?;
     let dir = Path::new("target/xcheck");
-    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-    std::fs::write(
-        dir.join("fuzz.json"),
-        serde_json::to_string_pretty(&v).map_err(|e| e.to_string())?,
-    )
-    .map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let path = dir.join("fuzz.json");
+    let text = serde_json::to_string_pretty(&v).map_err(|e| Error::io(&path, e))?;
+    std::fs::write(&path, text).map_err(|e| Error::io(&path, e))?;
     if clean {
         Ok(())
     } else {
-        Err("a fuzz target found a crash".into())
+        Err(Error::Check("a fuzz target found a crash".into()))
     }
 }

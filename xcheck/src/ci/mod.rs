@@ -12,12 +12,72 @@ pub mod avr;
 pub mod fuzz;
 pub mod targets;
 
+use std::fmt;
+use std::path::PathBuf;
+
+/// Why a step of the chips' runs or of CI failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// A tool is missing and could not be installed: the command to run.
+    Missing(String),
+    /// A build failed: what, and the compiler's output.
+    Build {
+        /// What was built.
+        what: String,
+        /// What the compiler said.
+        output: String,
+    },
+    /// A program could not be started, or failed: which, and why.
+    Run {
+        /// The program.
+        program: String,
+        /// Its status or error, and output.
+        reason: String,
+    },
+    /// A file could not be read or written.
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        reason: String,
+    },
+    /// A program's output could not be read (a marker log, a size table).
+    Parse(String),
+    /// A check failed: a firmware differs from the vectors, a fuzz target
+    /// found a crash, a step of the run failed.
+    Check(String),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Missing(run) => write!(f, "missing: run `{run}`"),
+            Error::Build { what, output } => write!(f, "{what}: build failed\n{output}"),
+            Error::Run { program, reason } => write!(f, "{program}: {reason}"),
+            Error::Io { path, reason } => write!(f, "{}: {reason}", path.display()),
+            Error::Parse(m) | Error::Check(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+impl Error {
+    /// The error of a file operation on `path`.
+    pub fn io(path: impl Into<PathBuf>, e: impl fmt::Display) -> Error {
+        Error::Io {
+            path: path.into(),
+            reason: e.to_string(),
+        }
+    }
+}
+
 use std::process::Command;
 use std::time::Instant;
 
 enum Work {
     Run(&'static str, Vec<&'static str>),
-    Call(fn() -> Result<(), String>),
+    Call(fn() -> Result<(), Error>),
 }
 
 struct Step {
@@ -42,12 +102,12 @@ fn is_root() -> bool {
 }
 
 /// Installs what the steps need, saying what it installed.
-fn ensure_tools() -> Result<(), String> {
+fn ensure_tools() -> Result<(), Error> {
     for (probe, component) in [("fmt", "rustfmt"), ("clippy", "clippy")] {
         if !succeeds("cargo", &[probe, "--version"]) {
             println!("ci: installing rustup component {component}");
             if !succeeds("rustup", &["component", "add", component]) {
-                return Err(format!("run `rustup component add {component}`"));
+                return Err(Error::Missing(format!("rustup component add {component}")));
             }
         }
     }
@@ -60,7 +120,7 @@ fn ensure_tools() -> Result<(), String> {
         if !installed.lines().any(|l| l.trim() == target) {
             println!("ci: installing rustup target {target}");
             if !succeeds("rustup", &["target", "add", target]) {
-                return Err(format!("run `rustup target add {target}`"));
+                return Err(Error::Missing(format!("rustup target add {target}")));
             }
         }
     }
@@ -76,7 +136,9 @@ fn ensure_tools() -> Result<(), String> {
             "rustup",
             &["component", "add", "rust-src", "--toolchain", "nightly"],
         ) {
-            return Err("run `rustup component add rust-src --toolchain nightly`".into());
+            return Err(Error::Missing(
+                "rustup component add rust-src --toolchain nightly".into(),
+            ));
         }
     }
     // (shell probe, Debian package): QEMU and binutils for Cortex-M; the
@@ -95,10 +157,10 @@ fn ensure_tools() -> Result<(), String> {
     .collect();
     if !missing.is_empty() {
         if !is_root() {
-            return Err(format!(
-                "run `sudo apt-get install -y {}`",
+            return Err(Error::Missing(format!(
+                "sudo apt-get install -y {}",
                 missing.join(" ")
-            ));
+            )));
         }
         println!("ci: installing Debian packages {}", missing.join(" "));
         let _ = Command::new("apt-get").arg("update").output();
@@ -110,22 +172,26 @@ fn ensure_tools() -> Result<(), String> {
             .map(|s| s.success())
             .unwrap_or(false);
         if !ok {
-            return Err(format!("apt-get install -y {} failed", missing.join(" ")));
+            return Err(Error::Run {
+                program: "apt-get".into(),
+                reason: format!("install -y {} failed", missing.join(" ")),
+            });
         }
     }
     Ok(())
 }
 
-fn fuzz() -> Result<(), String> {
+fn fuzz() -> Result<(), Error> {
     crate::ci::fuzz::command(crate::ci::fuzz::seconds_from_env())
 }
 
-fn report() -> Result<(), String> {
+fn report() -> Result<(), Error> {
     crate::crosscheck::report::command(std::path::Path::new("target/xcheck"), true, false)
+        .map_err(|e| Error::Check(e.to_string()))
 }
 
 /// Runs every step.
-pub fn run() -> Result<(), String> {
+pub fn run() -> Result<(), Error> {
     ensure_tools()?;
     let steps = vec![
         Step {
@@ -200,6 +266,6 @@ pub fn run() -> Result<(), String> {
     if failed == 0 {
         Ok(())
     } else {
-        Err(format!("{failed} step(s) failed"))
+        Err(Error::Check(format!("{failed} step(s) failed")))
     }
 }

@@ -3,6 +3,7 @@
 //! compare what they print with the committed golden vectors, byte for
 //! byte; check the ELF for soft-float routines.
 
+use crate::ci::Error;
 use gait_golden::protocol::{counts, COUNTS};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -96,7 +97,7 @@ pub struct Outcome {
 
 /// (text, data, bss) of an ELF from a binutils `size` (`size` or
 /// `avr-size`).
-pub fn sizes(tool: &str, elf: &Path) -> Result<(i64, i64, i64), String> {
+pub fn sizes(tool: &str, elf: &Path) -> Result<(i64, i64, i64), Error> {
     let out = run(Command::new(tool).arg(elf))?;
     let text = String::from_utf8_lossy(&out.stdout);
     let row: Vec<i64> = text
@@ -109,13 +110,13 @@ pub fn sizes(tool: &str, elf: &Path) -> Result<(i64, i64, i64), String> {
         .collect();
     match row[..] {
         [t, d, b] => Ok((t, d, b)),
-        _ => Err(format!("{tool} {}: {text}", elf.display())),
+        _ => Err(Error::Parse(format!("{tool} {}: {text}", elf.display()))),
     }
 }
 
 /// Builds the board's three firmwares (`src/bin/`: golden, embed,
 /// baseline).
-fn build(dir: &Path, b: &Board) -> Result<(), String> {
+fn build(dir: &Path, b: &Board) -> Result<(), Error> {
     let out = run(Command::new("cargo").current_dir(dir).args([
         "build",
         "--release",
@@ -128,11 +129,10 @@ fn build(dir: &Path, b: &Board) -> Result<(), String> {
     if out.status.success() {
         Ok(())
     } else {
-        Err(format!(
-            "{}: build failed\n{}",
-            b.key,
-            String::from_utf8_lossy(&out.stderr)
-        ))
+        Err(Error::Build {
+            what: b.key.to_string(),
+            output: String::from_utf8_lossy(&out.stderr).into_owned(),
+        })
     }
 }
 
@@ -141,14 +141,14 @@ fn root() -> PathBuf {
 }
 
 /// The expected output: every golden file, as the firmware prints them.
-pub fn expected() -> Result<(String, usize), String> {
+pub fn expected() -> Result<(String, usize), Error> {
     let dir = root().join("gait-golden/vectors");
     let mut s = String::new();
     for n in gait_golden::SCENARIOS.iter().map(|sc| sc.name) {
-        gait_golden::protocol::scenario_line(&mut s, n).map_err(|e| e.to_string())?;
+        gait_golden::protocol::scenario_line(&mut s, n).map_err(|e| Error::Parse(e.to_string()))?;
         s.push_str(
             &std::fs::read_to_string(dir.join(format!("{n}.txt")))
-                .map_err(|e| format!("{n}: {e}"))?,
+                .map_err(|e| Error::io(dir.join(format!("{n}.txt")), e))?,
         );
     }
     s.push_str(gait_golden::protocol::END);
@@ -175,13 +175,15 @@ pub fn is_float_symbol(name: &str) -> bool {
         || name.starts_with("float") && (name.contains("sf") || name.contains("df"))
 }
 
-fn run(cmd: &mut Command) -> Result<std::process::Output, String> {
-    cmd.output()
-        .map_err(|e| format!("{:?}: {e}", cmd.get_program()))
+fn run(cmd: &mut Command) -> Result<std::process::Output, Error> {
+    cmd.output().map_err(|e| Error::Run {
+        program: cmd.get_program().to_string_lossy().into_owned(),
+        reason: e.to_string(),
+    })
 }
 
 /// Builds and runs one board.
-pub fn board(b: &Board) -> Result<Outcome, String> {
+pub fn board(b: &Board) -> Result<Outcome, Error> {
     let dir = root().join("xcheck/targets/cortex-m");
     let bin = |name: &str| dir.join(format!("target/{}/release/{name}", b.target));
     build(&dir, b)?;
@@ -210,7 +212,10 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
         .args(["-semihosting-config", "enable=on,target=native", "-kernel"])
         .arg(&elf))?;
     if !q.status.success() {
-        return Err(format!("{}: qemu exited with {}", b.key, q.status));
+        return Err(Error::Run {
+            program: format!("qemu-system-arm ({})", b.key),
+            reason: q.status.to_string(),
+        });
     }
     let (want, vectors) = expected()?;
     let text = String::from_utf8_lossy(&q.stdout);
@@ -262,7 +267,7 @@ pub fn board(b: &Board) -> Result<Outcome, String> {
 }
 
 /// Runs every board; `Err` only when one cannot be built or run.
-pub fn cortex_m_all() -> Result<Vec<Outcome>, String> {
+pub fn cortex_m_all() -> Result<Vec<Outcome>, Error> {
     let mut all = Vec::new();
     for b in &BOARDS {
         let o = board(b)?;
@@ -287,6 +292,8 @@ pub fn cortex_m_all() -> Result<Vec<Outcome>, String> {
     {
         Ok(all)
     } else {
-        Err("a Cortex-M firmware differs from the golden vectors or links float routines".into())
+        Err(Error::Check(
+            "a Cortex-M firmware differs from the golden vectors or links float routines".into(),
+        ))
     }
 }

@@ -47,6 +47,20 @@ pub enum Error {
     Budget(String),
     /// A walk the check needs went apart on a discrete decision.
     Desync(String),
+    /// A report's file could not be written.
+    Write {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The error.
+        reason: String,
+    },
+    /// The chips' runs failed, or a firmware is not bit-exact.
+    #[cfg(feature = "tools")]
+    Chips(crate::ci::Error),
+    /// Figures over their budget (`report.md` lists them).
+    OverBudget,
+    /// Figures grew past the baseline's thresholds: how many.
+    Regressed(usize),
 }
 
 impl fmt::Display for Error {
@@ -65,6 +79,14 @@ impl fmt::Display for Error {
             Error::NotFinite(a) => write!(f, "{} is not finite", a.name()),
             Error::Budget(m) => write!(f, "budget.toml: {m}"),
             Error::Desync(m) => write!(f, "desynchronised: {m}"),
+            Error::Write { path, reason } => write!(f, "{}: {reason}", path.display()),
+            #[cfg(feature = "tools")]
+            Error::Chips(e) => write!(f, "report: {e}"),
+            Error::OverBudget => f.write_str("report: figures over budget (see report.md)"),
+            Error::Regressed(n) => write!(
+                f,
+                "report: {n} figure(s) regressed against xcheck/baseline.json (see report.md; a change that means it updates the baseline with --update-baseline)"
+            ),
         }
     }
 }

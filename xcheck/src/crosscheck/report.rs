@@ -461,21 +461,25 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
 /// `update_baseline` the file takes this run's figures instead) or, with
 /// `targets`, if a firmware is not bit-exact. With `GITHUB_STEP_SUMMARY`
 /// set, the Markdown report is appended to that file too.
-pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), String> {
-    let r = Report::run(cases_from_env()).map_err(|e| e.to_string())?;
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), Error> {
+    let r = Report::run(cases_from_env())?;
+    let write = |path: &Path, e: &dyn std::fmt::Display| Error::Write {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
+    };
+    std::fs::create_dir_all(dir).map_err(|e| write(dir, &e))?;
     let mut md = r.markdown();
     let mut doc = r.json();
     let mut chips_ok = true;
     if targets {
-        let all = crate::ci::targets::cortex_m_all()?;
+        let all = crate::ci::targets::cortex_m_all().map_err(Error::Chips)?;
         chips_ok = all
             .iter()
             .all(|o| o.bit_exact && o.float_symbols.is_empty());
         let (v, table) = targets_section(&all);
         doc["targets"] = v;
         md.push_str(&table);
-        let avr = crate::ci::avr::all()?;
+        let avr = crate::ci::avr::all().map_err(Error::Chips)?;
         println!(
             "targets: avr bit_exact={} plan {:?} tick {:?} planning tick {:?} cycles; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
             avr.bit_exact,
@@ -523,12 +527,12 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), S
         rows.iter().filter(|r| r.regressed()).collect();
     if update_baseline {
         let new = crate::crosscheck::baseline::updated(&doc, &old);
-        let text = serde_json::to_string_pretty(&new).map_err(|e| e.to_string())? + "\n";
-        std::fs::write(&baseline_path, text)
-            .map_err(|e| format!("{}: {e}", baseline_path.display()))?;
+        let text =
+            serde_json::to_string_pretty(&new).map_err(|e| write(&baseline_path, &e))? + "\n";
+        std::fs::write(&baseline_path, text).map_err(|e| write(&baseline_path, &e))?;
         println!("report: wrote {}", baseline_path.display());
     }
-    std::fs::write(dir.join("report.md"), &md).map_err(|e| e.to_string())?;
+    std::fs::write(dir.join("report.md"), &md).map_err(|e| write(&dir.join("report.md"), &e))?;
     if let Some(summary) = std::env::var_os("GITHUB_STEP_SUMMARY") {
         use std::io::Write as _;
         let appended = std::fs::OpenOptions::new()
@@ -537,14 +541,12 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), S
             .open(&summary)
             .and_then(|mut f| f.write_all(md.as_bytes()));
         if let Err(e) = appended {
-            return Err(format!(
-                "GITHUB_STEP_SUMMARY {}: {e}",
-                summary.to_string_lossy()
-            ));
+            return Err(write(Path::new(&summary), &e));
         }
     }
-    let json = serde_json::to_string_pretty(&doc).map_err(|e| e.to_string())?;
-    std::fs::write(dir.join("report.json"), json).map_err(|e| e.to_string())?;
+    let json_path = dir.join("report.json");
+    let json = serde_json::to_string_pretty(&doc).map_err(|e| write(&json_path, &e))?;
+    std::fs::write(&json_path, json).map_err(|e| write(&json_path, &e))?;
     for line in md
         .lines()
         .filter(|l| l.contains("FAIL") || l.starts_with("Drift") || l.contains("DESYNC"))
@@ -553,9 +555,9 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), S
     }
     println!("wrote {} and report.json", dir.join("report.md").display());
     if !chips_ok {
-        return Err(
-            "report: a firmware differs from the golden vectors (or the AVR reference from the host), links float routines, or reads stack arguments on the ATmega2560".into(),
-        );
+        return Err(Error::Chips(crate::ci::Error::Check(
+            "a firmware differs from the golden vectors (or the AVR reference from the host), links float routines, or reads stack arguments on the ATmega2560".into(),
+        )));
     }
     if !regressions.is_empty() && !update_baseline {
         for r in &regressions {
@@ -568,15 +570,12 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), S
                 100.0 * r.kind.allowed()
             );
         }
-        return Err(format!(
-            "report: {} figure(s) regressed against xcheck/baseline.json (see report.md; a change that means it updates the baseline with --update-baseline)",
-            regressions.len()
-        ));
+        return Err(Error::Regressed(regressions.len()));
     }
     if r.passes() {
         println!("report: every figure within budget and baseline");
         Ok(())
     } else {
-        Err("report: figures over budget (see report.md)".into())
+        Err(Error::OverBudget)
     }
 }
