@@ -15,6 +15,7 @@ pub mod products;
 pub mod protocol;
 #[cfg(feature = "f64")]
 pub mod reference;
+pub mod stream;
 
 use core::fmt::{self, Write};
 use fixed::types::I16F16;

@@ -71,3 +71,19 @@ fn scenarios_exercise_what_they_claim() {
         }
     }
 }
+
+/// Every configuration of the random stream is valid in both engines, and
+/// is the end of the range it stands for.
+#[test]
+fn the_stream_configurations_are_valid() {
+    for (name, c) in gait_golden::stream::CONFIGS {
+        let g = c.validate().unwrap_or_else(|e| panic!("{name}: {e}"));
+        let phase = g.omega().to_num::<f64>() * c.cycle_time.to_num::<f64>() / 2.0;
+        match name {
+            "fast" => assert!(phase > 2.8, "{phase}"),
+            "slow" => assert!(phase < 0.15 && g.ticks_per_step() == 2, "{phase}"),
+            "fine" => assert_eq!(g.ticks_per_step(), 32),
+            _ => {}
+        }
+    }
+}

@@ -1,11 +1,14 @@
 //! Every plan and tick of gait-fixed within the cost maxima of
 //! `xcheck/budget.toml` (`[cost]`, which says how each is derived from the
-//! code), over random command sequences (commands up to ten times the
-//! limits with their signs flipping, starts and stops at every phase) on
-//! the Drake robot and on configurations from all that validation
-//! accepts. `GAIT_PROPTEST_CASES` cases (default 48) of each.
+//! code), over random command streams (`gait_golden::stream`, the
+//! generator the chips' stream firmware uses: commands up to ten times
+//! the limits with their signs drawn afresh, starts and stops at every
+//! phase) on the Drake robot, on configurations from all that validation
+//! accepts, and on the chips' own streams. `GAIT_PROPTEST_CASES` cases
+//! (default 48) of each.
 
 use gait_fixed::count::Counts;
+use gait_golden::stream::Stream;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use xcheck::crosscheck::budget::Budget;
@@ -50,19 +53,36 @@ proptest! {
     #![proptest_config(config())]
 
     #[test]
-    fn drake_plans_and_ticks_within_the_cost_maxima(seed in any::<u64>(), far in 1u32..=10) {
+    fn drake_plans_and_ticks_within_the_cost_maxima(seed in any::<u32>(), far in 1u32..=10) {
         let config = gait_fixed::Config::drake();
-        let mut rng = Rng::new(seed);
-        let steps = cases::steps_beyond(&mut rng, &config, 16, 60, f64::from(far));
+        let steps = Stream::new(&config, seed, far).take(24).collect();
         check(&Case { config, steps, decimal: None })?;
     }
 
     #[test]
     fn validated_plans_and_ticks_within_the_cost_maxima(seed in any::<u64>(), far in 1u32..=10) {
-        let mut rng = Rng::new(seed);
-        let config = cases::config_validated(&mut rng);
-        let steps = cases::steps_beyond(&mut rng, &config, 16, 60, f64::from(far));
+        let config = cases::config_validated(&mut Rng::new(seed));
+        let steps = Stream::new(&config, seed as u32, far).take(24).collect();
         check(&Case { config, steps, decimal: None })?;
+    }
+}
+
+/// The streams the chips time (`xcheck/targets/avr/src/bin/stream-*.rs`):
+/// the same segments, each held to the maxima.
+#[test]
+fn the_chips_streams_within_the_cost_maxima() {
+    for (name, config) in gait_golden::stream::CONFIGS {
+        let steps = Stream::new(&config, gait_golden::stream::SEED, 10)
+            .take(6000)
+            .collect();
+        let case = Case {
+            config,
+            steps,
+            decimal: None,
+        };
+        if let Err(e) = check(&case) {
+            panic!("{name}: {e}");
+        }
     }
 }
 

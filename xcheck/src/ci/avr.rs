@@ -209,6 +209,123 @@ pub fn schedule() -> Schedule {
     s
 }
 
+/// The plans each stream firmware makes (`src/bin/stream-*.rs`), by
+/// configuration: at least 10,000 in all.
+pub const STREAM_PLANS: [u32; 4] = [4000, 2000, 2000, 2000];
+
+/// The stream firmware's walk of configuration `k`, replayed on the host:
+/// what each timed span was.
+pub fn stream_schedule(k: usize) -> Schedule {
+    use fixed::types::I16F16;
+    let (name, config) = gait_golden::stream::CONFIGS[k];
+    let mut s = Schedule::default();
+    let Ok(gait) = config.validate() else {
+        return s;
+    };
+    let mut w = gait_fixed::Walker::new(&gait);
+    let stream = gait_golden::stream::Stream::new(&config, gait_golden::stream::SEED, 10);
+    for (n, seg) in stream.enumerate() {
+        if s.plans.len() >= STREAM_PLANS[k] as usize {
+            break;
+        }
+        let [f, sd, t] = seg.command.map(I16F16::from_bits);
+        let _ = w.command(gait_fixed::Command::new(f, sd, t));
+        let _ = match seg.action {
+            gait_golden::Action::Walk => Ok(()),
+            gait_golden::Action::Start => w.start(),
+            gait_golden::Action::Stop => w.stop(),
+        };
+        for _ in 0..seg.ticks {
+            let clock = w.clock();
+            let planning = w.planning_input().is_some();
+            let out = w.tick();
+            match out.plan {
+                Some(p) if planning => s.plans.push(format!(
+                    "stream {name} segment {n} tick {clock}: cycle {}, {}, limits {}",
+                    p.cycle,
+                    show(p.command),
+                    p.limits
+                )),
+                _ => s.ticks.push(format!(
+                    "stream {name} segment {n} tick {clock}: {:?}, target {}",
+                    out.sample.phase,
+                    show(w.target())
+                )),
+            }
+        }
+    }
+    s
+}
+
+/// A spread with its 99th percentile.
+#[derive(Debug, Clone, Default)]
+pub struct Percentiles {
+    /// Smallest, median, largest.
+    pub spread: Spread,
+    /// 99th percentile.
+    pub p99: u64,
+    /// Values.
+    pub count: usize,
+}
+
+impl Percentiles {
+    /// Of a list of values.
+    pub fn of(v: &[u64]) -> Percentiles {
+        let mut sorted = v.to_vec();
+        sorted.sort_unstable();
+        let p99 = sorted
+            .get((sorted.len() * 99 / 100).min(sorted.len().saturating_sub(1)))
+            .copied()
+            .unwrap_or(0);
+        Percentiles {
+            spread: Spread::of(sorted),
+            p99,
+            count: v.len(),
+        }
+    }
+}
+
+/// The random stream on one configuration, on the ATmega2560.
+#[derive(Debug, Clone, Default)]
+pub struct StreamRun {
+    /// The configuration's name (`gait_golden::stream::CONFIGS`).
+    pub name: &'static str,
+    /// Cycles per plan.
+    pub plan_cycles: Percentiles,
+    /// Cycles per tick that does not plan.
+    pub tick_cycles: Percentiles,
+    /// Cycles per whole tick that plans.
+    pub planning_tick_cycles: Percentiles,
+    /// The slowest plan's input.
+    pub worst_plan: String,
+    /// The slowest tick's input.
+    pub worst_tick: String,
+}
+
+/// Builds and runs the stream firmwares.
+pub fn streams() -> Result<Vec<StreamRun>, Error> {
+    let mut out = Vec::new();
+    for (k, (name, _)) in gait_golden::stream::CONFIGS.iter().enumerate() {
+        let elf = build(CHIP, &format!("stream-{name}"))?;
+        let (text, cycles) = simulate(&elf, CHIP)?;
+        if !text.contains(gait_golden::protocol::END) {
+            return Err(Error::Check(format!(
+                "stream-{name}: the firmware did not finish"
+            )));
+        }
+        let labels = stream_schedule(k);
+        out.push(StreamRun {
+            name,
+            worst_plan: worst(&cycles.plans, &labels.plans),
+            worst_tick: worst(&cycles.ticks, &labels.ticks),
+            plan_cycles: Percentiles::of(&cycles.plans),
+            tick_cycles: Percentiles::of(&cycles.ticks),
+            planning_tick_cycles: Percentiles::of(&cycles.planning_ticks),
+        });
+    }
+    Ok(out)
+}
+
 /// The label of the largest value, if the lists line up.
 fn worst(values: &[u64], labels: &[String]) -> String {
     let i = values
@@ -294,6 +411,8 @@ pub struct Outcome {
     pub stack_args: Vec<String>,
     /// The peer comparison on the ATmega1280.
     pub peer: Peer,
+    /// The random stream on each of `gait_golden::stream::CONFIGS`.
+    pub streams: Vec<StreamRun>,
 }
 
 /// Both engines on the peer chip.
@@ -711,6 +830,7 @@ pub fn all() -> Result<Outcome, Error> {
             f64_tick_cycles: Spread::of(ref_cycles.ticks),
             f64_walker_bytes,
         },
+        streams: streams()?,
     })
 }
 

@@ -70,6 +70,21 @@ pub fn figures(report: &Value) -> BTreeMap<String, (Kind, f64)> {
                                 out.insert(format!("targets.{target}.{k}.{stat}"), (Kind::Cost, x));
                             }
                         }
+                    } else if k == "stream" {
+                        for (config, runs) in v.as_object().into_iter().flatten() {
+                            for (what, p) in runs.as_object().into_iter().flatten() {
+                                for stat in ["median", "p99", "max"] {
+                                    if let Some(x) = p[stat].as_f64() {
+                                        out.insert(
+                                            format!(
+                                                "targets.{target}.stream.{config}.{what}.{stat}"
+                                            ),
+                                            (Kind::Cost, x),
+                                        );
+                                    }
+                                }
+                            }
+                        }
                     } else if k.ends_with("_bytes") && !k.starts_with("f64_") {
                         if let Some(x) = v.as_f64() {
                             out.insert(format!("targets.{target}.{k}"), (Kind::Cost, x));

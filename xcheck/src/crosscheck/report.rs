@@ -349,6 +349,60 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
 }
 
 /// `targets.avr` of report.json and its table.
+fn percentiles(p: &crate::ci::avr::Percentiles) -> Value {
+    json!({ "min": p.spread.min, "median": p.spread.median, "p99": p.p99, "max": p.spread.max, "count": p.count })
+}
+
+/// The random streams' figures, by configuration and over all.
+fn stream_json(runs: &[crate::ci::avr::StreamRun]) -> Value {
+    let mut m = Map::new();
+    for r in runs {
+        m.insert(
+            r.name.into(),
+            json!({
+                "stream_plan_cycles": percentiles(&r.plan_cycles),
+                "stream_tick_cycles": percentiles(&r.tick_cycles),
+                "stream_planning_tick_cycles": percentiles(&r.planning_tick_cycles),
+                "worst_plan": r.worst_plan,
+                "worst_tick": r.worst_tick,
+            }),
+        );
+    }
+    Value::Object(m)
+}
+
+/// The Markdown table of the random streams.
+fn stream_markdown(runs: &[crate::ci::avr::StreamRun]) -> String {
+    let mut md = String::from("
+The random command stream (`gait_golden::stream`, commands up to ten times the limits, random starts and stops) on the ATmega2560, per configuration of `gait_golden::stream::CONFIGS` (cycles):
+
+| configuration | plans | plan min / median / p99 / max | ticks | tick min / median / p99 / max | planning tick max | slowest plan | slowest tick |
+| --- | --- | --- | --- | --- | --- | --- | --- |
+");
+    for r in runs {
+        let (p, t) = (&r.plan_cycles, &r.tick_cycles);
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} / {} / {} / {} | {} | {} / {} / {} / {} | {} | {} | {} |",
+            r.name,
+            p.count,
+            p.spread.min,
+            p.spread.median,
+            p.p99,
+            p.spread.max,
+            t.count,
+            t.spread.min,
+            t.spread.median,
+            t.p99,
+            t.spread.max,
+            r.planning_tick_cycles.spread.max,
+            r.worst_plan,
+            r.worst_tick
+        );
+    }
+    md
+}
+
 fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
     let p = &o.peer;
     let (plan_ratio, tick_ratio) = p.ratio();
@@ -385,6 +439,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
             "plan_cycles": spread(&p.fixed_plan_cycles),
             "tick_cycles": spread(&p.fixed_tick_cycles),
         },
+        "stream": stream_json(&o.streams),
     });
     let row = |chip: &str,
                engine: &str,
@@ -397,7 +452,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         )
     };
     let mut md = format!(
-        "\nAVR in simavr: exact cycles from the simulator's cycle counter (GPIOR0 markers around each plan and each tick that does not plan, minus an empty span). gait-fixed runs the golden vectors on the {chip}; the f64 reference (soft-float, libm) cannot run correctly there (LLVM reads stack arguments one byte off on a 3-byte-PC chip, see `gait_fixed::avr`), so both engines are also timed on the {peer}, the same core with a 2-byte PC, for the ratio.\n\n| chip | engine | output checked | plan cycles min / median / max | tick cycles min / median / max |\n| --- | --- | --- | --- | --- |\n",
+        "\nAVR in simavr: exact cycles from the simulator's cycle counter (GPIOR0 markers around each plan and each tick that does not plan, minus an empty span). gait-fixed runs the golden vectors on the {chip}; the f64 reference (soft-float, libm) cannot run correctly there (LLVM reads stack arguments one byte off on a 3-byte-PC chip, see docs/AVR-TOOLCHAIN.md), so both engines are also timed on the {peer}, the same core with a 2-byte PC, for the ratio.\n\n| chip | engine | output checked | plan cycles min / median / max | tick cycles min / median / max |\n| --- | --- | --- | --- | --- |\n",
         chip = crate::ci::avr::CHIP,
         peer = crate::ci::avr::PEER_CHIP
     );
@@ -452,6 +507,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         b.sin_cos,
         crate::ci::avr::SINES,
     );
+    md.push_str(&stream_markdown(&o.streams));
     (v, md)
 }
 

@@ -108,3 +108,78 @@ pub fn sizes(out: &mut Uart, walker: usize, gait: usize) -> fmt::Result {
 fn panic(_: &core::panic::PanicInfo) -> ! {
     loop {}
 }
+
+/// Walks the random stream (`gait_golden::stream`) of seed `seed` on
+/// `gait` until `plans` plans are made, each plan (`plan_cycle` alone),
+/// each tick that does not plan and each whole tick that plans between
+/// markers, as the golden firmware times them.
+pub fn stream(gait: &gait_fixed::Gait, seed: u32, plans: u32, out: &mut Uart) -> fmt::Result {
+    use fixed::types::I16F16;
+    use gait_fixed::{Command, Walker};
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
+    let mut w = Walker::new(gait);
+    let mut made = 0;
+    let mut segments = gait_golden::stream::Stream::new(gait.config(), seed, 10);
+    while made < plans {
+        let Some(seg) = segments.next() else { break };
+        let [f, sd, t] = seg.command.map(I16F16::from_bits);
+        let _ = w.command(Command::new(f, sd, t));
+        let _ = match seg.action {
+            gait_golden::Action::Walk => Ok(()),
+            gait_golden::Action::Start => w.start(),
+            gait_golden::Action::Stop => w.stop(),
+        };
+        for _ in 0..seg.ticks {
+            match w.planning_input() {
+                Some(from) => {
+                    let (target, stopping) = (w.target(), w.is_stopping());
+                    mark(marker::PLAN_START);
+                    let p = plan(gait, &from, &target, stopping);
+                    mark(marker::PLAN_END);
+                    core::hint::black_box(&p);
+                    mark(marker::PLANNING_TICK_START);
+                    let t = w.tick();
+                    mark(marker::PLANNING_TICK_END);
+                    core::hint::black_box(&t);
+                    made += 1;
+                }
+                None => {
+                    mark(marker::TICK_START);
+                    let t = w.tick();
+                    mark(marker::TICK_END);
+                    core::hint::black_box(&t);
+                }
+            }
+        }
+    }
+    out.write_str(gait_golden::protocol::END)
+}
+
+/// `plan_cycle`, kept a call so that its span is the plan alone.
+#[inline(never)]
+pub fn plan(
+    gait: &gait_fixed::Gait,
+    from: &gait_fixed::CycleStart,
+    target: &gait_fixed::Command,
+    stopping: bool,
+) -> gait_fixed::Plan {
+    gait_fixed::plan_cycle(gait, from, *target, stopping)
+}
+
+/// A stream firmware for `gait_golden::stream::CONFIGS[$k]`, validated
+/// when it is compiled: `$plans` plans of the stream of `$seed`.
+#[macro_export]
+macro_rules! stream_firmware {
+    ($k:expr, $seed:expr, $plans:expr) => {
+        static GAIT: gait_fixed::Gait = match gait_golden::stream::CONFIGS[$k].1.validate() {
+            Ok(g) => g,
+            Err(_) => panic!("invalid stream configuration"),
+        };
+
+        #[no_mangle]
+        pub extern "C" fn main() -> ! {
+            $crate::entry(|out| $crate::stream(&GAIT, $seed, $plans, out))
+        }
+    };
+}

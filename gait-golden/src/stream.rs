@@ -1,0 +1,139 @@
+//! The random command stream: what the chips time beyond the golden
+//! scenarios, and what the host's cost property test (`xcheck/cost`)
+//! walks. Integers only (`gait_types::Lcg`), so a chip draws the same
+//! stream as the host.
+//!
+//! Each segment starts (one in ten), stops (one in ten) or only sets its
+//! command, then runs 1 to 60 ticks; each command component is drawn
+//! uniformly up to `factor` times the gait's limit, its sign afresh every
+//! segment. The first segment starts from a zero command.
+
+use crate::{Action, Segment};
+use fixed::types::I16F16;
+use gait_fixed::Config;
+use gait_types::Lcg;
+
+/// The seed of the stream the chips run.
+pub const SEED: u32 = 0x5EED_2026;
+
+/// The most ticks a segment runs.
+pub const MAX_TICKS: u32 = 60;
+
+/// A stream of segments for a configuration.
+#[derive(Clone, Debug)]
+pub struct Stream {
+    lcg: Lcg,
+    max: [i64; 3],
+    factor: i64,
+    first: bool,
+}
+
+impl Stream {
+    /// The stream of `seed` for `config`, commands up to `factor` times
+    /// its limits.
+    pub fn new(config: &Config, seed: u32, factor: u32) -> Stream {
+        let bits = |v: I16F16| i64::from(v.to_bits());
+        Stream {
+            lcg: Lcg::new(seed),
+            max: [
+                bits(config.max_forward),
+                bits(config.max_side),
+                bits(config.max_turn),
+            ],
+            factor: i64::from(factor.max(1)),
+            first: true,
+        }
+    }
+
+    /// A draw in [0, n), from the generator's high bits (an LCG's low
+    /// bits repeat with short periods: the lowest alternates).
+    fn below(&mut self, n: u64) -> u64 {
+        let r = u64::from(self.lcg.next_u32()) << 32 | u64::from(self.lcg.next_u32());
+        ((u128::from(r) * u128::from(n)) >> 64) as u64
+    }
+
+    /// A draw uniform in [-m, m] (m >= 0), within the Q16.16 range.
+    fn component(&mut self, m: i64) -> i32 {
+        let v = self.below(2 * m as u64 + 1) as i64 - m;
+        v.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
+    }
+}
+
+impl Iterator for Stream {
+    type Item = Segment;
+
+    fn next(&mut self) -> Option<Segment> {
+        let ticks = (self.below(u64::from(MAX_TICKS)) + 1) as u16;
+        if self.first {
+            self.first = false;
+            return Some(Segment {
+                action: Action::Start,
+                command: [0; 3],
+                ticks,
+            });
+        }
+        let action = match self.below(10) {
+            0 => Action::Stop,
+            1 => Action::Start,
+            _ => Action::Walk,
+        };
+        let [f, s, t] = self.max.map(|m| m * self.factor);
+        let command = [self.component(f), self.component(s), self.component(t)];
+        Some(Segment {
+            action,
+            command,
+            ticks,
+        })
+    }
+}
+
+/// The configurations the chips run the stream on: the Drake robot and
+/// the ends of what validation accepts, each validated when the firmware
+/// is compiled.
+pub const CONFIGS: [(&str, Config); 4] = [
+    ("drake", Config::drake()),
+    ("fast", fast()),
+    ("slow", slow()),
+    ("fine", fine()),
+];
+
+/// omega T/2 near its largest (2.97): H 0.1 m, omega factor 1, T 0.6 s;
+/// speed limits at 2 m/s, 1 m/s, 4 rad/s... as far as the turn per cycle
+/// allows.
+const fn fast() -> Config {
+    let mut c = Config::drake();
+    c.com_height = I16F16::lit("0.1");
+    c.omega_factor = I16F16::lit("1");
+    c.cycle_time = I16F16::lit("0.6");
+    c.max_forward = I16F16::lit("2");
+    c.max_side = I16F16::lit("1");
+    c.max_turn = I16F16::lit("2.5");
+    c.max_forward_change = I16F16::lit("2");
+    c.max_side_change = I16F16::lit("1");
+    c.max_turn_change = I16F16::lit("4");
+    c
+}
+
+/// omega T/2 near its smallest (0.12) with 2 ticks a step: H 1.5 m, omega
+/// factor 0.3, T 0.3 s, tick 75 ms.
+const fn slow() -> Config {
+    let mut c = Config::drake();
+    c.com_height = I16F16::lit("1.5");
+    c.omega_factor = I16F16::lit("0.3");
+    c.cycle_time = I16F16::lit("0.3");
+    c.tick = I16F16::lit("0.075");
+    c
+}
+
+/// 32 ticks a step (the most), omega factor 1.5 (the largest): H 0.6 m,
+/// T 0.8 s, tick 12.5 ms, the half yaw split.
+const fn fine() -> Config {
+    let mut c = Config::drake();
+    c.com_height = I16F16::lit("0.6");
+    c.omega_factor = I16F16::lit("1.5");
+    c.cycle_time = I16F16::lit("0.8");
+    c.tick = I16F16::lit("0.0125");
+    c.yaw_split = gait_fixed::YawSplit::Half;
+    c.max_turn = I16F16::lit("0.9");
+    c
+}
