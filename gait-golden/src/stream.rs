@@ -13,6 +13,10 @@ use fixed::types::I16F16;
 use gait_fixed::Config;
 use gait_types::Lcg;
 
+/// The plans the chips time on each of [`CONFIGS`]: at least 10,000 in
+/// all.
+pub const PLANS: [u32; 4] = [4000, 2000, 2000, 2000];
+
 /// The seed of the stream the chips run.
 pub const SEED: u32 = 0x5EED_2026;
 

@@ -209,10 +209,6 @@ pub fn schedule() -> Schedule {
     s
 }
 
-/// The plans each stream firmware makes (`src/bin/stream-*.rs`), by
-/// configuration: at least 10,000 in all.
-pub const STREAM_PLANS: [u32; 4] = [4000, 2000, 2000, 2000];
-
 /// The stream firmware's walk of configuration `k`, replayed on the host:
 /// what each timed span was.
 pub fn stream_schedule(k: usize) -> Schedule {
@@ -225,7 +221,7 @@ pub fn stream_schedule(k: usize) -> Schedule {
     let mut w = gait_fixed::Walker::new(&gait);
     let stream = gait_golden::stream::Stream::new(&config, gait_golden::stream::SEED, 10);
     for (n, seg) in stream.enumerate() {
-        if s.plans.len() >= STREAM_PLANS[k] as usize {
+        if s.plans.len() >= gait_golden::stream::PLANS[k] as usize {
             break;
         }
         let [f, sd, t] = seg.command.map(I16F16::from_bits);
@@ -285,7 +281,8 @@ impl Percentiles {
     }
 }
 
-/// The random stream on one configuration, on the ATmega2560.
+/// The random stream on one configuration: cycles on the ATmega2560,
+/// instructions on Cortex-M.
 #[derive(Debug, Clone, Default)]
 pub struct StreamRun {
     /// The configuration's name (`gait_golden::stream::CONFIGS`).
@@ -327,7 +324,7 @@ pub fn streams() -> Result<Vec<StreamRun>, Error> {
 }
 
 /// The label of the largest value, if the lists line up.
-fn worst(values: &[u64], labels: &[String]) -> String {
+pub(crate) fn worst(values: &[u64], labels: &[String]) -> String {
     let i = values
         .iter()
         .enumerate()

@@ -93,6 +93,9 @@ pub struct Outcome {
     pub walker_bytes: u64,
     /// size_of the validated gait (its tables) on the chip.
     pub gait_bytes: u64,
+    /// The random stream on each of `gait_golden::stream::CONFIGS`
+    /// (instructions).
+    pub streams: Vec<crate::ci::avr::StreamRun>,
 }
 
 /// (text, data, bss) of an ELF from a binutils `size` (`size` or
@@ -182,6 +185,91 @@ fn run(cmd: &mut Command) -> Result<std::process::Output, Error> {
     })
 }
 
+fn qemu(b: &Board, elf: &Path) -> Result<String, Error> {
+    let q = run(Command::new("timeout")
+        .arg("600")
+        .arg("qemu-system-arm")
+        .args([
+            "-machine",
+            b.machine,
+            "-cpu",
+            b.cpu,
+            "-nographic",
+            "-icount",
+            "shift=7",
+        ])
+        .args(["-semihosting-config", "enable=on,target=native", "-kernel"])
+        .arg(elf))?;
+    if !q.status.success() {
+        return Err(Error::Run {
+            program: format!("qemu-system-arm ({})", b.key),
+            reason: q.status.to_string(),
+        });
+    }
+    Ok(String::from_utf8_lossy(&q.stdout).into_owned())
+}
+
+/// The stream firmware's counts, per configuration, in instructions, with
+/// the input of each maximum (the stream replayed on the host).
+fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, Error> {
+    use crate::ci::avr::{Percentiles, StreamRun};
+    let text = qemu(b, elf)?;
+    if !text.contains(gait_golden::protocol::END) {
+        return Err(Error::Check(format!(
+            "{} stream: the firmware did not finish",
+            b.key
+        )));
+    }
+    let mut calibration = (0u64, 1u64);
+    let mut sections: Vec<[Vec<u64>; 3]> = Vec::new();
+    for l in text.lines() {
+        let f: Vec<&str> = l.split(' ').collect();
+        let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
+        if l.starts_with("# stream ") {
+            sections.push(Default::default());
+            continue;
+        }
+        let counted = f
+            .first()
+            .is_some_and(|t| t.len() == 1 && t.starts_with(COUNTS));
+        let slot = match (counted, f.get(1).copied()) {
+            (true, Some(counts::CALIBRATE)) => {
+                calibration = (num(2), num(3).max(1));
+                None
+            }
+            (true, Some(counts::PLAN)) => Some(0),
+            (true, Some(counts::TICK)) => Some(1),
+            (true, Some(counts::PLANNING_TICK)) => Some(2),
+            _ => None,
+        };
+        if let (Some(k), Some(s)) = (slot, sections.last_mut()) {
+            s[k].push(num(2));
+        }
+    }
+    let (ct, ci) = calibration;
+    let instructions =
+        |v: &[u64]| -> Vec<u64> { v.iter().map(|n| (n * ci + ct / 2) / ct.max(1)).collect() };
+    let mut out = Vec::new();
+    for (k, s) in sections.iter().enumerate() {
+        let name = gait_golden::stream::CONFIGS.get(k).map_or("?", |c| c.0);
+        let labels = crate::ci::avr::stream_schedule(k);
+        let (plans, ticks, planning) = (
+            instructions(&s[0]),
+            instructions(&s[1]),
+            instructions(&s[2]),
+        );
+        out.push(StreamRun {
+            name,
+            worst_plan: crate::ci::avr::worst(&plans, &labels.plans),
+            worst_tick: crate::ci::avr::worst(&ticks, &labels.ticks),
+            plan_cycles: Percentiles::of(&plans),
+            tick_cycles: Percentiles::of(&ticks),
+            planning_tick_cycles: Percentiles::of(&planning),
+        });
+    }
+    Ok(out)
+}
+
 /// Builds and runs one board.
 pub fn board(b: &Board) -> Result<Outcome, Error> {
     let dir = root().join("xcheck/targets/cortex-m");
@@ -218,6 +306,7 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
         });
     }
     let (want, vectors) = expected()?;
+    let streams = stream_runs(b, &bin("stream"))?;
     let text = String::from_utf8_lossy(&q.stdout);
     let mut got = String::new();
     let (mut plans, mut ticks, mut planning) = (Vec::new(), Vec::new(), Vec::new());
@@ -263,6 +352,7 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
         ram_bytes: (d + bss) - (bd + bb),
         walker_bytes: on_chip.0,
         gait_bytes: on_chip.1,
+        streams,
     })
 }
 

@@ -317,6 +317,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
                 "walker_bytes": o.walker_bytes,
                 "gait_bytes": o.gait_bytes,
                 "float_symbols": o.float_symbols,
+                "stream": stream_json(&o.streams),
             }),
         );
         let (p, t, pt) = (
@@ -345,6 +346,9 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
             o.gait_bytes
         );
     }
+    for o in all {
+        md.push_str(&stream_markdown(o.key, "instructions", &o.streams));
+    }
     (Value::Object(m), md)
 }
 
@@ -372,13 +376,10 @@ fn stream_json(runs: &[crate::ci::avr::StreamRun]) -> Value {
 }
 
 /// The Markdown table of the random streams.
-fn stream_markdown(runs: &[crate::ci::avr::StreamRun]) -> String {
-    let mut md = String::from("
-The random command stream (`gait_golden::stream`, commands up to ten times the limits, random starts and stops) on the ATmega2560, per configuration of `gait_golden::stream::CONFIGS` (cycles):
-
-| configuration | plans | plan min / median / p99 / max | ticks | tick min / median / p99 / max | planning tick max | slowest plan | slowest tick |
-| --- | --- | --- | --- | --- | --- | --- | --- |
-");
+fn stream_markdown(chip: &str, unit: &str, runs: &[crate::ci::avr::StreamRun]) -> String {
+    let mut md = format!(
+        "\nThe random command stream (`gait_golden::stream`, commands up to ten times the limits, random starts and stops) on the {chip}, per configuration of `gait_golden::stream::CONFIGS` ({unit}):\n\n| configuration | plans | plan min / median / p99 / max | ticks | tick min / median / p99 / max | planning tick max | slowest plan | slowest tick |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n"
+    );
     for r in runs {
         let (p, t) = (&r.plan_cycles, &r.tick_cycles);
         let _ = writeln!(
@@ -507,7 +508,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         b.sin_cos,
         crate::ci::avr::SINES,
     );
-    md.push_str(&stream_markdown(&o.streams));
+    md.push_str(&stream_markdown(crate::ci::avr::CHIP, "cycles", &o.streams));
     (v, md)
 }
 
