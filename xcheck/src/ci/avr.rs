@@ -170,58 +170,21 @@ fn show(c: gait_fixed::Command) -> String {
     )
 }
 
-/// The timed pass of the fixed firmware, replayed on the host.
-pub fn schedule() -> Schedule {
+/// Labels every span a timed walk of `segments` on `gait` makes (as
+/// the firmware's `timed`: until `plans` plans), each prefixed `what`
+/// and its tick, into `s`.
+fn label(
+    gait: &gait_fixed::Gait,
+    segments: impl Iterator<Item = gait_golden::Segment>,
+    plans: usize,
+    what: &dyn Fn(usize) -> String,
+    s: &mut Schedule,
+) {
     use fixed::types::I16F16;
-    let gait = &gait_golden::GAIT;
-    let mut s = Schedule::default();
-    for sc in &gait_golden::SCENARIOS {
-        let mut w = gait_fixed::Walker::new(gait);
-        for seg in sc.segments {
-            let [f, sd, t] = seg.command.map(I16F16::from_bits);
-            let _ = w.command(gait_fixed::Command::new(f, sd, t));
-            let _ = match seg.action {
-                gait_golden::Action::Walk => Ok(()),
-                gait_golden::Action::Start => w.start(),
-                gait_golden::Action::Stop => w.stop(),
-            };
-            for _ in 0..seg.ticks {
-                let clock = w.clock();
-                let planning = w.planning_input().is_some();
-                let out = w.tick();
-                match out.plan {
-                    Some(p) if planning => s.plans.push(format!(
-                        "{} tick {clock}: cycle {}, {}",
-                        sc.name,
-                        p.cycle,
-                        show(p.command)
-                    )),
-                    _ => s.ticks.push(format!(
-                        "{} tick {clock}: {:?}, target {}",
-                        sc.name,
-                        out.sample.phase,
-                        show(w.target())
-                    )),
-                }
-            }
-        }
-    }
-    s
-}
-
-/// The stream firmware's walk of configuration `k`, replayed on the host:
-/// what each timed span was.
-pub fn stream_schedule(k: usize) -> Schedule {
-    use fixed::types::I16F16;
-    let (name, config) = gait_golden::stream::CONFIGS[k];
-    let mut s = Schedule::default();
-    let Ok(gait) = config.validate() else {
-        return s;
-    };
-    let mut w = gait_fixed::Walker::new(&gait);
-    let stream = gait_golden::stream::Stream::new(&config, gait_golden::stream::SEED, 10);
-    for (n, seg) in stream.enumerate() {
-        if s.plans.len() >= gait_golden::stream::PLANS[k] as usize {
+    let mut w = gait_fixed::Walker::new(gait);
+    let first = s.plans.len();
+    for (n, seg) in segments.enumerate() {
+        if s.plans.len() - first >= plans {
             break;
         }
         let [f, sd, t] = seg.command.map(I16F16::from_bits);
@@ -237,18 +200,54 @@ pub fn stream_schedule(k: usize) -> Schedule {
             let out = w.tick();
             match out.plan {
                 Some(p) if planning => s.plans.push(format!(
-                    "stream {name} segment {n} tick {clock}: cycle {}, {}, limits {}",
+                    "{} tick {clock}: cycle {}, {}, limits {}",
+                    what(n),
                     p.cycle,
                     show(p.command),
                     p.limits
                 )),
                 _ => s.ticks.push(format!(
-                    "stream {name} segment {n} tick {clock}: {:?}, target {}",
+                    "{} tick {clock}: {:?}, target {}",
+                    what(n),
                     out.sample.phase,
                     show(w.target())
                 )),
             }
         }
+    }
+}
+
+/// The timed pass of the fixed firmware, replayed on the host.
+pub fn schedule() -> Schedule {
+    let mut s = Schedule::default();
+    for sc in &gait_golden::SCENARIOS {
+        let name = |_| sc.name.to_string();
+        label(
+            &gait_golden::GAIT,
+            sc.segments.iter().copied(),
+            usize::MAX,
+            &name,
+            &mut s,
+        );
+    }
+    s
+}
+
+/// The stream firmware's walk of configuration `k`, replayed on the host:
+/// what each timed span was.
+pub fn stream_schedule(k: usize) -> Schedule {
+    let (name, config) = gait_golden::stream::CONFIGS[k];
+    let mut s = Schedule::default();
+    if let Ok(gait) = config.validate() {
+        let stream = gait_golden::stream::Stream::new(&config, gait_golden::stream::SEED, 10);
+        let what = |n| format!("stream {name} segment {n}");
+        label(
+            &gait,
+            stream,
+            gait_golden::stream::PLANS[k] as usize,
+            &what,
+            &mut s,
+        );
     }
     s
 }

@@ -285,29 +285,9 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
         .filter(|s| is_float_symbol(s))
         .map(String::from)
         .collect();
-    let q = run(Command::new("timeout")
-        .arg("600")
-        .arg("qemu-system-arm")
-        .args([
-            "-machine",
-            b.machine,
-            "-cpu",
-            b.cpu,
-            "-nographic",
-            "-icount",
-            "shift=7",
-        ])
-        .args(["-semihosting-config", "enable=on,target=native", "-kernel"])
-        .arg(&elf))?;
-    if !q.status.success() {
-        return Err(Error::Run {
-            program: format!("qemu-system-arm ({})", b.key),
-            reason: q.status.to_string(),
-        });
-    }
+    let text = qemu(b, &elf)?;
     let (want, vectors) = expected()?;
     let streams = stream_runs(b, &bin("stream"))?;
-    let text = String::from_utf8_lossy(&q.stdout);
     let mut got = String::new();
     let (mut plans, mut ticks, mut planning) = (Vec::new(), Vec::new(), Vec::new());
     let (mut calibration, mut on_chip) = ((0u64, 1u64), (0, 0));

@@ -109,20 +109,22 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
     loop {}
 }
 
-/// Walks the random stream (`gait_golden::stream`) of seed `seed` on
-/// `gait` until `plans` plans are made, each plan (`plan_cycle` alone),
-/// each tick that does not plan and each whole tick that plans between
-/// markers, as the golden firmware times them.
-pub fn stream(gait: &gait_fixed::Gait, seed: u32, plans: u32, out: &mut Uart) -> fmt::Result {
+/// Walks `segments` on `gait` until `plans` plans are made (or the
+/// segments end), each plan (`plan_cycle` alone), each tick that does not
+/// plan and each whole tick that plans between markers.
+pub fn timed(
+    gait: &gait_fixed::Gait,
+    segments: impl Iterator<Item = gait_golden::Segment>,
+    plans: u32,
+) {
     use fixed::types::I16F16;
     use gait_fixed::{Command, Walker};
-    mark(marker::EMPTY_START);
-    mark(marker::EMPTY_END);
     let mut w = Walker::new(gait);
     let mut made = 0;
-    let mut segments = gait_golden::stream::Stream::new(gait.config(), seed, 10);
-    while made < plans {
-        let Some(seg) = segments.next() else { break };
+    for seg in segments {
+        if made >= plans {
+            break;
+        }
         let [f, sd, t] = seg.command.map(I16F16::from_bits);
         let _ = w.command(Command::new(f, sd, t));
         let _ = match seg.action {
@@ -153,6 +155,18 @@ pub fn stream(gait: &gait_fixed::Gait, seed: u32, plans: u32, out: &mut Uart) ->
             }
         }
     }
+}
+
+/// The random stream (`gait_golden::stream`) of seed `seed` on `gait`
+/// until `plans` plans are made, timed by [`timed`] after an empty span.
+pub fn stream(gait: &gait_fixed::Gait, seed: u32, plans: u32, out: &mut Uart) -> fmt::Result {
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
+    timed(
+        gait,
+        gait_golden::stream::Stream::new(gait.config(), seed, 10),
+        plans,
+    );
     out.write_str(gait_golden::protocol::END)
 }
 

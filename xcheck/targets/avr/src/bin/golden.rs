@@ -28,7 +28,7 @@ fn run(out: &mut Uart) -> fmt::Result {
     mark(marker::EMPTY_START);
     mark(marker::EMPTY_END);
     for s in &gait_golden::SCENARIOS {
-        timed_fixed(gait, s);
+        gait_target_avr::timed(gait, s.segments.iter().copied(), u32::MAX);
     }
     products(out)
 }
@@ -125,51 +125,4 @@ fn before_and_after(v: &[i32]) {
     }
     mark(marker::SIN_COS.1);
     core::hint::black_box(sum);
-}
-
-/// Replays `s`, each plan and each tick that does not plan between markers.
-fn timed_fixed(gait: &gait_fixed::Gait, s: &gait_golden::Scenario) {
-    use fixed::types::I16F16;
-    use gait_fixed::{Command, Walker};
-    let mut w = Walker::new(gait);
-    for seg in s.segments {
-        let [f, sd, t] = seg.command.map(I16F16::from_bits);
-        let _ = w.command(Command::new(f, sd, t));
-        let _ = match seg.action {
-            gait_golden::Action::Walk => Ok(()),
-            gait_golden::Action::Start => w.start(),
-            gait_golden::Action::Stop => w.stop(),
-        };
-        for _ in 0..seg.ticks {
-            match w.planning_input() {
-                Some(from) => {
-                    let (target, stopping) = (w.target(), w.is_stopping());
-                    mark(marker::PLAN_START);
-                    let p = plan_fixed(gait, &from, &target, stopping);
-                    mark(marker::PLAN_END);
-                    core::hint::black_box(&p);
-                    mark(marker::PLANNING_TICK_START);
-                    let t = w.tick();
-                    mark(marker::PLANNING_TICK_END);
-                    core::hint::black_box(&t);
-                }
-                None => {
-                    mark(marker::TICK_START);
-                    let t = w.tick();
-                    mark(marker::TICK_END);
-                    core::hint::black_box(&t);
-                }
-            }
-        }
-    }
-}
-
-#[inline(never)]
-fn plan_fixed(
-    gait: &gait_fixed::Gait,
-    from: &gait_fixed::CycleStart,
-    target: &gait_fixed::Command,
-    stopping: bool,
-) -> gait_fixed::Plan {
-    gait_fixed::plan_cycle(gait, from, *target, stopping)
 }
