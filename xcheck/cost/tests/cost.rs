@@ -113,3 +113,26 @@ fn the_longest_paths_reach_the_maxima_exactly() {
     assert_eq!(walk(0).tick.counts, b.tick.counts());
     assert_eq!(walk(12).planning_tick.counts, b.planning_tick.counts());
 }
+
+/// The golden scenarios never take the longest path: their plans reach
+/// 120 products at most, against the 122 of [cost] (a walking cycle
+/// turning, both feet moved by the gap limit, every ZMP check run), which
+/// is why the chips also run the random stream.
+#[test]
+fn the_golden_scenarios_stop_short_of_the_longest_path() {
+    let b = Budget::load().unwrap().cost;
+    let most = gait_golden::SCENARIOS
+        .iter()
+        .map(|sc| {
+            let case = Case {
+                config: gait_golden::config(),
+                steps: sc.segments.to_vec(),
+                decimal: None,
+            };
+            xcheck_cost::walk(&case).unwrap().plan.counts.products
+        })
+        .max()
+        .unwrap();
+    assert_eq!(most, 120);
+    assert!(most < b.plan.products);
+}
