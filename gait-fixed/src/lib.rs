@@ -1,6 +1,6 @@
 //! The gait engine for FPU-less microcontrollers: the linear inverted
-//! pendulum planner of the workspace's reference engine (`gait-f64`, the
-//! paper's equations in f64), in Q16.16 fixed point.
+//! pendulum planner of the workspace's reference engine (the paper's
+//! equations as written), in Q16.16 fixed point.
 //!
 //! `no_std`, no allocation, no floating point, no panics, and the same
 //! bits on every target: all arithmetic is on integers of fixed width
