@@ -64,16 +64,21 @@ pub fn grid(v: f64) -> Result<i32, Reason> {
     Ok(scaled as i32)
 }
 
-/// `v` moved to its nearest grid point, clamped to the Q16.16 range (a
-/// finite value; NaN gives 0).
-pub fn on_grid(v: f64) -> f64 {
-    let scaled = libm::rint(v * 65536.0);
-    let clamped = scaled.clamp(f64::from(i32::MIN), f64::from(i32::MAX));
-    if clamped.is_nan() {
-        0.0
-    } else {
-        clamped / 65536.0
+/// The grid point nearest `v` (Q16.16 bits), clamped to the Q16.16
+/// range; NaN gives 0. What [`grid`] refuses, this takes to the nearest
+/// end: it is how a command is taken.
+pub fn grid_saturating(v: f64) -> i32 {
+    match grid(v) {
+        Ok(bits) => bits,
+        Err(_) if v.is_nan() => 0,
+        Err(_) if v > 0.0 => i32::MAX,
+        Err(_) => i32::MIN,
     }
+}
+
+/// `v` moved to its nearest grid point ([`grid_saturating`]), as f64.
+pub fn on_grid(v: f64) -> f64 {
+    value(grid_saturating(v))
 }
 
 /// A grid value as f64, exactly.

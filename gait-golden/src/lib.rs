@@ -43,6 +43,25 @@ pub struct Segment {
     pub ticks: u16,
 }
 
+impl Segment {
+    /// The segment's command.
+    pub fn command(&self) -> Command {
+        let [f, s, t] = self.command.map(I16F16::from_bits);
+        Command::new(f, s, t)
+    }
+}
+
+/// Applies a segment's command and action to `w`; `true` when the walker
+/// refused the action (a refusal changes nothing).
+pub fn begin(w: &mut Walker, seg: &Segment) -> bool {
+    let _ = w.command(seg.command());
+    match seg.action {
+        Action::Walk => false,
+        Action::Start => w.start().is_err(),
+        Action::Stop => w.stop().is_err(),
+    }
+}
+
 /// A golden scenario.
 #[derive(Clone, Copy, Debug)]
 pub struct Scenario {
@@ -242,19 +261,7 @@ pub fn write_hex(
 pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write) -> fmt::Result {
     let mut w = Walker::new(gait);
     for seg in scenario.segments {
-        let [f, sd, t] = seg.command;
-        let cmd = Command::new(
-            I16F16::from_bits(f),
-            I16F16::from_bits(sd),
-            I16F16::from_bits(t),
-        );
-        let _ = w.command(cmd);
-        let refused = match seg.action {
-            Action::Walk => false,
-            Action::Start => w.start().is_err(),
-            Action::Stop => w.stop().is_err(),
-        };
-        if refused {
+        if begin(&mut w, seg) {
             write_line(out, protocol::REFUSED, &[w.clock()])?;
         }
         for _ in 0..seg.ticks {

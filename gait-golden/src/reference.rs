@@ -45,10 +45,11 @@ pub fn begin(w: &mut Walker, seg: &Segment) -> bool {
     }
 }
 
-/// The words of a plan line.
-pub fn plan_words(p: &Plan) -> [u64; 10] {
+/// The words of a plan line: the cycle, the limits, then f64 bits.
+pub fn plan_words(p: &Plan) -> [u64; 11] {
     [
-        u64::from(p.cycle) | u64::from(p.limits.bits()) << 32,
+        u64::from(p.cycle),
+        u64::from(p.limits.bits()),
         p.left.position.x.to_bits(),
         p.left.position.y.to_bits(),
         p.left.yaw.to_bits(),

@@ -5,17 +5,14 @@
 //! maxima of `xcheck/budget.toml` (`[cost]`).
 
 use gait_fixed::count::{take, Counts};
-use gait_fixed::{Command, Walker};
-use xcheck::crosscheck::cases::{Action, Case};
+use gait_fixed::Walker;
+use xcheck::crosscheck::cases::Case;
 
-/// The largest counts of one kind of call, and the case step where each
-/// maximum was reached.
+/// The largest counts of one kind of call.
 #[derive(Clone, Debug, Default)]
 pub struct Most {
     /// The largest counts.
     pub counts: Counts,
-    /// Calls measured.
-    pub calls: usize,
 }
 
 impl Most {
@@ -24,7 +21,6 @@ impl Most {
         m.products = m.products.max(c.products);
         m.table_reads = m.table_reads.max(c.table_reads);
         m.sin_cos = m.sin_cos.max(c.sin_cos);
-        self.calls += 1;
     }
 }
 
@@ -52,13 +48,7 @@ pub fn walk(case: &Case) -> Result<Cost, gait_fixed::ConfigError> {
     let mut w = Walker::new(&gait);
     let mut cost = Cost::default();
     for seg in &case.steps {
-        let [f, s, t] = seg.command.map(fixed::types::I16F16::from_bits);
-        let _ = w.command(Command::new(f, s, t));
-        let _ = match seg.action {
-            Action::Walk => Ok(()),
-            Action::Start => w.start(),
-            Action::Stop => w.stop(),
-        };
+        gait_golden::begin(&mut w, seg);
         for _ in 0..seg.ticks {
             // What the tick will plan from, outside the counts (the tick
             // works it out again, inside).

@@ -86,8 +86,8 @@ fn the_chips_streams_within_the_cost_maxima() {
     }
 }
 
-/// The walks that reach each maximum (the first to, among 40,000 random
-/// walks drawn as here):
+/// The walks that reach each maximum (seeds k = 0, 1, 2, ... drawn as
+/// here; 12 is the first to reach the plan's, 0 the tick's):
 /// each maximum is reached exactly, so a product added on the longest
 /// path fails here (and a product taken off it says the maxima can come
 /// down), whatever the random cases above happen to draw.

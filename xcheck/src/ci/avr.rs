@@ -180,20 +180,13 @@ fn label(
     what: &dyn Fn(usize) -> String,
     s: &mut Schedule,
 ) {
-    use fixed::types::I16F16;
     let mut w = gait_fixed::Walker::new(gait);
     let first = s.plans.len();
     for (n, seg) in segments.enumerate() {
         if s.plans.len() - first >= plans {
             break;
         }
-        let [f, sd, t] = seg.command.map(I16F16::from_bits);
-        let _ = w.command(gait_fixed::Command::new(f, sd, t));
-        let _ = match seg.action {
-            gait_golden::Action::Walk => Ok(()),
-            gait_golden::Action::Start => w.start(),
-            gait_golden::Action::Stop => w.stop(),
-        };
+        gait_golden::begin(&mut w, &seg);
         for _ in 0..seg.ticks {
             let clock = w.clock();
             let planning = w.planning_input().is_some();

@@ -13,10 +13,10 @@ pub fn f(v: I16F16) -> f64 {
 }
 
 /// f64 to Q16.16: the grid point the reference engine takes it at
-/// ([`r::config::on_grid`]: to nearest, ties to even, saturating; NaN
-/// gives 0).
+/// ([`r::config::grid_saturating`]: to nearest, ties to even, saturating;
+/// NaN gives 0).
 pub fn q(v: f64) -> I16F16 {
-    I16F16::from_bits((r::config::on_grid(v) * 65536.0) as i32)
+    I16F16::from_bits(r::config::grid_saturating(v))
 }
 
 /// An angle as radians in (-pi, pi].

@@ -117,21 +117,14 @@ pub fn timed(
     segments: impl Iterator<Item = gait_golden::Segment>,
     plans: u32,
 ) {
-    use fixed::types::I16F16;
-    use gait_fixed::{Command, Walker};
+    use gait_fixed::Walker;
     let mut w = Walker::new(gait);
     let mut made = 0;
     for seg in segments {
         if made >= plans {
             break;
         }
-        let [f, sd, t] = seg.command.map(I16F16::from_bits);
-        let _ = w.command(Command::new(f, sd, t));
-        let _ = match seg.action {
-            gait_golden::Action::Walk => Ok(()),
-            gait_golden::Action::Start => w.start(),
-            gait_golden::Action::Stop => w.stop(),
-        };
+        gait_golden::begin(&mut w, &seg);
         for _ in 0..seg.ticks {
             match w.planning_input() {
                 Some(from) => {

@@ -128,20 +128,13 @@ pub fn timed(
     plans: u32,
     host: &mut Host,
 ) -> fmt::Result {
-    use fixed::types::I16F16;
     let mut w = gait_fixed::Walker::new(gait);
     let mut made = 0;
     for seg in segments {
         if made >= plans {
             break;
         }
-        let [f, sd, tt] = seg.command.map(I16F16::from_bits);
-        let _ = w.command(gait_fixed::Command::new(f, sd, tt));
-        let _ = match seg.action {
-            gait_golden::Action::Walk => Ok(()),
-            gait_golden::Action::Start => w.start(),
-            gait_golden::Action::Stop => w.stop(),
-        };
+        gait_golden::begin(&mut w, &seg);
         for _ in 0..seg.ticks {
             let planning = w.planning_input();
             if let Some(from) = planning {
