@@ -65,7 +65,16 @@ mod imp {
     }
 }
 
-pub(crate) use imp::{product, sin_cos, table_reads};
+pub(crate) use imp::{product, sin_cos};
+
+/// `table[k]`, counted as one table read: every run-time read of the
+/// per-tick tables goes through here, so the count cannot drift from the
+/// code.
+#[inline(always)]
+pub(crate) fn read(table: &[fixed::types::I16F16], k: usize) -> fixed::types::I16F16 {
+    imp::table_reads(1);
+    table[k]
+}
 
 /// The counts since the last call, and zero them. All zero without the
 /// feature `count`. The counters are global: one thread at a time.

@@ -15,6 +15,7 @@
 //! reference, which places its stances without rounding, `cargo xcheck
 //! report` measures the COM per cycle (3.9 LSB at most for Drake).
 
+use crate::count::read;
 use crate::gait::Gait;
 use crate::math::{add, sub, Acc};
 use crate::vec2::Vec2;
@@ -54,29 +55,27 @@ fn axis(
     let n = usize::from(g.ticks_per_step);
     let off = sub(x0, l);
     if j <= n {
-        crate::count::table_reads(4);
         let x = Acc::ZERO
-            .mul(off, t.cosh[j])
-            .mul(v0, t.sinh_over_omega[j])
+            .mul(off, read(&t.cosh, j))
+            .mul(v0, read(&t.sinh_over_omega, j))
             .round();
         let v = Acc::ZERO
-            .mul(off, t.omega_sinh[j])
-            .mul(v0, t.cosh[j])
+            .mul(off, read(&t.omega_sinh, j))
+            .mul(v0, read(&t.cosh, j))
             .round();
         (add(l, x), v)
     } else {
         let i = j - n;
-        crate::count::table_reads(6);
         let step = sub(l, r);
         let x = Acc::ZERO
-            .mul(step, t.cosh[i])
-            .mul(off, t.cosh[j])
-            .mul(v0, t.sinh_over_omega[j])
+            .mul(step, read(&t.cosh, i))
+            .mul(off, read(&t.cosh, j))
+            .mul(v0, read(&t.sinh_over_omega, j))
             .round();
         let v = Acc::ZERO
-            .mul(step, t.omega_sinh[i])
-            .mul(off, t.omega_sinh[j])
-            .mul(v0, t.cosh[j])
+            .mul(step, read(&t.omega_sinh, i))
+            .mul(off, read(&t.omega_sinh, j))
+            .mul(v0, read(&t.cosh, j))
             .round();
         (add(r, x), v)
     }

@@ -9,6 +9,7 @@
 //! swing in tables, so a start tick is a few table reads and products.
 //! Error: the tables' 1/2 LSB and one rounding per product: below 1 LSB.
 
+use crate::count::read;
 use crate::gait::Gait;
 use crate::math::{add, mul, sub};
 use fixed::types::I16F16;
@@ -32,11 +33,10 @@ pub struct Lateral {
 pub fn lateral(g: &Gait, j: u16) -> Lateral {
     let t = &g.tables;
     let j = usize::from(j.min(g.ticks_per_cycle()));
-    crate::count::table_reads(3);
-    let (y, zmp) = (t.start_y[j], t.start_zmp[j]);
+    let (y, zmp) = (read(&t.start_y, j), read(&t.start_zmp, j));
     Lateral {
         offset: y,
-        velocity: t.start_v[j],
+        velocity: read(&t.start_v, j),
         zmp,
         zmp_point_mass: add(y, mul(g.factor_sq, sub(zmp, y))),
     }
@@ -51,6 +51,5 @@ pub fn left_swing(g: &Gait, j: u16) -> Option<(I16F16, I16F16)> {
         return None;
     }
     let k = usize::from((2 * j.min(2 * n)).saturating_sub(3 * n).min(n));
-    crate::count::table_reads(2);
-    Some((g.tables.blend[k], g.tables.height[k]))
+    Some((read(&g.tables.blend, k), read(&g.tables.height, k)))
 }

@@ -3,6 +3,7 @@
 //! runs at the first tick of each cycle.
 
 use crate::command::Command;
+use crate::count::read;
 use crate::gait::Gait;
 use crate::pendulum::{self, ComState};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
@@ -434,8 +435,7 @@ impl<'g> Walker<'g> {
         let p = self.current();
         let first_half = self.step < n;
         let i = usize::from(if first_half { self.step } else { self.step - n });
-        crate::count::table_reads(2);
-        let (b, z) = (g.tables.blend[i], g.tables.height[i]);
+        let (b, z) = (read(&g.tables.blend, i), read(&g.tables.height, i));
         let com = pendulum::at(g, self.step, &p.start, &p.left.position, &p.right.position);
         let stance = if first_half { &p.left } else { &p.right };
         // Built in place, field by field: on AVR, moving whole feet and
