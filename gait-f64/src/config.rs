@@ -36,6 +36,7 @@ pub struct Config {
     pub max_forward_change: f64,
     pub max_side_change: f64,
     pub max_turn_change: f64,
+    pub zmp_margin: f64,
 }
 
 impl Default for Config {
@@ -108,6 +109,7 @@ impl Config {
             max_forward_change: 0.05,
             max_side_change: 0.05,
             max_turn_change: 0.25,
+            zmp_margin: 0.004,
         }
     }
 
@@ -130,6 +132,7 @@ impl Config {
             Field::MaxForwardChange => self.max_forward_change,
             Field::MaxSideChange => self.max_side_change,
             Field::MaxTurnChange => self.max_turn_change,
+            Field::ZmpMargin => self.zmp_margin,
         }
     }
 
@@ -152,6 +155,7 @@ impl Config {
             Field::MaxForwardChange => &mut self.max_forward_change,
             Field::MaxSideChange => &mut self.max_side_change,
             Field::MaxTurnChange => &mut self.max_turn_change,
+            Field::ZmpMargin => &mut self.zmp_margin,
         };
         *slot = value;
     }

@@ -49,6 +49,16 @@ impl Config {
         if !gait_types::spacing_fits(bit(FootWidth), bit(MinFootGap), bit(FootSeparation)) {
             return Err(ConfigError::new(MinFootGap, Reason::FeetTooClose));
         }
+        let nominal = gait_types::nominal_zmp_fits(
+            bit(OmegaFactor),
+            bit(FootSeparation),
+            bit(FootWidth),
+            bit(FootLength),
+            bit(ZmpMargin),
+        );
+        if !nominal {
+            return Err(ConfigError::new(ZmpMargin, Reason::ZmpOffNominalStance));
+        }
         if c.max_turn * c.cycle_time > MAX_TURN_PER_CYCLE {
             return Err(ConfigError::new(MaxTurn, Reason::TurnPerCycle));
         }

@@ -12,7 +12,9 @@
 //!   foot (its left axis); a foot that would land closer, or across the
 //!   other, is moved out along that axis;
 //! - ZMP: a check, not a clamp. The point-mass ZMP p + (1 - f^2)(x - p) of
-//!   each stance must stay on the foot rectangle. In each foot-frame axis
+//!   each stance must stay on the foot rectangle shrunk by `zmp_margin` on
+//!   every side (validation refuses a margin the nominal stance cannot
+//!   keep: `gait_types::nominal_zmp_fits`). In each foot-frame axis
 //!   the COM offset is A e^(wt) + B e^(-wt), whose magnitude is largest at
 //!   an end of the stance, so checking the four step ends is exact.
 //!
@@ -29,7 +31,7 @@
 //! foot_width + min_foot_gap, so for side steps towards the stance foot
 //! |SS| T <= D - foot_width - min_foot_gap before the gap limit acts, and
 //! the lateral ZMP offset (1 - f^2) D/2 must stay below half the foot
-//! width. The end velocity needs w D (c - 1) / (2 s) + SS > 0 for the COM
+//! width less the margin. The end velocity needs w D (c - 1) / (2 s) + SS > 0 for the COM
 //! to come back to the left foot: [`crate::end_velocity::lateral`].
 //! Turning, each stance yaw changes by TS T per cycle, bounded by
 //! [`crate::config::MAX_TURN_PER_CYCLE`]. Speed changes take

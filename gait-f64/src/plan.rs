@@ -113,11 +113,13 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
 }
 
 /// Whether the point-mass ZMP of the COM `offsets` from a stance stays on a
-/// foot of the configuration with `yaw` (see [`crate::limits`]).
+/// foot of the configuration with `yaw`, at least `zmp_margin` inside its
+/// edges (see [`crate::limits`]).
 fn zmp_on_foot(gait: &Gait, yaw: f64, offsets: [Vec2; 2]) -> bool {
+    let margin = gait.config().zmp_margin;
     offsets
         .iter()
-        .all(|&d| crate::zmp::margin(gait, d, yaw) >= 0.0)
+        .all(|&d| crate::zmp::margin(gait, d, yaw) >= margin)
 }
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a

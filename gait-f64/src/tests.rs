@@ -417,8 +417,40 @@ fn bad_configurations_name_their_field() {
     assert_eq!(bad(|c| c.tick = 0.02).field, Field::Tick);
     assert_eq!(bad(|c| c.min_foot_gap = 0.05).reason, Reason::FeetTooClose);
     assert_eq!(bad(|c| c.max_turn = 3.5).reason, Reason::TurnPerCycle);
+    assert_eq!(bad(|c| c.zmp_margin = 0.008).field, Field::ZmpMargin);
     let msg = std::format!("{}", bad(|c| c.gravity = 0.0));
     assert!(msg.contains("gravity"), "{msg}");
+}
+
+/// The nominal stance's point-mass ZMP, |1 - f^2| D/2 from the foot's
+/// centre (sec. 1.4), must keep the margin: validation accepts a margin up
+/// to W/2 minus that offset and refuses one a tenth of a millimetre more,
+/// for omega factors below and above 1.
+#[test]
+fn the_zmp_margin_must_fit_the_nominal_stance() {
+    for f in [0.5, 0.7, 0.9, 1.0, 1.1, 1.2] {
+        let mut c = Config::drake();
+        c.omega_factor = f;
+        c.foot_separation = 0.07;
+        let offset = libm::fabs(1.0 - f * f) * c.foot_separation / 2.0;
+        let room = c.foot_width / 2.0 - offset;
+        c.zmp_margin = room - 1e-4;
+        assert!(c.validate().is_ok(), "f {f} margin {}", c.zmp_margin);
+        c.zmp_margin = room + 1e-4;
+        let e = c.validate().unwrap_err();
+        assert_eq!(
+            (e.field, e.reason),
+            (Field::ZmpMargin, Reason::ZmpOffNominalStance)
+        );
+    }
+    // No margin keeps the ZMP on the foot when |1 - f^2| D/2 > W/2.
+    let mut c = Config::drake();
+    c.omega_factor = 1.3;
+    c.zmp_margin = 0.0;
+    assert_eq!(
+        c.validate().unwrap_err().reason,
+        Reason::ZmpOffNominalStance
+    );
 }
 
 #[test]

@@ -41,6 +41,7 @@ pub struct Config {
     pub max_forward_change: I16F16,
     pub max_side_change: I16F16,
     pub max_turn_change: I16F16,
+    pub zmp_margin: I16F16,
 }
 
 impl Default for Config {
@@ -70,6 +71,7 @@ impl Config {
             max_forward_change: const { I16F16::lit("0.05") },
             max_side_change: const { I16F16::lit("0.05") },
             max_turn_change: const { I16F16::lit("0.25") },
+            zmp_margin: const { I16F16::lit("0.004") },
         }
     }
 
@@ -101,6 +103,7 @@ impl Config {
             Field::MaxForwardChange => &self.max_forward_change,
             Field::MaxSideChange => &self.max_side_change,
             Field::MaxTurnChange => &self.max_turn_change,
+            Field::ZmpMargin => &self.zmp_margin,
         }
     }
 
@@ -122,6 +125,7 @@ impl Config {
             Field::MaxForwardChange => &mut self.max_forward_change,
             Field::MaxSideChange => &mut self.max_side_change,
             Field::MaxTurnChange => &mut self.max_turn_change,
+            Field::ZmpMargin => &mut self.zmp_margin,
         }
     }
 }

@@ -59,6 +59,14 @@ const fn zmp_reach(side: I16F16, share: I16F16) -> (u64, u64) {
     (reach as u64, 2 * reach as u64)
 }
 
+/// A side of the foot less the margin at both ends, `side - 2 margin`.
+const fn shrunk(side: I16F16, margin: I16F16) -> I16F16 {
+    I16F16::from_bits(
+        side.to_bits()
+            .saturating_sub(margin.to_bits().saturating_mul(2)),
+    )
+}
+
 /// The foot-solve constants (2.3.5)-(2.3.14) in the local frame, see
 /// [`crate::foot_solve`].
 const fn foot_constants(omega: W, ch: W, sh: W) -> Option<FootConstants> {
@@ -289,6 +297,15 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     ) {
         return Err(ConfigError::new(MinFootGap, Reason::FeetTooClose));
     }
+    if !gait_types::nominal_zmp_fits(
+        c.omega_factor.to_bits(),
+        c.foot_separation.to_bits(),
+        c.foot_width.to_bits(),
+        c.foot_length.to_bits(),
+        c.zmp_margin.to_bits(),
+    ) {
+        return Err(ConfigError::new(ZmpMargin, Reason::ZmpOffNominalStance));
+    }
     if PI.half().lt(t!(w(c.max_turn).mul(period), MaxTurn)) {
         return Err(ConfigError::new(MaxTurn, Reason::TurnPerCycle));
     }
@@ -367,9 +384,11 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         lateral_speed: t!(q16(lateral_speed), FootSeparation),
         lateral_speed_fine: t!(lateral_speed.to_q24(), FootSeparation),
         point_mass_share: share,
+        // The foot shrunk by the margin on every side; validation keeps
+        // both sides non-negative (nominal_zmp_fits).
         zmp_reach: [
-            zmp_reach(c.foot_length, share),
-            zmp_reach(c.foot_width, share),
+            zmp_reach(shrunk(c.foot_length, c.zmp_margin), share),
+            zmp_reach(shrunk(c.foot_width, c.zmp_margin), share),
         ],
         factor_sq: t!(q16(f2), OmegaFactor),
         spacing: I16F16::from_bits(spacing),

@@ -22,9 +22,9 @@ pub fn point_mass(gait: &Gait, com: Vec2, stance: Vec2) -> Vec2 {
 }
 
 /// Whether the point-mass ZMP of a COM at `offset` from a stance foot of
-/// `gait` whose heading is `heading` lies on that foot:
-/// |share * offset| within half the foot's length and width, compared
-/// exactly (`Gait::zmp_reach`).
+/// `gait` whose heading is `heading` lies on that foot, at least
+/// `zmp_margin` inside its edges: |share * offset| within half the foot's
+/// length and width less the margin, compared exactly (`Gait::zmp_reach`).
 pub fn on_foot(gait: &Gait, offset: Vec2, heading: Unit) -> bool {
     // -r <= d <= r as one unsigned compare, d + r <= 2r: no negation (for
     // |d|, LLVM's AVR code picked the wrong value: the golden vectors

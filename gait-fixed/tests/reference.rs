@@ -235,6 +235,11 @@ fn bad_configurations_name_their_field() {
         (e.field, e.reason),
         (x::Field::MinFootGap, x::Reason::FeetTooClose)
     );
+    let e = bad(|c| c.zmp_margin = I16F16::from_num(0.008));
+    assert_eq!(
+        (e.field, e.reason),
+        (x::Field::ZmpMargin, x::Reason::ZmpOffNominalStance)
+    );
     let e = bad(|c| c.max_turn = I16F16::from_num(3.5));
     assert_eq!(
         (e.field, e.reason),

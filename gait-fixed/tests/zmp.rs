@@ -6,20 +6,33 @@ use fixed::types::I16F16;
 use gait_fixed::vec2::Unit;
 use gait_fixed::{zmp, Angle, Config, Vec2};
 
-/// Heading 0 (unit vector exactly (1, 0)): on the foot iff
-/// 2 |share x| <= length and 2 |share y| <= width, in exact integers. The
-/// offsets step across each edge one LSB at a time.
+/// Heading 0 (unit vector exactly (1, 0)): on the foot shrunk by the
+/// margin m iff 2 |share x| <= length - 2m and 2 |share y| <= width - 2m,
+/// in exact integers. The offsets step across each edge one LSB at a time.
 #[test]
 fn on_the_axes_the_edge_is_exact() {
-    // Shares 0.75, 0.51, 0.135, 0 and, above 1, -0.44 and -1.25.
-    for f in ["0.5", "0.7", "0.93", "1", "1.2", "1.5"] {
+    // Shares 0.75, 0.51, 0.135, 0 and, above 1, -0.44 and -0.69, with
+    // margins and separations whose nominal stance keeps the ZMP on the
+    // foot (0.75 x 0.045 would not: the feet go 0.07 apart).
+    for (f, m, d) in [
+        ("0.5", "0", "0.07"),
+        ("0.7", "0.004", "0.09"),
+        ("0.7", "0", "0.09"),
+        ("0.93", "0.02", "0.09"),
+        ("1", "0.004", "0.09"),
+        ("1.2", "0.01", "0.09"),
+        ("1.3", "0", "0.07"),
+    ] {
         let mut c = Config::drake();
         c.omega_factor = I16F16::from_str(f).unwrap();
+        c.foot_separation = I16F16::from_str(d).unwrap();
+        c.zmp_margin = I16F16::from_str(m).unwrap();
         let g = c.validate().unwrap();
         let share = i128::from(g.point_mass_share().to_bits()).abs();
+        let margin = 2 * i128::from(c.zmp_margin.to_bits());
         let (l, w) = (
-            i128::from(c.foot_length.to_bits()),
-            i128::from(c.foot_width.to_bits()),
+            i128::from(c.foot_length.to_bits()) - margin,
+            i128::from(c.foot_width.to_bits()) - margin,
         );
         let u = Unit::of(Angle::ZERO);
         // The edge along the foot: share x = l/2, in LSB (share is Q16.16).
@@ -52,14 +65,19 @@ fn on_the_axes_the_edge_is_exact() {
     }
 }
 
-/// Any heading: agrees with the f64 rectangle test on the stored share and
-/// unit vector, except within 1e-9 m of an edge.
+/// Any heading: agrees with the f64 rectangle test (the foot shrunk by the
+/// margin) on the stored share and unit vector, except within 1e-9 m of
+/// an edge.
 #[test]
 fn at_any_heading_it_is_the_rectangle_test() {
     let c = Config::drake();
     let g = c.validate().unwrap();
     let share = g.point_mass_share().to_num::<f64>();
-    let (l, w) = (c.foot_length.to_num::<f64>(), c.foot_width.to_num::<f64>());
+    let m = 2.0 * c.zmp_margin.to_num::<f64>();
+    let (l, w) = (
+        c.foot_length.to_num::<f64>() - m,
+        c.foot_width.to_num::<f64>() - m,
+    );
     let mut lcg = gait_types::Lcg::new(0x1234_5678);
     let mut next = || lcg.next_u32();
     let (mut on, mut off) = (0, 0);

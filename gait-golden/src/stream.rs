@@ -119,22 +119,25 @@ const fn fast() -> Config {
 }
 
 /// omega T/2 near its smallest (0.12) with 2 ticks a step: H 1.5 m, omega
-/// factor 0.3, T 0.3 s, tick 75 ms.
+/// factor 0.6, T 0.15 s, tick 37.5 ms; a 1 mm ZMP margin, about what the
+/// nominal stance leaves (0.64 x 45 mm of the foot's 30 mm half width).
 const fn slow() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("1.5");
-    c.omega_factor = I16F16::lit("0.3");
-    c.cycle_time = I16F16::lit("0.3");
-    c.tick = I16F16::lit("0.075");
+    c.omega_factor = I16F16::lit("0.6");
+    c.cycle_time = I16F16::lit("0.15");
+    c.tick = I16F16::lit("0.0375");
+    c.zmp_margin = I16F16::lit("0.001");
     c
 }
 
-/// 32 ticks a step (the most), omega factor 1.5 (the largest): H 0.6 m,
-/// T 0.8 s, tick 12.5 ms, the half yaw split.
+/// 32 ticks a step (the most), omega factor 1.25 (about the largest whose
+/// nominal stance keeps the point-mass ZMP on Drake's foot: |1 - f^2| D/2
+/// <= W/2 - m): H 0.6 m, T 0.8 s, tick 12.5 ms, the half yaw split.
 const fn fine() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("0.6");
-    c.omega_factor = I16F16::lit("1.5");
+    c.omega_factor = I16F16::lit("1.25");
     c.cycle_time = I16F16::lit("0.8");
     c.tick = I16F16::lit("0.0125");
     c.yaw_split = gait_fixed::YawSplit::Half;

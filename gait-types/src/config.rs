@@ -79,10 +79,12 @@ pub enum Field {
     MaxSideChange,
     /// Largest change of turn speed from one cycle to the next (rad/s).
     MaxTurnChange,
+    /// How far inside the foot's edge the point-mass ZMP stays (m).
+    ZmpMargin,
 }
 
 /// (name, lowest, highest) of each field, in [`Field::ALL`] order.
-const TABLE: [(&str, I16F16, I16F16); 16] = [
+const TABLE: [(&str, I16F16, I16F16); 17] = [
     ("com_height", I16F16::lit("0.05"), I16F16::lit("2")),
     ("gravity", I16F16::lit("1"), I16F16::lit("30")),
     ("omega_factor", I16F16::lit("0.1"), I16F16::lit("1.5")),
@@ -99,11 +101,12 @@ const TABLE: [(&str, I16F16, I16F16); 16] = [
     ("max_forward_change", I16F16::lit("0.001"), I16F16::lit("2")),
     ("max_side_change", I16F16::lit("0.001"), I16F16::lit("1")),
     ("max_turn_change", I16F16::lit("0.001"), I16F16::lit("4")),
+    ("zmp_margin", I16F16::lit("0"), I16F16::lit("0.1")),
 ];
 
 impl Field {
     /// Every field, in the order validation checks them.
-    pub const ALL: [Field; 16] = [
+    pub const ALL: [Field; 17] = [
         Field::ComHeight,
         Field::Gravity,
         Field::OmegaFactor,
@@ -120,6 +123,7 @@ impl Field {
         Field::MaxForwardChange,
         Field::MaxSideChange,
         Field::MaxTurnChange,
+        Field::ZmpMargin,
     ];
 
     /// The field's place in [`Field::ALL`].
@@ -179,6 +183,10 @@ pub enum Reason {
     StartCurveInfeasible,
     /// The start curve's ZMP leaves the feet.
     StartZmpOutside,
+    /// At the nominal stance (feet foot_separation apart, the COM midway)
+    /// the point-mass ZMP is nearer a foot's edge than zmp_margin, or the
+    /// margin is more than half the foot's length ([`nominal_zmp_fits`]).
+    ZmpOffNominalStance,
     /// With the other values, gives a derived constant past the fixed
     /// engine's range. The field ranges are chosen so that no accepted
     /// configuration does; the reference engine never gives it.
@@ -198,6 +206,9 @@ impl Reason {
             Reason::TurnPerCycle => "times cycle_time exceeds pi/2 rad per cycle",
             Reason::StartCurveInfeasible => "admits no start curve",
             Reason::StartZmpOutside => "is too small for the start step's ZMP",
+            Reason::ZmpOffNominalStance => {
+                "leaves no room for the point-mass ZMP at the nominal stance"
+            }
             Reason::Unrepresentable => "gives a constant beyond the fixed engine's range",
         }
     }
@@ -269,4 +280,31 @@ pub const fn tick_divides(cycle_time: i32, tick: i32, n: i64) -> bool {
 /// ```
 pub const fn spacing_fits(width: i32, gap: i32, separation: i32) -> bool {
     width as i64 + gap as i64 <= separation as i64 + 1
+}
+
+/// Whether the point-mass ZMP of the nominal stance keeps the margin:
+/// with the COM midway between feet D apart, its offset from a foot is
+/// D/2 across, and the point-mass ZMP sits |1 - f^2| D/2 from the foot's
+/// centre (sec. 1.4), which must not exceed W/2 - m; and m <= L/2. Exact
+/// on grid values (Q16.16 bits of f, D, W, L, m), in 64-bit integers.
+///
+/// ```
+/// use core::str::FromStr;
+/// let q = |v: &str| fixed::types::I16F16::from_str(v).unwrap().to_bits();
+/// // Drake: 0.51 * 0.045 = 0.02295 <= 0.03 - 0.004.
+/// assert!(gait_types::nominal_zmp_fits(q("0.7"), q("0.09"), q("0.06"), q("0.1"), q("0.004")));
+/// assert!(!gait_types::nominal_zmp_fits(q("0.7"), q("0.09"), q("0.06"), q("0.1"), q("0.008")));
+/// ```
+pub const fn nominal_zmp_fits(
+    omega_factor: i32,
+    separation: i32,
+    width: i32,
+    length: i32,
+    margin: i32,
+) -> bool {
+    let f = omega_factor as i64;
+    let share = ((1i64 << 32) - f * f).abs();
+    let zmp = share * separation as i64;
+    let room = (width as i64 - 2 * margin as i64) * (1i64 << 32);
+    zmp <= room && 2 * margin as i64 <= length as i64
 }

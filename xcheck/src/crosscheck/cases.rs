@@ -497,6 +497,7 @@ pub fn config_validated(rng: &mut Rng) -> x::Config {
             (MaxForwardChange, rng.range(0.001, 2.0)),
             (MaxSideChange, rng.range(0.001, 1.0)),
             (MaxTurnChange, rng.range(0.001, 4.0)),
+            (ZmpMargin, rng.range(0.0, 0.01)),
         ] {
             c.set(field, q(value));
         }
@@ -580,6 +581,7 @@ pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, Error> {
             c.set(field, value);
         }
         c.yaw_split = split(rng);
+        c.zmp_margin = decimals(rng.range(0.0, 0.01), 3);
         match Pair::decimal(&c) {
             Ok(_) => return Ok(c),
             Err(Error::BothRefused(_)) => continue,

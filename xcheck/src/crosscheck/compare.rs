@@ -373,8 +373,8 @@ pub fn cycle(
 /// same Q16.16 values in both engines, so they must agree: a difference
 /// there is 1 m. The foot-gap flag: the smaller margin gap - spacing of
 /// the two stances of the plan that did not move a foot (its stances are
-/// the unclamped ones). The ZMP flag: the reference plan's smallest
-/// distance of the point-mass ZMP from a foot edge, inside or out.
+/// the unclamped ones). The ZMP flag: how far the reference plan's
+/// point-mass ZMP comes to the foot shrunk by the margin, inside or out.
 pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan) -> Option<f64> {
     let command = r::Limits::COMMAND.bits();
     let (bx, br) = (px.limits.bits(), pr.limits.bits());
@@ -403,7 +403,7 @@ pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan)
             .min(margin(pr.mid.position - l.position, l.yaw))
             .min(margin(pr.mid.position - rt.position, rt.yaw))
             .min(margin(pr.end.position - rt.position, rt.yaw));
-        worst(m.abs());
+        worst((m - g.config().zmp_margin).abs());
     }
     edge
 }
