@@ -8,15 +8,14 @@
 //! B2 = ve - 2 x0 w c s - v0 (c^2 + s^2) (2.3.13).
 //! Since T is fixed, A^-1 is computed once per configuration (2.3.14).
 //!
-//! The stop cycle asks instead for ve = 0 and xe = R + delta (the COM ends at
-//! rest midway between the right stance and the final left foot), which is
-//! the same system with A12 replaced by A12 - 1 and xe by delta.
+//! A stop cycle asks instead only for the COM velocity at T/2 (the start
+//! step backwards begins there, see `crate::start`): one condition per axis
+//! on L alone, [`FootMatrix::left_stopping`].
 //!
 //! When a limit moves the left stance, the right stance that still reaches
 //! the target follows from the divergent component xi = x + v/w alone: over
 //! a step on R, xi_e - R = e^(wT/2) (xi_1 - R) (from (2.3.3)+(2.3.4)/w), so
-//! R = (xi_e - e xi_1) / (1 - e), and for the stop, where xi_e = R + delta,
-//! R = xi_1 - delta / e. With the left stance unmoved these give exactly the
+//! R = (xi_e - e xi_1) / (1 - e). With the left stance unmoved this gives exactly the
 //! R of (2.3.14). Keeping xi on target keeps the gait bounded after a limit
 //! acts; the convergent component x - v/w decays by itself.
 //! Method: direct evaluation, inverse by the adjugate. Error: a few ulp
@@ -30,8 +29,6 @@ use crate::vec2::Vec2;
 pub struct FootMatrix {
     /// A^-1 of (2.3.14), row-major.
     pub walk: [[f64; 2]; 2],
-    /// The inverse of the stop cycle's matrix, row-major.
-    pub stop: [[f64; 2]; 2],
     /// c^2 + s^2.
     pub sum_sq: f64,
     /// e^(wT/2) = c + s.
@@ -42,6 +39,10 @@ pub struct FootMatrix {
     pub cross_over_omega: f64,
     /// 2 c s w.
     pub cross_times_omega: f64,
+    /// c = cosh(wT/2).
+    pub cosh: f64,
+    /// w s = w sinh(wT/2).
+    pub omega_sinh: f64,
 }
 
 fn inverse(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
@@ -61,12 +62,13 @@ impl FootMatrix {
         let a22 = -omega * s;
         FootMatrix {
             walk: inverse([[a11, a12], [a21, a22]]),
-            stop: inverse([[a11, a12 - 1.0], [a21, a22]]),
             sum_sq: c * c + s * s,
             growth: c + s,
             omega,
             cross_over_omega: 2.0 * c * s / omega,
             cross_times_omega: 2.0 * c * s * omega,
+            cosh: c,
+            omega_sinh: omega * s,
         }
     }
 
@@ -112,26 +114,12 @@ impl FootMatrix {
         (target - xi * self.growth) * (1.0 / (1.0 - self.growth))
     }
 
-    /// The right stance of a stop cycle from `mid`: the COM comes to rest at
-    /// R + `offset`.
-    pub fn right_stopping(&self, mid: ComState, offset: Vec2) -> Vec2 {
-        let xi = mid.position + mid.velocity * (1.0 / self.omega);
-        xi - offset * (1.0 / self.growth)
-    }
-
-    /// Stance positions (L, R) of a stop cycle: the COM ends at rest at
-    /// R + `offset`.
-    pub fn solve_stop(&self, start: ComState, offset: Vec2) -> (Vec2, Vec2) {
-        let axis = |x0: f64, v0: f64, d: f64| {
-            let (px, pv) = self.free(x0, v0);
-            let (b1, b2) = (d - px, -pv);
-            let m = &self.stop;
-            (m[0][0] * b1 + m[0][1] * b2, m[1][0] * b1 + m[1][1] * b2)
-        };
-        let s = start;
-        let (lx, rx) = axis(s.position.x, s.velocity.x, offset.x);
-        let (ly, ry) = axis(s.position.y, s.velocity.y, offset.y);
-        (Vec2::new(lx, ly), Vec2::new(rx, ry))
+    /// The left stance of a stop cycle: the one on which the COM, starting
+    /// at `start`, has velocity `arrival` at T/2. From (2.3.2),
+    /// v(T/2) = w s (x0 - L) + c v0, so L = x0 - (arrival - c v0)/(w s).
+    pub fn left_stopping(&self, start: ComState, arrival: Vec2) -> Vec2 {
+        let (c, ws) = (self.cosh, self.omega_sinh);
+        start.position - (arrival - start.velocity * c) * (1.0 / ws)
     }
 }
 
@@ -160,22 +148,19 @@ mod tests {
             prop_assert!((got.velocity - e.velocity).norm() < 1e-12);
         }
 
-        /// The stop solve ends at rest at R + offset.
+        /// The stop's left stance gives the COM the asked velocity at T/2,
+        /// by the pendulum (2.3.1)-(2.3.2).
         #[test]
-        fn stop_stances_end_at_rest(
+        fn stop_stance_gives_the_arrival_velocity(
             x0 in -1.0..1.0f64, vx in -0.5..0.5f64, vy in -0.5..0.5f64,
-            dx in -0.1..0.1f64, dy in -0.1..0.1f64,
+            ax in -0.3..0.3f64, ay in -0.3..0.3f64,
         ) {
             let gait = Config::drake().validate().unwrap();
             let s = ComState::new(Vec2::new(x0, 0.0), Vec2::new(vx, vy));
-            let off = Vec2::new(dx, dy);
-            let (l, r) = gait.feet().solve_stop(s, off);
-            let w = gait.omega();
-            let got = propagate(propagate(s, l, w, 0.25), r, w, 0.25);
-            prop_assert!((got.position - (r + off)).norm() < 1e-12);
-            prop_assert!(got.velocity.norm() < 1e-12);
-            let mid = propagate(s, l, w, 0.25);
-            prop_assert!((gait.feet().right_stopping(mid, off) - r).norm() < 1e-12);
+            let arrival = Vec2::new(ax, ay);
+            let l = gait.feet().left_stopping(s, arrival);
+            let mid = propagate(s, l, gait.omega(), 0.25);
+            prop_assert!((mid.velocity - arrival).norm() < 1e-12);
         }
 
         /// With the left stance from (2.3.14), the right stance from the

@@ -65,9 +65,11 @@ pub struct Plan {
     /// COM state at mid-cycle, given the stances (2.3.1)-(2.3.2).
     pub mid: ComState,
     /// COM state at the end, given the stances (2.3.3)-(2.3.4): the waypoint
-    /// and end velocity whenever no position limit acted.
+    /// and end velocity whenever no position limit acted. For a stop, the
+    /// COM at rest where the backward start ends, a cycle after mid-cycle.
     pub end: ComState,
-    /// For a stop cycle, where the left foot lands at the end of the cycle.
+    /// For a stop cycle, where the left foot lands, a quarter cycle after
+    /// mid-cycle.
     pub final_left: Option<Pose>,
     /// The limits that acted.
     pub limits: Limits,
@@ -138,11 +140,15 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let turn = command.turn * c.cycle_time;
     let (yaw_left, yaw_right) = yaw::stance(from.yaw, turn, c.yaw_split);
     let w = gait.omega();
-    // A stop ends at rest midway between the right stance and the final
-    // left foot, D to the left of it.
+    let (ch, sh) = (gait.cosh(), gait.sinh());
+    // A stop cycle's second half is the start step backwards (see
+    // `crate::start`): it begins with the COM midway between the right
+    // stance and the final left foot, D to the left of it, moving towards
+    // the right stance at the steady lateral speed.
     let offset = Vec2::left_of(yaw_right) * (c.foot_separation / 2.0);
     let (waypoint, end_velocity, mut left) = if stop {
-        let (l, _) = gait.feet().solve_stop(start, offset);
+        let arrival = -Vec2::left_of(yaw_right) * gait.start().end_speed();
+        let l = gait.feet().left_stopping(start, arrival);
         (Vec2::ZERO, Vec2::ZERO, l)
     } else {
         let target = waypoint(start.position, from.yaw, command, c.cycle_time);
@@ -156,36 +162,44 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     if keep_gap(&mut left, from.right.position, across_left, spacing) {
         acted.insert(Limits::FOOT_GAP);
     }
-    let (ch, sh) = (gait.cosh(), gait.sinh());
     let mid = propagate_with(start, left, w, ch, sh);
     // The right stance from the divergent component, so that a moved left
-    // stance is made up for within the cycle (see `foot_solve`).
-    let mut right = if stop {
-        gait.feet().right_stopping(mid, offset)
+    // stance is made up for within the cycle (see `foot_solve`); a stop's
+    // is D/2 to the right of the COM at mid-cycle, where the backward start
+    // begins.
+    let (right, end) = if stop {
+        let right = mid.position - offset;
+        let gap = (left - right).dot(across_right);
+        acted.flag(Limits::FOOT_GAP, gap < spacing);
+        (right, ComState::new(mid.position, Vec2::ZERO))
     } else {
-        gait.feet()
-            .right_reaching(mid, waypoint + end_velocity * (1.0 / w))
+        let right = gait
+            .feet()
+            .right_reaching(mid, waypoint + end_velocity * (1.0 / w));
+        // The right foot must stay to the right of the left: negate the axis.
+        let mut mirrored = -right;
+        if keep_gap(&mut mirrored, -left, across_right, spacing) {
+            acted.insert(Limits::FOOT_GAP);
+        }
+        let right = -mirrored;
+        (right, propagate_with(mid, right, w, ch, sh))
     };
-    // The right foot must stay to the right of the left: negate the axis.
-    let mut mirrored = -right;
-    if keep_gap(&mut mirrored, -left, across_right, spacing) {
-        acted.insert(Limits::FOOT_GAP);
-    }
-    right = -mirrored;
-    let end = propagate_with(mid, right, w, ch, sh);
     let left_ok = zmp_on_foot(gait, yaw_left, [start.position - left, mid.position - left]);
-    let right_ok = zmp_on_foot(
-        gait,
-        yaw_right,
-        [mid.position - right, end.position - right],
-    );
+    // A stop's right stance carries the backward start, whose ZMP
+    // validation checked (`crate::start`).
+    let right_ok = stop
+        || zmp_on_foot(
+            gait,
+            yaw_right,
+            [mid.position - right, end.position - right],
+        );
     if !(left_ok && right_ok) {
         acted.insert(Limits::ZMP);
     }
     // A stop's target is where its COM comes to rest, beside the right stance.
-    let waypoint = if stop { right + offset } else { waypoint };
+    let waypoint = if stop { mid.position } else { waypoint };
     let final_left = stop.then(|| Pose {
-        position: right + across_right * c.foot_separation,
+        position: mid.position + offset,
         yaw: yaw_right,
     });
     Plan {

@@ -17,6 +17,19 @@
 //! double-support ZMP y - y''/w^2, which is largest at t = 0 or T_m, close to
 //! the midpoint (8.3 mm at most for the Drake robot); [`crate::Config::validate`]
 //! rejects a configuration whose start ZMP would leave the feet.
+//!
+//! # The stop: the start backwards
+//!
+//! The pendulum is reversible (x'' = w^2 (x - p) holds with t -> -t), and
+//! so is the ellipse's ZMP y - y''/w^2. A stop cycle therefore ends with the
+//! start step run backwards: its first half brings the COM to the midpoint
+//! of the right stance and the final left foot at T/2 with the steady
+//! lateral speed towards the right foot (the start's end, velocity
+//! negated); for a cycle the COM then follows y(T - t), the left foot
+//! swings to its final place in the first quarter (the start's swing
+//! backwards) and the COM comes to rest at the midpoint in double support.
+//! Its ZMP is the start's, which validation checks; its stance spread is D
+//! and its speeds are the start's, no more than walking in place.
 //! Method: bisection to 1e-15 s, closed forms. Error: a few ulp.
 
 /// The ratio y / (v t) at the merge time, which fixes the ellipse's shape.
@@ -127,6 +140,15 @@ impl StartCurve {
     pub fn swing_phase(&self, step: u16, ticks_per_step: u16) -> Option<f64> {
         let (j, n) = (i32::from(step), i32::from(ticks_per_step));
         (2 * j >= 3 * n).then(|| (f64::from(2 * j - 3 * n) / f64::from(n)).min(1.0))
+    }
+
+    /// The swing phase s in [0, 1] of the left foot at tick `i` of the
+    /// backward start that ends a stop, or `None` once it has landed: the
+    /// start's swing backwards, from lift-off at 0 to touch-down at T/4,
+    /// s = 2i/n, from the tick counts as [`StartCurve::swing_phase`].
+    pub fn stop_swing_phase(&self, i: u16, ticks_per_step: u16) -> Option<f64> {
+        let (j, n) = (u32::from(i), u32::from(ticks_per_step));
+        (2 * j < n).then(|| f64::from(2 * j) / f64::from(n))
     }
 
     /// The largest lateral ZMP (1.3.4) in double support: the ellipse's ZMP

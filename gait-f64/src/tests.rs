@@ -164,7 +164,11 @@ fn com_follows_the_pendulum_between_ticks() {
     for w in run.samples.windows(2) {
         let (a, b) = (&w[0], &w[1]);
         let pivot_foot = is_on(a.zmp, &a.left) || is_on(a.zmp, &a.right);
-        if a.phase == Phase::Standing || !pivot_foot {
+        // The stop's backward start leaves the pendulum for the ellipse
+        // between two ticks: no fixed pivot covers that interval.
+        let to_ellipse =
+            b.phase != Phase::Standing && !(is_on(b.zmp, &b.left) || is_on(b.zmp, &b.right));
+        if a.phase == Phase::Standing || !pivot_foot || to_ellipse {
             continue;
         }
         let got = rk4(a.com, a.zmp, gait.omega(), dt, 200);
@@ -256,9 +260,17 @@ fn swing_feet_lift_and_land_at_rest_and_peak_at_step_height() {
                 continue;
             }
             if let (Some(first), Some(last)) = (air.first(), air.last()) {
-                // The start step swings in T/4: half the ticks.
-                let n = f64::from(gait.ticks_per_step())
-                    / if first.1 == Phase::Starting { 2.0 } else { 1.0 };
+                // Walking steps swing in T/2, n ticks; the start and the
+                // stop in T/4, n/2: either is one more than the ticks in
+                // the air.
+                let n = (air.len() + 1) as f64;
+                let expected = [gait.ticks_per_step(), gait.ticks_per_step() / 2];
+                assert!(
+                    expected.contains(&(air.len() as u16 + 1)),
+                    "{} {:?}",
+                    air.len(),
+                    first.1
+                );
                 let s1 = 1.0 / n;
                 let step = (f.position - lift_from.position).norm();
                 let moved = swing::blend(s1) * step + 1e-12;

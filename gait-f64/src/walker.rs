@@ -268,7 +268,7 @@ impl<'g> Walker<'g> {
             return;
         }
         self.step += 1;
-        if self.step < self.gait.ticks_per_cycle() {
+        if self.step < self.cycle_ticks() {
             return;
         }
         self.step = 0;
@@ -291,6 +291,16 @@ impl<'g> Walker<'g> {
                 self.previous_right = self.current.right;
                 self.current = self.next;
             }
+        }
+    }
+
+    /// Ticks in the cycle being walked: a stop cycle's second half is the
+    /// backward start, a whole cycle long.
+    fn cycle_ticks(&self) -> u16 {
+        let n = self.gait.ticks_per_step();
+        match (self.activity.mode(), self.current.final_left) {
+            (Mode::Cycling, Some(_)) => 3 * n,
+            _ => 2 * n,
         }
     }
 
@@ -342,10 +352,46 @@ impl<'g> Walker<'g> {
         sample
     }
 
+    /// The backward start at its tick `i` (0..2n): the start curve read
+    /// from its end, velocities negated, about the midpoint of the right
+    /// stance and the final left foot; the left foot swings to the final
+    /// foot over the first quarter cycle and then stands.
+    fn stop_sample(&self, i: u16, final_left: &Pose) -> Sample {
+        let g = self.gait;
+        let p = &self.current;
+        let t = g.config().cycle_time - f64::from(i) * g.tick();
+        let (y, v, acc) = g.start().lateral(t);
+        let across = Vec2::left_of(p.right.yaw);
+        let middle = p.end.position;
+        let com = ComState::new(middle + across * y, across * -v);
+        let accel = across * acc;
+        let (left, support) = match g.start().stop_swing_phase(i, g.ticks_per_step()) {
+            Some(s) => (
+                swing::foot(&p.left, final_left, s, g.config().step_height),
+                Support::Right,
+            ),
+            None => (Foot::ground(final_left), Support::Double),
+        };
+        Sample {
+            tick: self.tick,
+            phase: self.phase(),
+            support,
+            com,
+            yaw: p.right.yaw,
+            zmp: crate::zmp::zmp(com.position, accel, g.omega()),
+            zmp_point_mass: crate::zmp::zmp(com.position, accel, g.omega_point_mass()),
+            left,
+            right: Foot::ground(&p.right),
+        }
+    }
+
     fn cycle_sample(&self) -> Sample {
         let g = self.gait;
         let n = g.ticks_per_step();
         let p = &self.current;
+        if let (Some(last), true) = (&p.final_left, self.step >= n) {
+            return self.stop_sample(self.step - n, last);
+        }
         let first_half = self.step < n;
         let i = if first_half { self.step } else { self.step - n };
         let s = f64::from(i) / f64::from(n);
@@ -355,8 +401,7 @@ impl<'g> Walker<'g> {
             let swing = swing::foot(&self.previous_right, &p.right, s, h);
             (p.left, p.start, Foot::ground(&p.left), swing, Support::Left)
         } else {
-            let landing = p.final_left.unwrap_or(self.next.left);
-            let swing = swing::foot(&p.left, &landing, s, h);
+            let swing = swing::foot(&p.left, &self.next.left, s, h);
             (
                 p.right,
                 p.mid,

@@ -69,7 +69,7 @@ const fn shrunk(side: I16F16, margin: I16F16) -> I16F16 {
 
 /// The foot-solve constants (2.3.5)-(2.3.14) in the local frame, see
 /// [`crate::foot_solve`].
-const fn foot_constants(omega: W, ch: W, sh: W) -> Option<FootConstants> {
+const fn foot_constants(omega: W, ch: W, sh: W, lateral_speed: W) -> Option<FootConstants> {
     let one = W::ONE;
     let two = W::int(2);
     let c2 = q!(ch.mul(ch));
@@ -83,11 +83,8 @@ const fn foot_constants(omega: W, ch: W, sh: W) -> Option<FootConstants> {
     // Row 1 of the inverse of [[a11, b], [a21, a22]]: (a22, -b) / det.
     let det = q!(q!(a11.mul(a22)).sub(q!(a12.mul(a21))));
     let (m11, m12) = (q!(a22.div(det)), q!(a12.neg().div(det)));
-    let b = q!(a12.sub(one));
-    let det_s = q!(q!(a11.mul(a22)).sub(q!(b.mul(a21))));
-    let (n11, n12) = (q!(a22.div(det_s)), q!(b.neg().div(det_s)));
     let free_m = q!(q!(m11.mul(k2)).add(q!(m12.mul(k1)))).neg();
-    let free_n = q!(q!(n11.mul(k2)).add(q!(n12.mul(k1)))).neg();
+    let ws = q!(omega.mul(sh));
     let e = q!(ch.add(sh));
     let one_minus_e = q!(one.sub(e));
     let k_xi = q!(one.div(one_minus_e));
@@ -100,12 +97,7 @@ const fn foot_constants(omega: W, ch: W, sh: W) -> Option<FootConstants> {
             q!(q16(e.neg())),
             q!(q16(k_v.neg())),
         ],
-        stop_l: [q!(q16(n11)), q!(q16(free_n))],
-        stop_r: [
-            q!(q16(one_minus_e)),
-            q!(q16(q!(e.div(omega)))),
-            q!(q16(q!(one.div(e)).neg())),
-        ],
+        stop_l: [q!(q16(q!(ch.div(ws)))), q!(q16(q!(lateral_speed.div(ws))))],
     })
 }
 
@@ -310,7 +302,6 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         return Err(ConfigError::new(MaxTurn, Reason::TurnPerCycle));
     }
     let (ch, sh) = t!(phase.cosh_sinh(), CycleTime);
-    let feet = t!(foot_constants(omega, ch, sh), CycleTime);
 
     // End velocity (2.2.1.3), (2.2.2.3).
     let one = W::ONE;
@@ -323,6 +314,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         CycleTime
     );
     let lateral_speed = t!(ls.div(t!(W::int(2).mul(sh), CycleTime)), CycleTime);
+    let feet = t!(foot_constants(omega, ch, sh, lateral_speed), CycleTime);
 
     let mut tables = Tables {
         cosh: ZERO_TABLE,

@@ -6,12 +6,13 @@
 //! L = m11 xe + m12 ve - (m11 k2 + m12 k1) v0, k1 = c^2 + s^2, k2 = 2cs/w.
 //! The right stance follows from the divergent component xi = x + v/w (see
 //! the reference engine's `foot_solve`): R = xi_e/(1 - e) - e L - e^2 v0 / (w(1 - e)),
-//! e = c + s, for the L actually placed; for the stop,
-//! R = (1 - e) L + e v0 / w - delta / e.
+//! e = c + s, for the L actually placed. A stop's L gives the COM the
+//! velocity the backward start begins with at T/2 (the reference engine's
+//! `foot_solve::left_stopping`): L = (c v0 + v_y n_R)/(w s).
 //! Local coordinates keep every product small (the bound of
 //! [`crate::math`]) and make the result independent of how far the robot
 //! is from the origin.
-//! The four functions are always inlined (each has one caller): promoted to
+//! The three functions are always inlined (each has one caller): promoted to
 //! values, their vector arguments would not fit AVR's argument registers
 //! (docs/AVR-TOOLCHAIN.md). Method: constants from validation, one exact sum of
 //! products per component, one rounding. The chord, end velocity and stop
@@ -28,8 +29,9 @@
 
 use crate::gait::FootConstants;
 use crate::math::Acc;
-use crate::vec2::{Fine, Vec2};
+use crate::vec2::{Fine, Unit, Vec2};
 use fixed::types::I16F16;
+use fixed::types::I2F30;
 
 /// Local left stance of a walking cycle: end position `xe` (local), end
 /// velocity `ve` (both Q8.24), start velocity `v0`.
@@ -50,18 +52,13 @@ pub fn right(k: &FootConstants, xe: &Fine, ve: &Fine, l: &Vec2, v0: &Vec2) -> Ve
     Vec2::new(axis(xe.x, ve.x, l.x, v0.x), axis(xe.y, ve.y, l.y, v0.y))
 }
 
-/// Local left stance of a stop cycle ending at rest at R + `delta` (Q8.24).
+/// Local left stance of a stop cycle: the COM, starting with velocity
+/// `v0`, moves at the steady lateral speed towards the right stance (along
+/// `-across`, the right stance's left axis) at T/2 (see the reference
+/// engine's `foot_solve::left_stopping`).
 #[inline(always)]
-pub fn left_stop(k: &FootConstants, delta: &Fine, v0: &Vec2) -> Vec2 {
+pub fn left_stop(k: &FootConstants, across: Unit, v0: &Vec2) -> Vec2 {
     let [a, b] = k.stop_l;
-    let axis = |d: i32, v0: I16F16| Acc::ZERO.mul24(a, d).mul(b, v0).round();
-    Vec2::new(axis(delta.x, v0.x), axis(delta.y, v0.y))
-}
-
-/// Local right stance of a stop cycle given the local left stance `l`.
-#[inline(always)]
-pub fn right_stop(k: &FootConstants, delta: &Fine, l: &Vec2, v0: &Vec2) -> Vec2 {
-    let [a, b, c] = k.stop_r;
-    let axis = |d: i32, l: I16F16, v0: I16F16| Acc::ZERO.mul(a, l).mul(b, v0).mul24(c, d).round();
-    Vec2::new(axis(delta.x, l.x, v0.x), axis(delta.y, l.y, v0.y))
+    let axis = |v0: I16F16, n: I2F30| Acc::ZERO.mul(a, v0).mul30(b, n).round();
+    Vec2::new(axis(v0.x, across.cos), axis(v0.y, across.sin))
 }

@@ -20,10 +20,9 @@ pub struct FootConstants {
     pub walk_l: [I16F16; 3],
     /// `R = walk_r[0] xe + walk_r[1] ve + walk_r[2] L + walk_r[3] v0`.
     pub walk_r: [I16F16; 4],
-    /// Stop: `L = stop_l[0] delta + stop_l[1] v0`.
+    /// Stop: `L = stop_l[0] v0 + stop_l[1] n_R` for the right stance's
+    /// left axis n_R: c/(w s) and v_y/(w s), v_y the steady lateral speed.
     pub stop_l: [I16F16; 2],
-    /// Stop: `R = stop_r[0] L + stop_r[1] v0 + stop_r[2] delta`.
-    pub stop_r: [I16F16; 3],
 }
 
 /// Per-tick tables on the control grid, index j = 0..=2n over one cycle.

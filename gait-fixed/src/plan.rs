@@ -67,7 +67,8 @@ pub struct Plan {
     pub mid: ComState,
     /// COM state at the end, given the stances.
     pub end: ComState,
-    /// For a stop cycle, where the left foot lands at the end of the cycle.
+    /// For a stop cycle, where the left foot lands, a quarter cycle after
+    /// mid-cycle (the backward start, see the walker).
     pub final_left: Option<Pose>,
     /// The limits that acted.
     pub limits: Limits,
@@ -162,13 +163,8 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         )
     };
     let end_velocity = end_fine.coarse();
-    let offset_fine = if stop {
-        Fine::of_unit(across_right, c.foot_separation / 2)
-    } else {
-        Fine::ZERO
-    };
     let local_left = if stop {
-        foot_solve::left_stop(k, &offset_fine, &v0)
+        foot_solve::left_stop(k, across_right, &v0)
     } else {
         foot_solve::left(k, &chord_fine, &end_fine, &v0)
     };
@@ -178,29 +174,38 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         Limits::FOOT_GAP,
         keep_gap(&mut left, from.right.position, across_left, spacing),
     );
-    let local_left = left - origin;
-    let local_right = if stop {
-        foot_solve::right_stop(k, &offset_fine, &local_left, &v0)
-    } else {
-        foot_solve::right(k, &chord_fine, &end_fine, &local_left, &v0)
-    };
-    let mut mirrored = -(origin + local_right);
-    acted.flag(
-        Limits::FOOT_GAP,
-        keep_gap(&mut mirrored, -left, across_right, spacing),
-    );
-    let right = -mirrored;
     let n = gait.ticks_per_step;
-    let mid = pendulum::at(gait, n, &start, &left, &right);
-    let end = pendulum::at(gait, 2 * n, &start, &left, &right);
+    // The first half depends on the left stance alone.
+    let mid = pendulum::at(gait, n, &start, &left, &left);
+    // A stop's right stance is D/2 to the right of the COM at mid-cycle,
+    // where the backward start begins (the reference engine's `start`).
+    let (right, end) = if stop {
+        let right = mid.position - offset;
+        let gap = (left - right).along(across_right);
+        acted.flag(Limits::FOOT_GAP, gap < spacing);
+        (right, ComState::new(mid.position, Vec2::ZERO))
+    } else {
+        let local_left = left - origin;
+        let local_right = foot_solve::right(k, &chord_fine, &end_fine, &local_left, &v0);
+        let mut mirrored = -(origin + local_right);
+        acted.flag(
+            Limits::FOOT_GAP,
+            keep_gap(&mut mirrored, -left, across_right, spacing),
+        );
+        let right = -mirrored;
+        (right, pendulum::at(gait, 2 * n, &start, &left, &right))
+    };
     // Written out, not a closure: with its 32 bytes of vectors a closure
     // that stays a call would take stack arguments on AVR (docs/AVR-TOOLCHAIN.md).
+    // A stop's right stance carries the backward start, whose ZMP
+    // validation checked.
     let ok = zmp::on_foot(gait, start.position - left, heading_left)
         && zmp::on_foot(gait, mid.position - left, heading_left)
-        && zmp::on_foot(gait, mid.position - right, heading_right)
-        && zmp::on_foot(gait, end.position - right, heading_right);
+        && (stop
+            || zmp::on_foot(gait, mid.position - right, heading_right)
+                && zmp::on_foot(gait, end.position - right, heading_right));
     acted.flag(Limits::ZMP, !ok);
-    let waypoint = if stop { right + offset } else { origin + chord };
+    let waypoint = if stop { mid.position } else { origin + chord };
     // Saturated values sit at the ends of the range: report them.
     let ends = |v: Vec2| {
         [v.x, v.y]
@@ -220,7 +225,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     .any(ends);
     acted.flag(Limits::RANGE, saturated);
     let final_left = stop.then(|| Pose {
-        position: right + Vec2::of_unit(across_right, c.foot_separation),
+        position: mid.position + offset,
         yaw: yaw_right,
     });
     Plan {

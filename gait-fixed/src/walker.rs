@@ -133,9 +133,10 @@ pub struct Walker<'g> {
     /// The number of the cycle being walked (`cycles[now]`); the next is
     /// one more.
     cycle: u32,
-    /// Left of the right foot's heading while starting: set by
-    /// [`Walker::start`], so that no start tick needs a sine and cosine.
-    start_across: Unit,
+    /// Left of the right foot's heading while starting (set by
+    /// [`Walker::start`]) and in a stop's backward start (set when the stop
+    /// is planned), so that no tick needs a sine and cosine.
+    across: Unit,
     /// The end state (2.3.3)-(2.3.4) of the last cycle planned: the next
     /// plan's start, or the stance a stop ends in. Kept from the plan
     /// rather than recomputed from the cycle (12 products) in the tick
@@ -198,7 +199,7 @@ impl<'g> Walker<'g> {
             cycles: [idle, idle],
             now: false,
             cycle: 0,
-            start_across: left_of,
+            across: left_of,
             end: idle.start,
             previous_right: right,
             target: Command::ZERO,
@@ -258,7 +259,7 @@ impl<'g> Walker<'g> {
         let committed = self.stop_committed();
         if self.activity.start(committed)? {
             self.step = 0;
-            self.start_across = Unit::of(self.stance.right.yaw).left();
+            self.across = Unit::of(self.stance.right.yaw).left();
         }
         Ok(())
     }
@@ -282,7 +283,7 @@ impl<'g> Walker<'g> {
 
     fn start_successor(&self) -> CycleStart {
         let heading = self.stance.right.yaw;
-        let across = self.start_across;
+        let across = self.across;
         CycleStart {
             cycle: self.cycle.wrapping_add(1),
             state: ComState::new(
@@ -345,6 +346,11 @@ impl<'g> Walker<'g> {
         let plan = plan_cycle(self.gait, from, self.target, self.activity.stopping());
         let next = Cycle::of(&plan);
         self.end = plan.end;
+        if plan.final_left.is_some() {
+            // A stop plan does not turn: the same heading as a start from
+            // here would have, so a start still under way reads it alike.
+            self.across = Unit::of(plan.right.yaw).left();
+        }
         if self.now {
             self.cycles[0] = next;
         } else {
@@ -359,7 +365,7 @@ impl<'g> Walker<'g> {
             return;
         }
         self.step += 1;
-        if self.step < self.gait.ticks_per_cycle() {
+        if self.step < self.cycle_ticks() {
             return;
         }
         self.step = 0;
@@ -384,6 +390,16 @@ impl<'g> Walker<'g> {
                 self.now = !self.now;
                 self.cycle = self.cycle.wrapping_add(1);
             }
+        }
+    }
+
+    /// Ticks in the cycle being walked: a stop cycle's second half is the
+    /// backward start, a whole cycle long.
+    fn cycle_ticks(&self) -> u16 {
+        let n = self.gait.ticks_per_step;
+        match (self.activity.mode(), self.current().final_left) {
+            (Mode::Cycling, Some(_)) => 3 * n,
+            _ => 2 * n,
         }
     }
 
@@ -413,7 +429,7 @@ impl<'g> Walker<'g> {
     fn start_sample(&self) -> Sample {
         let g = self.gait;
         let lat = start::lateral(g, self.step);
-        let across = self.start_across;
+        let across = self.across;
         let com = self.stance.com;
         let mut sample = self.standing_sample();
         sample.com = ComState::new(
@@ -429,10 +445,49 @@ impl<'g> Walker<'g> {
         sample
     }
 
+    /// The backward start at its tick `i` (0..2n), as the reference
+    /// engine's: the start tables read from their end, velocities negated,
+    /// about the COM's rest point (`Walker::end`), across the right
+    /// stance; the left foot swings to `last` over the first quarter cycle
+    /// (swing table index 2i) and then stands.
+    fn stop_sample(&self, i: u16, last: &Pose) -> Sample {
+        let g = self.gait;
+        let n = g.ticks_per_step;
+        let p = self.current();
+        let lat = start::lateral(g, 2 * n - i);
+        let across = self.across;
+        let middle = self.end.position;
+        let k = 2 * i;
+        let (left, support) = if k < n {
+            let k = usize::from(k);
+            let (b, z) = (read(&g.tables.blend, k), read(&g.tables.height, k));
+            (swing::foot(&p.left, last, b, z), Support::Right)
+        } else {
+            (Foot::ground(last), Support::Double)
+        };
+        Sample {
+            tick: self.tick,
+            phase: self.phase(),
+            support,
+            com: ComState::new(
+                middle + Vec2::of_unit(across, lat.offset),
+                Vec2::of_unit(across, lat.velocity.saturating_neg()),
+            ),
+            yaw: p.right.yaw,
+            zmp: middle + Vec2::of_unit(across, lat.zmp),
+            zmp_point_mass: middle + Vec2::of_unit(across, lat.zmp_point_mass),
+            left,
+            right: Foot::ground(&p.right),
+        }
+    }
+
     fn cycle_sample(&self) -> Sample {
         let g = self.gait;
         let n = g.ticks_per_step;
         let p = self.current();
+        if let (Some(last), true) = (&p.final_left, self.step >= n) {
+            return self.stop_sample(self.step - n, last);
+        }
         let first_half = self.step < n;
         let i = usize::from(if first_half { self.step } else { self.step - n });
         let (b, z) = (read(&g.tables.blend, i), read(&g.tables.height, i));
@@ -458,11 +513,7 @@ impl<'g> Walker<'g> {
         if first_half {
             s.right = swing::foot(&self.previous_right, &p.right, b, z);
         } else {
-            let landing = match &p.final_left {
-                Some(f) => f,
-                None => &self.next().left,
-            };
-            s.left = swing::foot(&p.left, landing, b, z);
+            s.left = swing::foot(&p.left, &self.next().left, b, z);
         }
         s
     }
