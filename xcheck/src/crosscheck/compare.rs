@@ -303,13 +303,16 @@ pub fn cycle(
     if let (Some(a), Some(b)) = (cx.final_left, pr.final_left) {
         e.add(Quantity::FootPosition, d(a.position, b.position), at);
     }
-    // The ticks of the cycle.
+    // The ticks of the cycle: a stop's first half only, its backward start
+    // being the start's tables read backwards, which the free-running
+    // comparison of the samples covers.
     let n = g.ticks_per_step();
+    let ticks = if px.final_left.is_some() { n } else { 2 * n };
     let rg = &pair.reference;
     let h = rg.config().step_height;
-    let landing_x = px.final_left.unwrap_or(next_left);
-    let landing_r = pr.final_left.unwrap_or(convert::pose(next_left));
-    for j in 0..2 * n {
+    let landing_x = next_left;
+    let landing_r = convert::pose(next_left);
+    for j in 0..ticks {
         let first = j < n;
         let i = if first { j } else { j - n };
         let comx = convert::com(x::pendulum::at(
