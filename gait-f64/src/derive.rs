@@ -67,7 +67,9 @@ impl Config {
         let feet = FootMatrix::new(omega, cosh, sinh);
         let start = StartCurve::new(omega, c.cycle_time, c.foot_separation)
             .ok_or(ConfigError::new(CycleTime, Reason::StartCurveInfeasible))?;
-        let hull = c.foot_separation / 2.0 + c.foot_width / 2.0;
+        // The start's ZMP in double support keeps the margin inside the hull
+        // of both feet, whose edge is W/2 beyond each foot's centre.
+        let hull = c.foot_separation / 2.0 + c.foot_width / 2.0 - c.zmp_margin;
         if start.max_zmp() > hull {
             return Err(ConfigError::new(FootWidth, Reason::StartZmpOutside));
         }

@@ -58,6 +58,7 @@ pub mod plan;
 pub mod start;
 pub mod swing;
 pub mod vec2;
+pub mod walkability;
 pub mod walker;
 pub mod waypoint;
 pub mod yaw;

@@ -109,3 +109,23 @@ pub fn command(gait: &Gait, wanted: Command, previous: Command, acted: &mut Limi
         ),
     }
 }
+
+/// Per component, `wanted` where it is nearer zero than `previous` on the
+/// same side (or zero where it crosses), else `previous`: the slowing down
+/// in `wanted`, nothing else.
+pub fn slowing_only(previous: Command, wanted: Command) -> Command {
+    let axis = |p: f64, w: f64| {
+        if p > 0.0 {
+            w.max(0.0).min(p)
+        } else if p < 0.0 {
+            w.min(0.0).max(p)
+        } else {
+            0.0
+        }
+    };
+    Command {
+        forward: axis(previous.forward, wanted.forward),
+        side: axis(previous.side, wanted.side),
+        turn: axis(previous.turn, wanted.turn),
+    }
+}

@@ -12,6 +12,7 @@ use crate::gait::Gait;
 use crate::limits::{self, Limits};
 use crate::pendulum::{propagate_with, ComState};
 use crate::vec2::Vec2;
+use crate::walkability;
 use crate::waypoint::waypoint;
 use crate::yaw;
 pub use gait_types::CycleKind;
@@ -36,6 +37,10 @@ pub struct CycleStart {
     pub yaw: f64,
     /// The command of the previous cycle, after limits.
     pub command: Command,
+    /// The left stance of the previous cycle (the standing left foot
+    /// before the first): where the swing that lands the new left stance
+    /// starts.
+    pub left: Pose,
     /// The right stance of the previous cycle: the foot on the ground when
     /// the new left stance lands.
     pub right: Pose,
@@ -97,6 +102,7 @@ impl Plan {
             state: self.end,
             yaw: self.yaw_end(),
             command: self.command,
+            left: self.left,
             right: self.right,
         }
     }
@@ -126,16 +132,123 @@ fn zmp_on_foot(gait: &Gait, yaw: f64, offsets: [Vec2; 2]) -> bool {
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a
 /// stop when `stopping`): limits, waypoint (2.1), end velocity (2.2),
-/// stances (2.3.14), yaws (2.3.16)-(2.3.17), gap and ZMP checks.
+/// stances (2.3.14), yaws (2.3.16)-(2.3.17), gap and ZMP checks; and only
+/// a plan the robot can walk ([`crate::walkability`]) and keep walking.
 ///
-/// A stopping walker first brings the command to zero at the change
-/// limits; the first cycle whose command is zero is the stop cycle.
+/// A command is taken when its plan is walkable and so are the plans of
+/// the two cycles after it keeping the command: the walker starts each
+/// cycle where the last plan ended, which is where the command's steady
+/// walk passes (2.2), so the second of them is that steady walk, and
+/// keeping a command once taken stays walkable in every cycle to come. In
+/// order:
+///
+/// 1. the command within its speed and change limits;
+/// 2. for a stop, a walking cycle with the command at zero instead (the
+///    stop waits a cycle);
+/// 3. the previous cycle's command with as much of the change to the
+///    wanted one as keeps every margin walkable, in sixteenths: between
+///    two commands of the same turn the margins are linear in the
+///    command, so the sixteenth follows from the margins of the previous
+///    command's plans and the wanted one's; a change of turn bends them a
+///    little, so the plans it gives are checked;
+/// 4. the changes of the wanted command that slow a component down, the
+///    other components held: a change that is not walkable in one
+///    component (a side step while turning) does not hold up slowing down
+///    in the others;
+/// 5. the previous command, held, which step 1, 2, 3, 4 or 5 of the cycle
+///    before found walkable for good.
+///
+/// Should the previous command fail (it cannot while the walker starts
+/// from the state the plans predict, and validation keeps stepping in
+/// place walkable), the closer of 1 and 5 to walkable is walked, flagged
+/// `UNWALKABLE`. Each step plans three cycles: at most fifteen plans. The
+/// limits that acted say which way was taken (`WALKABILITY` from 2 on). A
+/// stopping walker first brings the command to zero at the change limits;
+/// the first cycle whose command is zero is the stop cycle, if walkable.
 pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: bool) -> Plan {
-    let c = gait.config();
     let mut acted = Limits::NONE;
     let wanted = if stopping { Command::ZERO } else { target };
     let command = limits::command(gait, wanted, from.command, &mut acted);
     let stop = stopping && command == Command::ZERO;
+    let (plan, margins) = candidate(gait, from, command, stop, acted);
+    if margins.walkable() {
+        return plan;
+    }
+    acted.insert(Limits::WALKABILITY);
+    let (plan, margins) = if stop {
+        let walk = candidate(gait, from, Command::ZERO, false, acted);
+        if walk.1.walkable() {
+            return walk.0;
+        }
+        walk
+    } else {
+        (plan, margins)
+    };
+    let (held, held_margins) = candidate(gait, from, from.command, false, acted);
+    if held_margins.walkable() {
+        let k = walkability::sixteenths(&held_margins, &margins);
+        if k > 0 {
+            let scaled = walkability::scale(from.command, plan.command, k);
+            let (p, m) = candidate(gait, from, scaled, false, acted);
+            if m.walkable() {
+                return p;
+            }
+        }
+        let slower = limits::slowing_only(from.command, plan.command);
+        if slower != from.command {
+            let (p, m) = candidate(gait, from, slower, false, acted);
+            if m.walkable() {
+                return p;
+            }
+        }
+        return held;
+    }
+    // Not reached while the walker starts each cycle where the last plan
+    // ended: the previous command was taken with its next cycles walkable.
+    acted.insert(Limits::UNWALKABLE);
+    let closest = if margins.least_now() >= held_margins.least_now() {
+        plan
+    } else {
+        held
+    };
+    Plan {
+        limits: closest.limits.union(acted),
+        ..closest
+    }
+}
+
+/// The plan of `command` from `from`, and the margins of it, of the next
+/// cycle keeping the command, and of the one after, which is the steady
+/// walk of the command (none for a stop).
+fn candidate(
+    gait: &Gait,
+    from: &CycleStart,
+    command: Command,
+    stop: bool,
+    acted: Limits,
+) -> (Plan, walkability::Pair) {
+    let plan = plan_command(gait, from, command, stop, acted);
+    let now = walkability::margins(gait, from, &plan);
+    let later = if stop {
+        None
+    } else {
+        let then = plan.successor();
+        let kept = plan_command(gait, &then, command, false, Limits::NONE);
+        let after = kept.successor();
+        let steady = plan_command(gait, &after, command, false, Limits::NONE);
+        Some((
+            walkability::margins(gait, &then, &kept),
+            walkability::margins(gait, &after, &steady),
+        ))
+    };
+    (plan, walkability::Pair::new(now, later))
+}
+
+/// The plan of `command` (already within its limits; a stop when `stop`)
+/// from `from`, with the limits `acted` so far.
+fn plan_command(gait: &Gait, from: &CycleStart, command: Command, stop: bool, acted: Limits) -> Plan {
+    let c = gait.config();
+    let mut acted = acted;
     let start = from.state;
     let turn = command.turn * c.cycle_time;
     let (yaw_left, yaw_right) = yaw::stance(from.yaw, turn, c.yaw_split);

@@ -102,6 +102,10 @@ fn sanity_figures_of_the_notes() {
         state: ComState::new(Vec2::ZERO, v),
         yaw: 0.0,
         command: cmd,
+        left: Pose {
+            position: Vec2::new(-0.0525, 0.045),
+            yaw: 0.0,
+        },
         right: Pose {
             position: Vec2::new(-0.0175, -0.045),
             yaw: 0.0,
@@ -318,10 +322,11 @@ fn feet_keep_the_minimum_gap_in_hard_side_steps_and_turns() {
             (per * 6, c(-0.3, 0.1, -1.0), None),
         ],
     );
+    // The planner scales these commands back to what keeps the feet apart.
     assert!(run
         .plans
         .iter()
-        .any(|p| p.limits.contains(Limits::FOOT_GAP)));
+        .any(|p| p.limits.contains(Limits::WALKABILITY)));
     check_gaps(
         &gait,
         &run.plans,
@@ -402,16 +407,17 @@ fn turning_in_place_keeps_the_com_still_at_cycle_ends() {
         &gait,
         &[(per * 12, Command::new(0.0, 0.0, 0.8), Some(true))],
     );
-    let turn = crate::config::on_grid(0.8);
+    // The turn the feet allow (walkability scales 0.8 back), once steady.
     let steady: Vec<_> = run
         .plans
-        .iter()
-        .filter(|p| p.command.turn == turn)
+        .windows(2)
+        .filter(|w| w[0].command == w[1].command && w[1].command.turn > 0.3)
+        .map(|w| w[1])
         .collect();
     assert!(steady.len() > 4);
     for p in steady {
         assert!((p.end.position - p.start.position).norm() < 1e-9);
-        assert!((p.turn - turn * gait.config().cycle_time).abs() < 1e-15);
+        assert!((p.turn - p.command.turn * gait.config().cycle_time).abs() < 1e-15);
     }
 }
 

@@ -229,6 +229,7 @@ impl<'g> Walker<'g> {
             state: ComState::new(self.stance.com, Vec2::left_of(heading) * speed),
             yaw: heading,
             command: Command::ZERO,
+            left: self.stance.left,
             right: self.stance.right,
         }
     }

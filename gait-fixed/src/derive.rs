@@ -350,7 +350,11 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     }
     // The ellipse's ZMP is largest at 0 or T_m (see the reference engine's start).
     let w2 = t!(omega.mul(omega), CycleTime);
-    let hull = t!(d.half().add(w(c.foot_width).half()), FootWidth);
+    // Less the margin: the ZMP keeps it inside the hull of both feet.
+    let hull = t!(
+        t!(d.half().add(w(c.foot_width).half()), FootWidth).sub(w(c.zmp_margin)),
+        FootWidth
+    );
     let (y0, _, a0) = t!(start.ellipse(W::ZERO), CycleTime);
     let (ym, _, am) = t!(start.ellipse(start.merge), CycleTime);
     if hull.lt(t!(zmp(y0, a0, w2), CycleTime)) || hull.lt(t!(zmp(ym, am, w2), CycleTime)) {

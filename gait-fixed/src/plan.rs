@@ -38,6 +38,9 @@ pub struct CycleStart {
     pub yaw: Angle,
     /// The command of the previous cycle, after limits.
     pub command: Command,
+    /// The left stance of the previous cycle (the standing left foot
+    /// before the first).
+    pub left: Pose,
     /// The right stance of the previous cycle.
     pub right: Pose,
 }
@@ -96,6 +99,7 @@ impl Plan {
             state: self.end,
             yaw: self.yaw_end(),
             command: self.command,
+            left: self.left,
             right: self.right,
         }
     }

@@ -92,6 +92,7 @@ impl Cycle {
             state: *end,
             yaw: self.yaw_start.offset(self.turn),
             command: self.command,
+            left: self.left,
             right: self.right,
         }
     }
@@ -292,6 +293,7 @@ impl<'g> Walker<'g> {
             ),
             yaw: heading,
             command: Command::ZERO,
+            left: self.stance.left,
             right: self.stance.right,
         }
     }

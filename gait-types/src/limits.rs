@@ -1,5 +1,10 @@
 //! The limits that acted on a plan, as a set of flags.
 
+/// How far below zero a walkability margin may come and still pass, in
+/// grid units (8 = 0.12 mm): a command scaled to the edge of what is
+/// walkable lands within this of it after the fixed engine's rounding.
+pub const WALKABLE_SLACK: i32 = 8;
+
 /// The set of limits that acted on a plan.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Limits(u16);
@@ -26,9 +31,15 @@ impl Limits {
     /// A value of the plan reached the end of the Q16.16 range (+-32 km,
     /// +-32 km/s) and saturated there. Only the fixed engine sets it.
     pub const RANGE: Limits = Limits(1 << 8);
+    /// The plan does less than the command asked, to stay walkable: the
+    /// change of command scaled back or held, or the stop cycle deferred.
+    pub const WALKABILITY: Limits = Limits(1 << 9);
+    /// No plan the planner tried is walkable: it walks the one that comes
+    /// closest.
+    pub const UNWALKABLE: Limits = Limits(1 << 10);
 
     /// Every limit with its name, in reporting order (bit i is `ALL[i]`).
-    pub const ALL: [(Limits, &'static str); 9] = [
+    pub const ALL: [(Limits, &'static str); 11] = [
         (Limits::FORWARD_SPEED, "forward_speed"),
         (Limits::SIDE_SPEED, "side_speed"),
         (Limits::TURN_SPEED, "turn_speed"),
@@ -38,6 +49,8 @@ impl Limits {
         (Limits::FOOT_GAP, "foot_gap"),
         (Limits::ZMP, "zmp"),
         (Limits::RANGE, "range"),
+        (Limits::WALKABILITY, "walkability"),
+        (Limits::UNWALKABLE, "unwalkable"),
     ];
 
     /// The limits on the command: speeds and their changes.
@@ -51,6 +64,11 @@ impl Limits {
     /// Whether no limit acted.
     pub const fn is_empty(self) -> bool {
         self.0 == 0
+    }
+
+    /// The limits in either set.
+    pub const fn union(self, other: Limits) -> Limits {
+        Limits(self.0 | other.0)
     }
 
     /// Adds the limits of `other`.
@@ -77,7 +95,7 @@ impl Limits {
 
     /// The set with these raw bits (unknown bits are dropped).
     pub const fn from_bits(bits: u16) -> Limits {
-        Limits(bits & 0x1FF)
+        Limits(bits & 0x7FF)
     }
 
     /// The names of the limits that acted.

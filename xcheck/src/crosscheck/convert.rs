@@ -134,6 +134,7 @@ pub fn cycle_start(c: &x::CycleStart) -> r::CycleStart {
         state: com(c.state),
         yaw: angle(c.yaw),
         command: command(c.command),
+        left: pose(c.left),
         right: pose(c.right),
     }
 }

@@ -1,0 +1,236 @@
+//! Whether a plan can be walked: the point-mass ZMP inside its foot by the
+//! margin over every stance, and the feet clear of each other, landed and
+//! swinging past; and how far each rule is from failing.
+//!
+//! # The ZMP
+//!
+//! On a stance p the COM offset d(t) = x(t) - p is, along each axis of the
+//! foot, d0 cosh(wt) + (v0/w) sinh(wt) (2.3.1): a sum A e^(wt) + B e^(-wt),
+//! whose magnitude is largest at an end of the stance. The point-mass ZMP
+//! is p + k d with k = 1 - f^2 (sec. 1.4), so it stays within the foot
+//! shrunk by the margin m over the whole stance exactly when, at both
+//! ends, |k d . a| <= h - m along each foot axis a of half-size h. The
+//! four step ends of a walking cycle give eight margins; a stop cycle's
+//! second half is the start backwards, which validation checks, so it
+//! gives four.
+//!
+//! # Clearance
+//!
+//! Two rectangles are apart by at least g when their shadows on one axis
+//! are. On the across axis n of a stance foot, a foot of length L and
+//! width W turned by delta from it reaches e(delta) = W/2 |cos delta| +
+//! L/2 |sin delta| from its centre; e grows with |delta| up to
+//! atan(L/W) and never exceeds the half diagonal. A swinging foot moves on
+//! a straight line and turns by the same cubic blend (sec. 2.4), so along
+//! the stance's n its offset is linear in the blend and its |delta| is at
+//! most the larger of its two ends': with both ends at least
+//! S = W/2 + g + e(max |delta|) from the stance along its n, the whole
+//! swing keeps the gap g, and so do the two feet down at either end. Each
+//! swing of a cycle is checked so: the right foot's around the new left
+//! stance (from the old right stance to the new), the left foot's of the
+//! cycle before around the old right stance (from the old left stance to
+//! the new), and for a stop the left foot's to its final place around the
+//! right stance.
+//!
+//! A rule's margin is how far it is from failing (m): positive when it
+//! holds. Every margin is a linear function of the stance positions for
+//! given yaws, and the stances are linear in the command for a given turn
+//! (2.3.14): between two commands of the same turn the margins move
+//! linearly, which is how the planner scales a change of command back to
+//! the edge of what is walkable ([`crate::plan`]).
+//!
+//! Method: direct evaluation. Error: a few ulp.
+
+use crate::gait::Gait;
+use crate::plan::{CycleStart, Plan, Pose};
+use crate::vec2::Vec2;
+use crate::yaw;
+
+/// The number of margins of a plan: the ZMP at the four step ends, four
+/// each (along the foot, then across, each on both sides; a stop's second
+/// half has none), then the clearances: the new left stance from the old
+/// right stance and the new right stance along the left's across axis,
+/// the old and the new left stance from the old right stance along its
+/// across axis, the new left stance from the new right stance along its
+/// across axis, and for a stop the final left foot from it.
+pub const RULES: usize = 22;
+
+/// Every rule's margin (m), [`RULES`] of them; a rule a plan does not have
+/// has an infinite margin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Margins(pub [f64; RULES]);
+
+impl Margins {
+    /// The smallest margin.
+    pub fn least(&self) -> f64 {
+        self.0.iter().copied().fold(f64::INFINITY, f64::min)
+    }
+
+    /// Whether every rule holds, within [`gait_types::WALKABLE_SLACK`].
+    pub fn walkable(&self) -> bool {
+        self.least() >= -slack()
+    }
+}
+
+/// [`gait_types::WALKABLE_SLACK`] in metres.
+pub fn slack() -> f64 {
+    f64::from(gait_types::WALKABLE_SLACK) / 65536.0
+}
+
+/// The ZMP margins of a stance with `yaw` for the COM `offset` from it:
+/// along the foot, then across, each on both sides.
+fn zmp(gait: &Gait, offset: Vec2, yaw: f64) -> [f64; 4] {
+    let c = gait.config();
+    let d = offset * gait.point_mass_share();
+    let along = d.dot(Vec2::heading(yaw));
+    let across = d.dot(Vec2::left_of(yaw));
+    let (l, w) = (
+        c.foot_length / 2.0 - c.zmp_margin,
+        c.foot_width / 2.0 - c.zmp_margin,
+    );
+    [l - along, l + along, w - across, w + across]
+}
+
+/// The larger |yaw difference| from `stance` of a foot swinging between
+/// yaws `a` and `b`.
+fn turned(stance: f64, a: f64, b: f64) -> f64 {
+    let d = |y: f64| libm::fabs(yaw::difference(stance, y));
+    d(a).max(d(b))
+}
+
+/// S: the distance along a stance foot's across axis at which a foot
+/// turned by up to `delta` from it keeps the gap (see the module docs).
+pub fn clearance(gait: &Gait, delta: f64) -> f64 {
+    let c = gait.config();
+    let (l, w) = (c.foot_length, c.foot_width);
+    let (cos, sin) = (libm::cos(delta), libm::fabs(libm::sin(delta)));
+    // e grows with |delta| while tan |delta| <= L/W, with cos > 0.
+    let reach = if sin * w <= cos * l {
+        w / 2.0 * cos + l / 2.0 * sin
+    } else {
+        libm::sqrt(l * l + w * w) / 2.0
+    };
+    w / 2.0 + c.min_foot_gap + reach
+}
+
+/// How far `left` is beyond `right` along the across axis of `stance`
+/// (its left), less `spacing`.
+fn apart(left: Vec2, right: Vec2, stance: &Pose, spacing: f64) -> f64 {
+    (left - right).dot(Vec2::left_of(stance.yaw)) - spacing
+}
+
+/// The margins of `plan`, planned from `from`, in the order of [`RULES`].
+pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
+    let mut m = [f64::INFINITY; RULES];
+    let (l, r) = (&plan.left, &plan.right);
+    m[0..4].copy_from_slice(&zmp(gait, plan.start.position - l.position, l.yaw));
+    m[4..8].copy_from_slice(&zmp(gait, plan.mid.position - l.position, l.yaw));
+    if plan.final_left.is_none() {
+        m[8..12].copy_from_slice(&zmp(gait, plan.mid.position - r.position, r.yaw));
+        m[12..16].copy_from_slice(&zmp(gait, plan.end.position - r.position, r.yaw));
+    }
+    // The right foot swings around the new left stance.
+    let around_left = clearance(gait, turned(l.yaw, from.right.yaw, r.yaw));
+    m[16] = apart(l.position, from.right.position, l, around_left);
+    m[17] = apart(l.position, r.position, l, around_left);
+    // The left foot swung around the old right stance.
+    let (old_left, old_right) = (&from.left, &from.right);
+    let around_old = clearance(gait, turned(old_right.yaw, old_left.yaw, l.yaw));
+    m[18] = apart(old_left.position, old_right.position, old_right, around_old);
+    m[19] = apart(l.position, old_right.position, old_right, around_old);
+    // The left foot swings around the new right stance: to the final
+    // place of a stop, or to where the next cycle puts it if it keeps
+    // this cycle's turn (a cycle that turns more must then be walkable in
+    // its own right, by the rules above).
+    let next_yaw = match &plan.final_left {
+        Some(last) => last.yaw,
+        None => {
+            let split = gait.config().yaw_split;
+            yaw::stance(plan.yaw_start + plan.turn, plan.turn, split).0
+        }
+    };
+    let around_right = clearance(gait, turned(r.yaw, l.yaw, next_yaw));
+    m[20] = apart(l.position, r.position, r, around_right);
+    if let Some(last) = &plan.final_left {
+        m[21] = apart(last.position, r.position, r, around_right);
+    }
+    Margins(m)
+}
+
+/// The margins of a plan, of the next cycle keeping its command, and of
+/// the cycle after that. The walker starts each cycle where its plan ends,
+/// and a plan ends where its command's steady walk passes (2.2): so the
+/// cycle after next is the command's steady walk, whatever came before,
+/// and with all three walkable, keeping the command is walkable in every
+/// cycle to come.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pair {
+    /// The plan's.
+    pub now: Margins,
+    /// The next cycle's, keeping the command (none after a stop).
+    pub next: Margins,
+    /// The cycle's after, the steady walk (none after a stop).
+    pub steady: Margins,
+}
+
+impl Pair {
+    /// The margins; a stop has no cycles after it, whose margins are
+    /// infinite.
+    pub fn new(now: Margins, later: Option<(Margins, Margins)>) -> Pair {
+        let none = Margins([f64::INFINITY; RULES]);
+        let (next, steady) = later.unwrap_or((none, none));
+        Pair { now, next, steady }
+    }
+
+    /// Whether all three plans are walkable.
+    pub fn walkable(&self) -> bool {
+        self.now.walkable() && self.next.walkable() && self.steady.walkable()
+    }
+
+    /// The plan's own smallest margin.
+    pub fn least_now(&self) -> f64 {
+        self.now.least()
+    }
+
+    fn all(&self) -> impl Iterator<Item = f64> + '_ {
+        self.now.0.iter().chain(&self.next.0).chain(&self.steady.0).copied()
+    }
+}
+
+/// The largest k in 0..=16 for which every margin of the three plans, moved
+/// linearly from `held` (k = 0) towards `wanted` (k = 16), stays
+/// walkable: for a rule that holds at `held` (margin b) and fails at
+/// `wanted` (a), k <= 16 (b + slack)/(b - a), found by four halvings of
+/// the compare 16 (b + slack) >= k (b - a), as the fixed engine does.
+pub fn sixteenths(held: &Pair, wanted: &Pair) -> u32 {
+    let floor = -slack();
+    let mut most = 16;
+    for (b, a) in held.all().zip(wanted.all()) {
+        if a >= floor || !b.is_finite() {
+            continue;
+        }
+        let mut k = 0;
+        for bit in [8, 4, 2, 1] {
+            if 16.0 * (b - floor) >= f64::from(k + bit) * (b - a) {
+                k += bit;
+            }
+        }
+        most = most.min(k);
+    }
+    most
+}
+/// `from` moved `k` sixteenths of the way to `to`, per component on the
+/// Q16.16 grid: bits p + ((t - p) k + 8) / 16, rounded down, as the fixed
+/// engine does.
+pub fn scale(from: crate::Command, to: crate::Command, k: u32) -> crate::Command {
+    let axis = |p: f64, t: f64| {
+        let (p, t) = (crate::config::grid_saturating(p), crate::config::grid_saturating(t));
+        let step = ((i64::from(t) - i64::from(p)) * i64::from(k) + 8) >> 4;
+        (i64::from(p) + step) as f64 / 65536.0
+    };
+    crate::Command::new(
+        axis(from.forward, to.forward),
+        axis(from.side, to.side),
+        axis(from.turn, to.turn),
+    )
+}
