@@ -120,16 +120,6 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
     }
 }
 
-/// Whether the point-mass ZMP of the COM `offsets` from a stance stays on a
-/// foot of the configuration with `yaw`, at least `zmp_margin` inside its
-/// edges (see [`crate::limits`]).
-fn zmp_on_foot(gait: &Gait, yaw: f64, offsets: [Vec2; 2]) -> bool {
-    let margin = gait.config().zmp_margin;
-    offsets
-        .iter()
-        .all(|&d| crate::zmp::margin(gait, d, yaw) >= margin)
-}
-
 /// Plans the cycle that starts at `from`, heading for `target` (or for a
 /// stop when `stopping`): limits, waypoint (2.1), end velocity (2.2),
 /// stances (2.3.14), yaws (2.3.16)-(2.3.17), gap and ZMP checks; and only
@@ -171,13 +161,13 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let command = limits::command(gait, wanted, from.command, &mut acted);
     let stop = stopping && command == Command::ZERO;
     let (plan, margins) = candidate(gait, from, command, stop, acted);
-    if margins.walkable() {
+    if margins.takes() {
         return plan;
     }
     acted.insert(Limits::WALKABILITY);
     let (plan, margins) = if stop {
         let walk = candidate(gait, from, Command::ZERO, false, acted);
-        if walk.1.walkable() {
+        if walk.1.takes() {
             return walk.0;
         }
         walk
@@ -185,19 +175,19 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         (plan, margins)
     };
     let (held, held_margins) = candidate(gait, from, from.command, false, acted);
-    if held_margins.walkable() {
+    if held_margins.keeps() {
         let k = walkability::sixteenths(&held_margins, &margins);
         if k > 0 {
             let scaled = walkability::scale(from.command, plan.command, k);
             let (p, m) = candidate(gait, from, scaled, false, acted);
-            if m.walkable() {
+            if m.takes() {
                 return p;
             }
         }
         let slower = limits::slowing_only(from.command, plan.command);
         if slower != from.command {
             let (p, m) = candidate(gait, from, slower, false, acted);
-            if m.walkable() {
+            if m.takes() {
                 return p;
             }
         }
@@ -206,11 +196,12 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     // Not reached while the walker starts each cycle where the last plan
     // ended: the previous command was taken with its next cycles walkable.
     acted.insert(Limits::UNWALKABLE);
-    let closest = if margins.least_now() >= held_margins.least_now() {
-        plan
+    let (closest, m) = if margins.least_now() >= held_margins.least_now() {
+        (plan, margins)
     } else {
-        held
+        (held, held_margins)
     };
+    acted.flag(Limits::ZMP, !m.now.zmp_keeps());
     Plan {
         limits: closest.limits.union(acted),
         ..closest
@@ -228,25 +219,20 @@ fn candidate(
     acted: Limits,
 ) -> (Plan, walkability::Pair) {
     let plan = plan_command(gait, from, command, stop, acted);
-    let now = walkability::margins(gait, from, &plan);
-    let later = if stop {
-        None
-    } else {
-        let then = plan.successor();
-        let kept = plan_command(gait, &then, command, false, Limits::NONE);
-        let after = kept.successor();
-        let steady = plan_command(gait, &after, command, false, Limits::NONE);
-        Some((
-            walkability::margins(gait, &then, &kept),
-            walkability::margins(gait, &after, &steady),
-        ))
-    };
-    (plan, walkability::Pair::new(now, later))
+    let margins = walkability::pair(gait, from, &plan);
+    (plan, margins)
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)
-/// from `from`, with the limits `acted` so far.
-fn plan_command(gait: &Gait, from: &CycleStart, command: Command, stop: bool, acted: Limits) -> Plan {
+/// from `from`, with the limits `acted` so far: one candidate of
+/// [`plan_cycle`].
+pub fn plan_command(
+    gait: &Gait,
+    from: &CycleStart,
+    command: Command,
+    stop: bool,
+    acted: Limits,
+) -> Plan {
     let c = gait.config();
     let mut acted = acted;
     let start = from.state;
@@ -297,18 +283,6 @@ fn plan_command(gait: &Gait, from: &CycleStart, command: Command, stop: bool, ac
         let right = -mirrored;
         (right, propagate_with(mid, right, w, ch, sh))
     };
-    let left_ok = zmp_on_foot(gait, yaw_left, [start.position - left, mid.position - left]);
-    // A stop's right stance carries the backward start, whose ZMP
-    // validation checked (`crate::start`).
-    let right_ok = stop
-        || zmp_on_foot(
-            gait,
-            yaw_right,
-            [mid.position - right, end.position - right],
-        );
-    if !(left_ok && right_ok) {
-        acted.insert(Limits::ZMP);
-    }
     // A stop's target is where its COM comes to rest, beside the right stance.
     let waypoint = if stop { mid.position } else { waypoint };
     let final_left = stop.then(|| Pose {

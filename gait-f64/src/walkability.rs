@@ -66,8 +66,20 @@ impl Margins {
         self.0.iter().copied().fold(f64::INFINITY, f64::min)
     }
 
-    /// Whether every rule holds, within [`gait_types::WALKABLE_SLACK`].
-    pub fn walkable(&self) -> bool {
+    /// Whether every rule holds: a new command must meet its margins.
+    pub fn takes(&self) -> bool {
+        self.least() >= 0.0
+    }
+
+    /// Whether the ZMP rules (the first 16) hold within the slack.
+    pub fn zmp_keeps(&self) -> bool {
+        self.0[..16].iter().all(|&m| m >= -slack())
+    }
+
+    /// Whether every rule holds within [`gait_types::WALKABLE_SLACK`]: a
+    /// command kept may lose a few LSB of its margins to the fixed
+    /// engine's rounding from cycle to cycle.
+    pub fn keeps(&self) -> bool {
         self.least() >= -slack()
     }
 }
@@ -182,9 +194,15 @@ impl Pair {
         Pair { now, next, steady }
     }
 
-    /// Whether all three plans are walkable.
-    pub fn walkable(&self) -> bool {
-        self.now.walkable() && self.next.walkable() && self.steady.walkable()
+    /// Whether a new command may be taken: all three plans meet their
+    /// margins.
+    pub fn takes(&self) -> bool {
+        self.now.takes() && self.next.takes() && self.steady.takes()
+    }
+
+    /// Whether the command may be kept: all three within the slack.
+    pub fn keeps(&self) -> bool {
+        self.now.keeps() && self.next.keeps() && self.steady.keeps()
     }
 
     /// The plan's own smallest margin.
@@ -193,21 +211,51 @@ impl Pair {
     }
 
     fn all(&self) -> impl Iterator<Item = f64> + '_ {
-        self.now.0.iter().chain(&self.next.0).chain(&self.steady.0).copied()
+        self.now
+            .0
+            .iter()
+            .chain(&self.next.0)
+            .chain(&self.steady.0)
+            .copied()
     }
+}
+
+/// The margins of `plan`, planned from `from`, and of the two cycles after
+/// it keeping its command ([`Pair`]); only the plan's own when it is not
+/// walkable (the others are then infinite, which only [`sixteenths`]
+/// reads) or a stop.
+pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
+    let now = margins(gait, from, plan);
+    let later = if plan.final_left.is_some() || !now.keeps() {
+        None
+    } else {
+        let keep = |from: &CycleStart| {
+            crate::plan::plan_command(gait, from, plan.command, false, crate::Limits::NONE)
+        };
+        let then = plan.successor();
+        let kept = keep(&then);
+        let after = kept.successor();
+        let steady = keep(&after);
+        Some((margins(gait, &then, &kept), margins(gait, &after, &steady)))
+    };
+    Pair::new(now, later)
 }
 
 /// The largest k in 0..=16 for which every margin of the three plans, moved
 /// linearly from `held` (k = 0) towards `wanted` (k = 16), stays
-/// walkable: for a rule that holds at `held` (margin b) and fails at
-/// `wanted` (a), k <= 16 (b + slack)/(b - a), found by four halvings of
-/// the compare 16 (b + slack) >= k (b - a), as the fixed engine does.
+/// at least zero: for a rule at b >= 0 at `held` and a < 0 at `wanted`,
+/// k <= 16 b/(b - a), found by four halvings of the compare
+/// 16 b >= k (b - a), as the fixed engine does. A rule below zero at
+/// `held` (kept within the slack) allows no change.
 pub fn sixteenths(held: &Pair, wanted: &Pair) -> u32 {
-    let floor = -slack();
+    let floor = 0.0;
     let mut most = 16;
     for (b, a) in held.all().zip(wanted.all()) {
         if a >= floor || !b.is_finite() {
             continue;
+        }
+        if b < floor {
+            return 0;
         }
         let mut k = 0;
         for bit in [8, 4, 2, 1] {
@@ -224,7 +272,10 @@ pub fn sixteenths(held: &Pair, wanted: &Pair) -> u32 {
 /// engine does.
 pub fn scale(from: crate::Command, to: crate::Command, k: u32) -> crate::Command {
     let axis = |p: f64, t: f64| {
-        let (p, t) = (crate::config::grid_saturating(p), crate::config::grid_saturating(t));
+        let (p, t) = (
+            crate::config::grid_saturating(p),
+            crate::config::grid_saturating(t),
+        );
         let step = ((i64::from(t) - i64::from(p)) * i64::from(k) + 8) >> 4;
         (i64::from(p) + step) as f64 / 65536.0
     };

@@ -388,6 +388,29 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         ],
         factor_sq: t!(q16(f2), OmegaFactor),
         spacing: I16F16::from_bits(spacing),
+        zmp_room: [
+            t!(
+                q16(t!(w(c.foot_length).half().sub(w(c.zmp_margin)), ZmpMargin)),
+                ZmpMargin
+            ),
+            t!(
+                q16(t!(w(c.foot_width).half().sub(w(c.zmp_margin)), ZmpMargin)),
+                ZmpMargin
+            ),
+        ],
+        half_diagonal: t!(
+            q16(t!(
+                t!(
+                    t!(w(c.foot_length).mul(w(c.foot_length)), FootLength)
+                        .add(t!(w(c.foot_width).mul(w(c.foot_width)), FootWidth)),
+                    FootWidth
+                )
+                .sqrt(),
+                FootWidth
+            )
+            .half()),
+            FootWidth
+        ),
         start_lift: ((3 * n + 1) / 2) as u16,
         start_merge: t!(q16(start.merge), CycleTime),
         feet,

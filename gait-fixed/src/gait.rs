@@ -75,6 +75,11 @@ pub struct Gait {
     pub(crate) zmp_reach: [(u64, u64); 2],
     /// foot_width + min_foot_gap.
     pub(crate) spacing: I16F16,
+    /// Half the foot's length and width less the ZMP margin: what the
+    /// point-mass ZMP may come from the foot's centre along each axis.
+    pub(crate) zmp_room: [I16F16; 2],
+    /// Half the foot's diagonal, the farthest a turned foot reaches.
+    pub(crate) half_diagonal: I16F16,
     /// f^2: the model ZMP's share of the start's point-mass ZMP offset.
     pub(crate) factor_sq: I16F16,
     /// Tick index at which the start step's left foot lifts.

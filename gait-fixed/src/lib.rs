@@ -112,6 +112,8 @@ pub mod trig;
 #[doc(hidden)]
 pub mod vec2;
 #[doc(hidden)]
+pub mod walkability;
+#[doc(hidden)]
 pub mod walker;
 #[doc(hidden)]
 pub mod waypoint;

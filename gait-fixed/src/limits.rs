@@ -49,3 +49,23 @@ pub fn command(gait: &Gait, wanted: Command, previous: Command, acted: &mut Limi
         turn,
     }
 }
+
+/// Per component, `wanted` where it is nearer zero than `previous` on the
+/// same side (or zero where it crosses), else `previous`: the slowing down
+/// in `wanted`, nothing else (as the reference engine's).
+pub fn slowing_only(previous: Command, wanted: Command) -> Command {
+    let axis = |p: I16F16, w: I16F16| {
+        if p > I16F16::ZERO {
+            w.max(I16F16::ZERO).min(p)
+        } else if p < I16F16::ZERO {
+            w.min(I16F16::ZERO).max(p)
+        } else {
+            I16F16::ZERO
+        }
+    };
+    Command {
+        forward: axis(previous.forward, wanted.forward),
+        side: axis(previous.side, wanted.side),
+        turn: axis(previous.turn, wanted.turn),
+    }
+}

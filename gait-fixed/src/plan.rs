@@ -14,7 +14,7 @@ use crate::limits::{self, Limits};
 use crate::pendulum::{self, ComState};
 use crate::trig::{turn_units, Angle};
 use crate::vec2::{Fine, Unit, Vec2};
-use crate::{end_velocity, foot_solve, waypoint, yaw, zmp};
+use crate::{end_velocity, foot_solve, walkability, waypoint, yaw};
 use fixed::types::I16F16;
 pub use gait_types::CycleKind;
 
@@ -120,13 +120,90 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16) -> bool
 }
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a
-/// stop when `stopping`), as the reference engine's `plan_cycle` does.
+/// stop when `stopping`), as the reference engine's `plan_cycle` does:
+/// only a plan that can be walked, and kept walking ([`walkability`]).
 pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: bool) -> Plan {
-    let c = &gait.config;
     let mut acted = Limits::NONE;
     let wanted = if stopping { Command::ZERO } else { target };
     let command = limits::command(gait, wanted, from.command, &mut acted);
     let stop = stopping && command == Command::ZERO;
+    let (plan, margins) = candidate(gait, from, command, stop, acted);
+    if margins.takes() {
+        return plan;
+    }
+    acted.insert(Limits::WALKABILITY);
+    let (plan, margins) = if stop {
+        let walk = candidate(gait, from, Command::ZERO, false, acted);
+        if walk.1.takes() {
+            return walk.0;
+        }
+        walk
+    } else {
+        (plan, margins)
+    };
+    let (held, held_margins) = candidate(gait, from, from.command, false, acted);
+    if held_margins.keeps() {
+        let k = walkability::sixteenths(&held_margins, &margins);
+        if k > 0 {
+            let scaled = walkability::scale(from.command, plan.command, k);
+            let (p, m) = candidate(gait, from, scaled, false, acted);
+            if m.takes() {
+                return p;
+            }
+        }
+        let slower = limits::slowing_only(from.command, plan.command);
+        if slower != from.command {
+            let (p, m) = candidate(gait, from, slower, false, acted);
+            if m.takes() {
+                return p;
+            }
+        }
+        return held;
+    }
+    // Not reached while the walker starts each cycle where the last plan
+    // ended (see the reference engine's `plan_cycle`).
+    acted.insert(Limits::UNWALKABLE);
+    let (closest, m) = if margins.least_now() >= held_margins.least_now() {
+        (plan, margins)
+    } else {
+        (held, held_margins)
+    };
+    acted.flag(Limits::ZMP, !m.now.zmp_keeps());
+    Plan {
+        limits: closest.limits.union(acted),
+        ..closest
+    }
+}
+
+/// The plan of `command` from `from`, and the margins of it, of the next
+/// cycle keeping the command and of the one after, the command's steady
+/// walk (none for a stop).
+#[inline(never)]
+fn candidate(
+    gait: &Gait,
+    from: &CycleStart,
+    command: Command,
+    stop: bool,
+    acted: Limits,
+) -> (Plan, walkability::Pair) {
+    let plan = plan_command(gait, from, command, stop, acted);
+    let margins = walkability::pair(gait, from, &plan);
+    (plan, margins)
+}
+
+/// The plan of `command` (already within its limits; a stop when `stop`)
+/// from `from`, with the limits `acted` so far: one candidate of
+/// [`plan_cycle`], which makes up to fifteen (public for the cost tests).
+#[inline(never)]
+pub fn plan_command(
+    gait: &Gait,
+    from: &CycleStart,
+    command: Command,
+    stop: bool,
+    acted: Limits,
+) -> Plan {
+    let c = &gait.config;
+    let mut acted = acted;
     let start = from.state;
     let origin = start.position;
     let v0 = start.velocity;
@@ -199,16 +276,6 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         let right = -mirrored;
         (right, pendulum::at(gait, 2 * n, &start, &left, &right))
     };
-    // Written out, not a closure: with its 32 bytes of vectors a closure
-    // that stays a call would take stack arguments on AVR (docs/AVR-TOOLCHAIN.md).
-    // A stop's right stance carries the backward start, whose ZMP
-    // validation checked.
-    let ok = zmp::on_foot(gait, start.position - left, heading_left)
-        && zmp::on_foot(gait, mid.position - left, heading_left)
-        && (stop
-            || zmp::on_foot(gait, mid.position - right, heading_right)
-                && zmp::on_foot(gait, end.position - right, heading_right));
-    acted.flag(Limits::ZMP, !ok);
     let waypoint = if stop { mid.position } else { origin + chord };
     // Saturated values sit at the ends of the range: report them.
     let ends = |v: Vec2| {

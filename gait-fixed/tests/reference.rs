@@ -104,9 +104,12 @@ proptest! {
             state: x::ComState::default(),
             yaw: x::Angle(yaw),
             command: cmd,
+            left: x::Pose { position: x::Vec2::new(q(-0.05), q(0.045)), yaw: x::Angle(yaw) },
             right: x::Pose { position: x::Vec2::new(q(0.0), q(-0.045)), yaw: x::Angle(yaw) },
         };
-        let p = x::plan_cycle(&g, &from, cmd, false);
+        // The plan of the command itself, before the walkability rules
+        // choose among candidates.
+        let p = x::plan::plan_command(&g, &from, cmd, false, x::Limits::NONE);
         let wr = gait_f64::waypoint::waypoint(gait_f64::Vec2::ZERO, yr, cr, 0.5);
         prop_assert!((f(p.waypoint.x) - wr.x).abs() <= LSB && (f(p.waypoint.y) - wr.y).abs() <= LSB);
         let vr = gait_f64::end_velocity::world(&r, cr, yr + cr.turn * 0.5);
@@ -257,6 +260,9 @@ fn saturation_at_the_edge_of_the_range_is_refused_or_reported() {
     let mut c = x::Config::drake();
     c.max_forward = I16F16::from_num(2);
     c.max_forward_change = I16F16::from_num(2);
+    // Feet long enough to walk 2 m/s: the point-mass ZMP runs 0.51 F/4
+    // ahead and behind a foot's centre, F = 1 m a step.
+    c.foot_length = I16F16::from_num(0.5);
     let g = c.validate().unwrap();
     let edge = x::Vec2::new(I16F16::MAX - I16F16::from_num(0.2), I16F16::ZERO);
     let refused = x::Walker::standing_at(&g, edge, x::Angle(0)).unwrap_err();

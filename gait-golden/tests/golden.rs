@@ -66,8 +66,10 @@ fn scenarios_exercise_what_they_claim() {
         assert!(stops >= 1, "{}: no stop cycle", s.name);
         if s.name == "limits" {
             let limited = plans.iter().map(|p| p[plan::LIMITS]).fold(0, |a, b| a | b);
-            // Every speed, change and gap limit acted at least once.
-            assert_eq!(limited & 0x7F, 0x7F, "limits seen: {limited:#x}");
+            // Every speed and change limit acted at least once, and the
+            // walkability rules scaled a command back.
+            let want = 0x3F | gait_fixed::Limits::WALKABILITY.bits() as u64;
+            assert_eq!(limited & want, want, "limits seen: {limited:#x}");
         }
     }
 }

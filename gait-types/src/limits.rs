@@ -24,9 +24,12 @@ impl Limits {
     pub const SIDE_ACCEL: Limits = Limits(1 << 4);
     /// The change of TS was clamped.
     pub const TURN_ACCEL: Limits = Limits(1 << 5);
-    /// A foot was moved out to keep the minimum gap.
+    /// A landing foot was moved out to keep foot_width + min_foot_gap from
+    /// the other foot's centre across its own axis (a clamp in the plan of
+    /// a command; the walkability rules then judge the plan as moved).
     pub const FOOT_GAP: Limits = Limits(1 << 6);
-    /// The point-mass ZMP leaves a stance foot.
+    /// The point-mass ZMP leaves the foot shrunk by the margin, by more
+    /// than [`WALKABLE_SLACK`]: only in an [`Limits::UNWALKABLE`] plan.
     pub const ZMP: Limits = Limits(1 << 7);
     /// A value of the plan reached the end of the Q16.16 range (+-32 km,
     /// +-32 km/s) and saturated there. Only the fixed engine sets it.

@@ -122,7 +122,7 @@ proptest! {
 #[test]
 fn drift_over_a_long_walk_is_within_budget() {
     let b = Budget::load().unwrap();
-    let (d, free, _) = cases::drift(b.drift.cycles, 7).unwrap();
+    let (d, free, _) = cases::drift(b.drift.cycles, cases::DRIFT_SEED).unwrap();
     assert!(d <= b.drift.max_m, "drift {d} m");
     assert!(free.get(Quantity::ComPosition).count() >= 20 * b.drift.cycles as usize);
 }

@@ -34,9 +34,12 @@ fn config() -> Config {
     }
 }
 
-/// How far under a promise a measure may come: the slack and rounding.
-fn tolerance() -> f64 {
-    f64::from(gait_types::WALKABLE_SLACK) / 65536.0 + 1e-6
+/// How far under a promise a measure may come: the planners' slack, and
+/// a micrometre of rounding (f64) or 4 LSB (the fixed engine's samples
+/// and margins round their products on different paths).
+fn tolerance(fixed: bool) -> f64 {
+    let rounding = if fixed { 4.0 / 65536.0 } else { 1e-6 };
+    f64::from(gait_types::WALKABLE_SLACK) / 65536.0 + rounding
 }
 
 /// The samples of `case` walked by the f64 engine and by the fixed one.
@@ -53,9 +56,7 @@ fn samples(pair: &Pair, case: &Case) -> (Vec<gait_f64::Sample>, Vec<gait_f64::Sa
         };
         gait_golden::begin(&mut wx, seg);
         for _ in 0..seg.ticks {
-            let t = wr.tick();
-            if let Some(p) = t.plan { if std::env::var_os("F64ONLY").is_some() { eprintln!("plan {} at tick {} {} {:?}", p.cycle, t.sample.tick, p.limits, p.command); } }
-            r.push(t.sample);
+            r.push(wr.tick().sample);
             x.push(convert::sample(wx.tick().sample));
         }
     }
@@ -63,8 +64,8 @@ fn samples(pair: &Pair, case: &Case) -> (Vec<gait_f64::Sample>, Vec<gait_f64::Sa
 }
 
 /// The first tick of `run` that breaks a promise, described.
-fn broken(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option<String> {
-    let tol = tolerance();
+fn broken(run: &[gait_f64::Sample], c: &gait_f64::Config, fixed: bool) -> Option<String> {
+    let tol = tolerance(fixed);
     run.iter().find_map(|s| {
         let m = measure(s, c.foot_length, c.foot_width);
         if m.zmp_margin < c.zmp_margin - tol {
@@ -93,11 +94,10 @@ fn check(case: &Case) -> Result<(), TestCaseError> {
     let pair = Pair::of(case).unwrap();
     let c = *pair.reference.config();
     let (r, x) = samples(&pair, case);
-    if let Some(b) = broken(&r, &c) {
+    if let Some(b) = broken(&r, &c, false) {
         prop_assert!(false, "f64: {b} in {}", case.describe());
     }
-    if std::env::var_os("F64ONLY").is_some() { return Ok(()); }
-    if let Some(b) = broken(&x, &c) {
+    if let Some(b) = broken(&x, &c, true) {
         prop_assert!(false, "fixed: {b} in {}", case.describe());
     }
     Ok(())
@@ -121,78 +121,45 @@ proptest! {
     }
 }
 
+/// Every example scenario and the built-in demo, on both engines: the
+/// walk tool's own records, measured tick by tick.
 #[test]
-fn debug_case() {
-    let Some(seed) = std::env::var("DBGSEED").ok().and_then(|v| v.parse::<u64>().ok()) else { return };
-    let sseed: u32 = std::env::var("DBGS").ok().and_then(|v| v.parse().ok()).unwrap_or(seed as u32);
-    let far: u32 = std::env::var("DBGF").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
-    let config = cases::config_validated(&mut Rng::new(seed));
-    let steps: Vec<_> = Stream::new(&config, sseed, far).take(24).collect();
-    let case = Case { config, steps, decimal: None };
-    let pair = Pair::of(&case).unwrap();
-    let g = &pair.reference;
-    let mut wr = gait_f64::Walker::new(g);
-    for seg in &case.steps {
-        let _ = wr.command(convert::command(seg.command()));
-        let _ = match seg.action {
-            gait_golden::Action::Walk => Ok(()),
-            gait_golden::Action::Start => wr.start(),
-            gait_golden::Action::Stop => wr.stop(),
-        };
-        for _ in 0..seg.ticks {
-            let from = wr.planning_input();
-            let (target, stopping) = (wr.target(), wr.is_stopping());
-            let t = wr.tick();
-            if let (Some(p), Some(from)) = (t.plan, from) {
-                let m = gait_f64::walkability::margins(g, &from, &p);
-                let held = gait_f64::plan_cycle(g, &from, from.command, false);
-                let mh = gait_f64::walkability::margins(g, &from, &held);
-                let next = gait_f64::plan_cycle(g, &p.successor(), p.command, false);
-                let mn = gait_f64::walkability::margins(g, &p.successor(), &next);
-                let arg = |m: &gait_f64::walkability::Margins| m.0.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)).map(|(i, _)| i).unwrap();
-                eprintln!("   argmin now {} held {} next {}", arg(&m), arg(&mh), arg(&mn));
-                eprintln!("cycle {} tick {} {} cmd {:?} target {:?} stopping {stopping} least {:.5} held-least {:.5} next-least {:.5} next {}", p.cycle, t.sample.tick, p.limits, p.command, target, m.least(), mh.least(), mn.least(), next.limits);
+fn the_example_scenarios_are_walkable() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 8, "{files:?}");
+    let mut scenarios: Vec<_> = files
+        .iter()
+        .map(|f| {
+            (
+                f.display().to_string(),
+                xcheck::walk::load(Some(f)).unwrap(),
+            )
+        })
+        .collect();
+    scenarios.push(("the demo".into(), xcheck::walk::load(None).unwrap()));
+    for (name, scenario) in scenarios {
+        let c = scenario.config.validate().unwrap().config().to_owned();
+        for engine in [
+            xcheck::walk::EngineKind::F64,
+            xcheck::walk::EngineKind::Fixed,
+        ] {
+            let rec = xcheck::walk::record(&scenario, engine).unwrap();
+            let fixed = engine == xcheck::walk::EngineKind::Fixed;
+            if let Some(b) = broken(&rec.samples, &c, fixed) {
+                panic!("{name}, {engine:?}: {b}");
             }
+            let stops = rec
+                .plans
+                .iter()
+                .filter(|(_, p)| p.final_left.is_some())
+                .count();
+            assert!(stops >= 1, "{name}: no stop");
         }
     }
-}
-
-#[test]
-fn survey() {
-    let Some(n) = std::env::var("SURVEY").ok().and_then(|v| v.parse::<u64>().ok()) else { return };
-    let mut fails = 0;
-    for seed in 0..n {
-        let config = cases::config_validated(&mut Rng::new(seed * 7919 + 1));
-        let steps: Vec<_> = Stream::new(&config, seed as u32, 1 + (seed % 10) as u32).take(24).collect();
-        let case = Case { config, steps, decimal: None };
-        let pair = Pair::of(&case).unwrap();
-        let c = *pair.reference.config();
-        let (r, _) = samples(&pair, &case);
-        if let Some(b) = broken(&r, &c) {
-            fails += 1;
-            let unw = unwalkable_count(&pair, &case);
-            eprintln!("   unwalkable plans {unw}");
-            eprintln!("seed {seed}: {b} | f={:.3} T={:.3} D={:.3} L={:.3} W={:.3} g={:.4} m={:.4} maxturn={:.2} dturn={:.2} split={:?}", c.omega_factor, c.cycle_time, c.foot_separation, c.foot_length, c.foot_width, c.min_foot_gap, c.zmp_margin, c.max_turn, c.max_turn_change, c.yaw_split);
-        }
-    }
-    eprintln!("{fails} of {n} fail");
-}
-
-fn unwalkable_count(pair: &Pair, case: &Case) -> usize {
-    let mut wr = gait_f64::Walker::new(&pair.reference);
-    let mut n = 0;
-    for seg in &case.steps {
-        let _ = wr.command(convert::command(seg.command()));
-        let _ = match seg.action {
-            gait_golden::Action::Walk => Ok(()),
-            gait_golden::Action::Start => wr.start(),
-            gait_golden::Action::Stop => wr.stop(),
-        };
-        for _ in 0..seg.ticks {
-            if let Some(p) = wr.tick().plan {
-                if p.limits.contains(gait_f64::Limits::UNWALKABLE) { n += 1; }
-            }
-        }
-    }
-    n
 }

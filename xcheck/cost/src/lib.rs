@@ -5,7 +5,7 @@
 //! maxima of `xcheck/budget.toml` (`[cost]`).
 
 use gait_fixed::count::{take, Counts};
-use gait_fixed::Walker;
+use gait_fixed::{Command, Limits, Walker};
 use xcheck::crosscheck::cases::Case;
 
 /// The largest counts of one kind of call.
@@ -27,6 +27,11 @@ impl Most {
 /// The most one call of each kind cost in a walk.
 #[derive(Clone, Debug, Default)]
 pub struct Cost {
+    /// The plan of the command within its limits (the first candidate of
+    /// `plan_cycle`), made alone.
+    pub plan_command: Most,
+    /// The margins of each plan taken, alone.
+    pub margins: Most,
     /// `plan_cycle` alone.
     pub plan: Most,
     /// A `Walker::tick` that does not plan.
@@ -59,6 +64,20 @@ pub fn walk(case: &Case) -> Result<Cost, gait_fixed::ConfigError> {
                     let p = gait_fixed::plan_cycle(&gait, &from, w.target(), w.is_stopping());
                     core::hint::black_box(p);
                     cost.plan.add(take());
+                    // The pieces, each counted alone: the first candidate
+                    // (the command within its limits) and the margins of
+                    // the plan taken.
+                    let stopping = w.is_stopping();
+                    let wanted = if stopping { Command::ZERO } else { w.target() };
+                    let mut acted = Limits::NONE;
+                    let c = gait_fixed::limits::command(&gait, wanted, from.command, &mut acted);
+                    let stop = stopping && c == Command::ZERO;
+                    take();
+                    let first = gait_fixed::plan::plan_command(&gait, &from, c, stop, acted);
+                    cost.plan_command.add(take());
+                    core::hint::black_box(gait_fixed::walkability::margins(&gait, &from, &p));
+                    cost.margins.add(take());
+                    core::hint::black_box(first);
                     core::hint::black_box(w.tick());
                     cost.planning_tick.add(take());
                 }

@@ -39,6 +39,12 @@ fn within(what: &str, got: Counts, max: Counts) -> Result<(), TestCaseError> {
 fn check(case: &Case) -> Result<(), TestCaseError> {
     let b = Budget::load().unwrap().cost;
     let cost = xcheck_cost::walk(case).unwrap();
+    within(
+        "plan_command",
+        cost.plan_command.counts,
+        b.plan_command.counts(),
+    )?;
+    within("margins", cost.margins.counts, b.margins.counts())?;
     within("plan", cost.plan.counts, b.plan.counts())?;
     within("tick", cost.tick.counts, b.tick.counts())?;
     within(
@@ -86,11 +92,13 @@ fn the_chips_streams_within_the_cost_maxima() {
     }
 }
 
-/// The walks that reach each maximum (seeds k = 0, 1, 2, ... drawn as
-/// here; 12 is the first to reach the plan's, 0 the tick's):
-/// each maximum is reached exactly, so a product added on the longest
-/// path fails here (and a product taken off it says the maxima can come
-/// down), whatever the random cases above happen to draw.
+/// The walks that reach each piece's maximum (seeds k = 0, 1, 2, ...
+/// drawn as here; 12 is the first to reach a candidate plan's, 0 the
+/// margins' and the tick's): each is reached exactly, so a product added
+/// on a piece's longest path fails here (and one taken off it says the
+/// maxima can come down), whatever the random cases above happen to draw.
+/// A plan's maximum is fifteen of each piece (`[cost]` of budget.toml
+/// derives it), checked below.
 #[test]
 fn the_longest_paths_reach_the_maxima_exactly() {
     let b = Budget::load().unwrap().cost;
@@ -109,15 +117,31 @@ fn the_longest_paths_reach_the_maxima_exactly() {
         })
         .unwrap()
     };
-    assert_eq!(walk(12).plan.counts, b.plan.counts());
+    assert_eq!(walk(12).plan_command.counts, b.plan_command.counts());
+    assert_eq!(walk(0).margins.counts, b.margins.counts());
     assert_eq!(walk(0).tick.counts, b.tick.counts());
-    assert_eq!(walk(12).planning_tick.counts, b.planning_tick.counts());
 }
 
-/// The golden scenarios never take the longest path: their plans reach
-/// 120 products at most, against the 122 of [cost] (a walking cycle
-/// turning, both feet moved by the gap limit, every ZMP check run), which
-/// is why the chips also run the random stream.
+/// The plan's maxima are what fifteen candidates and their margins may
+/// take, and a planning tick adds the first sample's 15 products and 10
+/// table reads to them: budget.toml's figures follow from its pieces.
+#[test]
+fn the_plan_maxima_follow_from_the_pieces() {
+    let b = Budget::load().unwrap().cost;
+    let (c, m, p, t) = (b.plan_command, b.margins, b.plan, b.planning_tick);
+    assert_eq!(p.products, 15 * (c.products + m.products));
+    assert_eq!(p.table_reads, 15 * (c.table_reads + m.table_reads));
+    assert_eq!(p.sin_cos, 15 * (c.sin_cos + m.sin_cos));
+    assert_eq!(
+        (t.products, t.table_reads, t.sin_cos),
+        (p.products + 15, p.table_reads + 10, p.sin_cos)
+    );
+}
+
+/// The golden scenarios never take a candidate's longest path: their
+/// first candidates stay under the 106 products of [cost] (a walking
+/// cycle turning, both feet moved by the gap limit), which is why the
+/// chips also run the random stream.
 #[test]
 fn the_golden_scenarios_stop_short_of_the_longest_path() {
     let b = Budget::load().unwrap().cost;
@@ -129,10 +153,13 @@ fn the_golden_scenarios_stop_short_of_the_longest_path() {
                 steps: sc.segments.to_vec(),
                 decimal: None,
             };
-            xcheck_cost::walk(&case).unwrap().plan.counts.products
+            xcheck_cost::walk(&case)
+                .unwrap()
+                .plan_command
+                .counts
+                .products
         })
         .max()
         .unwrap();
-    assert_eq!(most, 120);
-    assert!(most < b.plan.products);
+    assert!(most < b.plan_command.products, "{most}");
 }

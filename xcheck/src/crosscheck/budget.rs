@@ -56,7 +56,11 @@ impl Counted {
 #[derive(Clone, Copy, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Cost {
-    /// `plan_cycle`.
+    /// One candidate plan (`gait_fixed::plan::plan_command`).
+    pub plan_command: Counted,
+    /// The walkability margins of one plan (`gait_fixed::walkability::margins`).
+    pub margins: Counted,
+    /// `plan_cycle`: up to fifteen candidates and their margins.
     pub plan: Counted,
     /// A tick that does not plan.
     pub tick: Counted,

@@ -73,16 +73,22 @@ pub struct Outcome {
     pub plans: usize,
     /// Plans in which the foot-gap limit acted (in either engine).
     pub gap_plans: usize,
-    /// Plans whose point-mass ZMP left a foot (in either engine): plans
-    /// the robot cannot walk. [`Measure::Walkable`] compares none of them.
+    /// Plans for which either engine found no walkable way: plans the
+    /// robot cannot walk. [`Measure::Walkable`] compares none of them.
     pub unwalkable_plans: usize,
     /// The first tick at which the engines disagreed on a discrete fact
     /// (phase, support, whether a plan was made or a request refused).
     pub desync: Option<String>,
+    /// The tick at which the engines' walkability rules first took
+    /// different commands, or one stopped where the other waited: an edge
+    /// decision. Neither the discrete decisions nor the walks are compared
+    /// after it.
+    pub parted: Option<usize>,
     /// The tick from which the free-running comparison was cut off: the
     /// first plan in which the foot-gap limit moved a stance (in either
     /// engine), or with [`Measure::Walkable`] the first the robot cannot
-    /// walk. The limit is a clamp: a plan that hits it no longer
+    /// walk, or the first for which the engines' walkability rules took
+    /// different commands (an edge decision). The gap limit is a clamp: a plan that hits it no longer
     /// corrects the COM's divergent component, and the two engines' small
     /// differences leave it amplified (in a case found among 2,000: 2 LSB of end state
     /// became 12 after one gap plan and 30 LSB of stance in the next).
@@ -222,7 +228,7 @@ fn run_pair(
             Action::Start => (wx.start(), wr.start()),
             Action::Stop => (wx.stop(), wr.stop()),
         };
-        if a != b && out.desync.is_none() {
+        if a != b && out.desync.is_none() && out.parted.is_none() {
             out.desync = Some(format!("step {k}: fixed {a:?}, f64 {b:?}"));
         }
         for _ in 0..st.ticks {
@@ -232,19 +238,27 @@ fn run_pair(
             let tx = wx.tick();
             let tr = wr.tick();
             let (a, b) = (convert::sample(tx.sample), tr.sample);
+            // Where the walkability rules of the two engines took different
+            // commands, or one stopped and the other waited a cycle (an
+            // edge decision, which compare::limit_edge measures), the walks
+            // part: nothing after it is compared.
+            if let (Some(p), Some(q)) = (&tx.plan, &tr.plan) {
+                let took = convert::command(p.command) != q.command || p.kind() != q.kind();
+                if took && out.parted.is_none() {
+                    out.parted = Some(sx.len());
+                }
+            }
             let plans_differ = match (&tx.plan, &tr.plan) {
                 (Some(p), Some(q)) => {
                     p.cycle != q.cycle
-                        || p.kind() != q.kind()
                         || p.limits.intersection(x::Limits::COMMAND)
                             != q.limits.intersection(x::Limits::COMMAND)
                 }
                 (None, None) => false,
                 _ => true,
             };
-            if (a.phase != b.phase || a.support != b.support || plans_differ)
-                && out.desync.is_none()
-            {
+            let differ = a.phase != b.phase || a.support != b.support || plans_differ;
+            if differ && out.desync.is_none() && out.parted.is_none() {
                 out.desync = Some(format!(
                     "tick {}: {:?}/{:?} vs {:?}/{:?}",
                     a.tick, a.phase, a.support, b.phase, b.support
@@ -256,10 +270,11 @@ fn run_pair(
                 let gap = p.limits.contains(x::Limits::FOOT_GAP)
                     || q.limits.contains(r::Limits::FOOT_GAP);
                 out.gap_plans += usize::from(gap);
-                let unwalkable =
-                    p.limits.contains(x::Limits::ZMP) || q.limits.contains(r::Limits::ZMP);
+                let unwalkable = p.limits.contains(x::Limits::UNWALKABLE)
+                    || q.limits.contains(r::Limits::UNWALKABLE);
                 out.unwalkable_plans += usize::from(unwalkable);
-                let cut = (gap && cut_at_gap) || (unwalkable && walkable_only);
+                let parted = out.parted.is_some();
+                let cut = (gap && cut_at_gap) || (unwalkable && walkable_only) || parted;
                 if cut && out.cut.is_none() {
                     out.cut = Some(sx.len());
                     cut_plans = px.len();
@@ -666,13 +681,19 @@ pub fn steps_beyond(
     out
 }
 
+/// The seed of the drift walk the report and the tests measure.
+pub const DRIFT_SEED: u64 = 1;
+
 /// The free-running drift over a long walk: the largest distance between
 /// the two engines' COM over `cycles` cycles of the Drake robot walking
-/// random commands that change every few cycles (forward up to 0.25 m/s,
-/// side 0.02 m/s, turn 0.3 rad/s), compared over the whole walk, the
-/// plans in which the foot-gap limit acts included (unlike [`run`]'s
-/// cases): it acts now and then in such a walk (returned as the third
-/// value), and the drift says what that does to a long walk.
+/// random commands that change every few cycles (forward up to 0.2 m/s,
+/// side 0.01 m/s, turn 0.2 rad/s: mostly inside what its feet can walk),
+/// compared over the whole walk, the plans in which the foot-gap limit
+/// acts included (unlike [`run`]'s cases; the count is the third value),
+/// up to the first edge decision of the walkability rules, where the two
+/// engines take different commands and the walks part ([`Outcome::parted`]:
+/// in 2 of seeds 0-9, at ticks 2,040 and 17,820; [`DRIFT_SEED`] has
+/// none).
 pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), Error> {
     let config = x::Config::drake();
     let mut rng = Rng::new(seed);
@@ -696,7 +717,7 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), Error> {
         let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-m, m)).to_bits();
         steps.push(Segment {
             action: Action::Walk,
-            command: [c(&mut rng, 0.25), c(&mut rng, 0.02), c(&mut rng, 0.3)],
+            command: [c(&mut rng, 0.2), c(&mut rng, 0.01), c(&mut rng, 0.2)],
             ticks: (n * per) as u16,
         });
         left -= n;

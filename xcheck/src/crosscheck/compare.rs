@@ -241,8 +241,8 @@ impl Pair {
 /// Compares one plan made by both engines from the fixed engine's start
 /// `from`, and every tick of the cycle (the swing of its second half heads
 /// for `next_left`, `previous_right` is where the first half's swing
-/// starts). With `walkable_only`, a plan whose point-mass ZMP leaves a
-/// foot in either engine adds no errors.
+/// starts). With `walkable_only`, a plan either engine found no walkable
+/// way for adds no errors.
 #[allow(clippy::too_many_arguments)]
 pub fn cycle(
     pair: &Pair,
@@ -278,7 +278,15 @@ pub fn cycle(
             )
         });
     }
-    if walkable_only && (px.limits.contains(x::Limits::ZMP) || pr.limits.contains(r::Limits::ZMP)) {
+    // Different commands taken: an edge decision, measured above, whose
+    // plans are not comparable.
+    if convert::command(px.command) != pr.command || px.kind() != pr.kind() {
+        return px;
+    }
+    let unwalkable = x::Limits::UNWALKABLE;
+    if walkable_only
+        && (px.limits.contains(unwalkable) || pr.limits.contains(r::Limits::UNWALKABLE))
+    {
         return px;
     }
     let e = errors;
@@ -387,6 +395,13 @@ pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan)
     if differ(command) {
         worst(1.0);
     }
+    // A plan that took a walkability step is one candidate of several,
+    // each with its own gap and ZMP flags: the walkability measure above
+    // covers it.
+    let stepped = |l: u16| l & (r::Limits::WALKABILITY.bits() | r::Limits::UNWALKABLE.bits()) != 0;
+    if stepped(bx) || stepped(br) {
+        return edge;
+    }
     if differ(r::Limits::FOOT_GAP.bits()) {
         let p = if px.limits.contains(x::Limits::FOOT_GAP) {
             *pr
@@ -398,6 +413,36 @@ pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan)
         let gap_left = (p.left.position - behind).dot(r::Vec2::left_of(p.left.yaw));
         let gap_right = (p.left.position - p.right.position).dot(r::Vec2::left_of(p.right.yaw));
         worst((gap_left.min(gap_right) - spacing).abs());
+    }
+    if convert::command(px.command) != pr.command || px.kind() != pr.kind() {
+        // The engines took different commands: the fixed engine's plan,
+        // under the reference engine's rules, is walkable or misses by
+        // its rounding (at an edge); a plan either found unwalkable, 1 m.
+        let from = convert::cycle_start(from);
+        let pair = r::walkability::pair(g, &from, &convert::plan(*px));
+        let least = [pair.now.least(), pair.next.least(), pair.steady.least()]
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
+        let unwalkable =
+            px.limits.contains(x::Limits::UNWALKABLE) || pr.limits.contains(r::Limits::UNWALKABLE);
+        worst(if unwalkable { 1.0 } else { (-least).max(0.0) });
+        return edge;
+    }
+    if differ(r::Limits::WALKABILITY.bits() | r::Limits::UNWALKABLE.bits()) {
+        // One engine took the command within its limits, the other did
+        // not: the margins of the first's plan, in the reference engine,
+        // say how near the edge of walkable it was.
+        let took = if px.limits.contains(x::Limits::WALKABILITY) {
+            *pr
+        } else {
+            convert::plan(*px)
+        };
+        let from = convert::cycle_start(from);
+        let pair = r::walkability::pair(g, &from, &took);
+        let least = [pair.now.least(), pair.next.least(), pair.steady.least()]
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
+        worst(least.abs());
     }
     if differ(r::Limits::ZMP.bits()) {
         let margin = |d: r::Vec2, yaw: f64| r::zmp::margin(g, d, yaw);

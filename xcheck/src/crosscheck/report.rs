@@ -122,7 +122,7 @@ impl Report {
         let validated = class(cases_per_class, 3_000_000, Class::Validated, &bar)?;
         bar.set_message("drift");
         let cycles = budget.drift.cycles;
-        let (drift, _, gaps) = cases::drift(cycles, 7)?;
+        let (drift, _, gaps) = cases::drift(cycles, cases::DRIFT_SEED)?;
         bar.inc(1);
         bar.finish_and_clear();
         Ok(Report {

@@ -1,0 +1,251 @@
+//! Whether a plan can be walked, and how far each rule is from failing:
+//! the reference engine's `walkability` (its docs give the reasoning), in
+//! Q16.16. The point-mass ZMP inside the foot by the margin at the four
+//! step ends; every swing at least the clearance S(delta) = W/2 + g +
+//! e(delta) from its stance foot along the stance's across axis, with
+//! e(delta) = W/2 cos delta + L/2 |sin delta| while tan |delta| <= L/W and
+//! the half diagonal beyond.
+//!
+//! Method: the yaw differences' sine and cosine from [`crate::trig`], one
+//! rounded product per ZMP offset and per reach, one rounded dot product
+//! per distance; the margins differ from the reference engine's by a few
+//! LSB, which [`gait_types::WALKABLE_SLACK`] covers where a plan is scaled
+//! to an edge. `cargo xcheck report` compares the two engines' decisions.
+
+use crate::gait::Gait;
+use crate::math::{add, dot30, mul, mul30, sub};
+use crate::plan::{CycleStart, Plan};
+use crate::trig::Angle;
+use crate::vec2::{Unit, Vec2};
+use crate::yaw;
+use fixed::types::I16F16;
+
+/// The number of margins of a plan, in the reference engine's order.
+pub const RULES: usize = 22;
+
+/// Every rule's margin (m); a rule a plan does not have reads as the
+/// largest value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Margins(pub [I16F16; RULES]);
+
+impl Margins {
+    /// No rule: every margin the largest value.
+    pub const NONE: Margins = Margins([I16F16::MAX; RULES]);
+
+    /// The smallest margin.
+    pub fn least(&self) -> I16F16 {
+        self.0.iter().copied().fold(I16F16::MAX, I16F16::min)
+    }
+
+    /// Whether every rule holds: a new command must meet its margins.
+    pub fn takes(&self) -> bool {
+        self.least() >= I16F16::ZERO
+    }
+
+    /// Whether the ZMP rules (the first 16) hold within the slack.
+    pub fn zmp_keeps(&self) -> bool {
+        self.0[..16]
+            .iter()
+            .all(|m| m.to_bits() >= -gait_types::WALKABLE_SLACK)
+    }
+
+    /// Whether every rule holds within [`gait_types::WALKABLE_SLACK`]: a
+    /// command kept may lose a few LSB of its margins to rounding from
+    /// cycle to cycle.
+    pub fn keeps(&self) -> bool {
+        self.least().to_bits() >= -gait_types::WALKABLE_SLACK
+    }
+}
+
+/// The ZMP margins of a stance with `heading` for the COM `offset` from
+/// it: along the foot, then across, each on both sides.
+fn zmp(gait: &Gait, offset: Vec2, heading: Unit) -> [I16F16; 4] {
+    let share = gait.point_mass_share;
+    let along = mul(share, offset.along(heading));
+    let across = mul(share, offset.along(heading.left()));
+    let [l, w] = gait.zmp_room;
+    [sub(l, along), add(l, along), sub(w, across), add(w, across)]
+}
+
+/// The heading of the larger yaw difference from `stance` of a foot
+/// swinging between yaws `a` and `b`.
+fn turned(stance: Angle, a: Angle, b: Angle) -> Unit {
+    let (da, db) = (a.minus(stance), b.minus(stance));
+    let d = if da.unsigned_abs() >= db.unsigned_abs() {
+        da
+    } else {
+        db
+    };
+    Unit::of(Angle(d as u32))
+}
+
+/// S: the distance along a stance foot's across axis at which a foot
+/// turned from it by the angle of `turn` (or less) keeps the gap.
+pub fn clearance(gait: &Gait, turn: Unit) -> I16F16 {
+    let c = &gait.config;
+    let (l, w) = (c.foot_length, c.foot_width);
+    let sin = turn.sin.saturating_abs();
+    let reach = if mul30(w, sin) <= mul30(l, turn.cos) {
+        dot30(w / 2, turn.cos, l / 2, sin)
+    } else {
+        gait.half_diagonal
+    };
+    add(add(w / 2, c.min_foot_gap), reach)
+}
+
+/// How far `left` is beyond `right` along `across`, less `spacing`.
+fn apart(left: Vec2, right: Vec2, across: Unit, spacing: I16F16) -> I16F16 {
+    sub((left - right).along(across), spacing)
+}
+
+/// The margins of `plan`, planned from `from`.
+pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
+    let mut m = Margins::NONE.0;
+    let (l, r) = (&plan.left, &plan.right);
+    let heading_left = Unit::of(l.yaw);
+    let heading_right = if r.yaw == l.yaw {
+        heading_left
+    } else {
+        Unit::of(r.yaw)
+    };
+    m[0..4].copy_from_slice(&zmp(gait, plan.start.position - l.position, heading_left));
+    m[4..8].copy_from_slice(&zmp(gait, plan.mid.position - l.position, heading_left));
+    if plan.final_left.is_none() {
+        m[8..12].copy_from_slice(&zmp(gait, plan.mid.position - r.position, heading_right));
+        m[12..16].copy_from_slice(&zmp(gait, plan.end.position - r.position, heading_right));
+    }
+    // The right foot swings around the new left stance.
+    let across = heading_left.left();
+    let around_left = clearance(gait, turned(l.yaw, from.right.yaw, r.yaw));
+    m[16] = apart(l.position, from.right.position, across, around_left);
+    m[17] = apart(l.position, r.position, across, around_left);
+    // The left foot swung around the old right stance.
+    let (old_left, old_right) = (&from.left, &from.right);
+    let across = Unit::of(old_right.yaw).left();
+    let around_old = clearance(gait, turned(old_right.yaw, old_left.yaw, l.yaw));
+    m[18] = apart(old_left.position, old_right.position, across, around_old);
+    m[19] = apart(l.position, old_right.position, across, around_old);
+    // The left foot swings around the new right stance.
+    let next_yaw = match &plan.final_left {
+        Some(last) => last.yaw,
+        None => {
+            let end = plan.yaw_start.offset(plan.turn);
+            yaw::stance(end, plan.turn, gait.config.yaw_split).0
+        }
+    };
+    let across = heading_right.left();
+    let around_right = clearance(gait, turned(r.yaw, l.yaw, next_yaw));
+    m[20] = apart(l.position, r.position, across, around_right);
+    if let Some(last) = &plan.final_left {
+        m[21] = apart(last.position, r.position, across, around_right);
+    }
+    Margins(m)
+}
+
+/// The margins of a plan, of the next cycle keeping its command, and of
+/// the cycle after that, the command's steady walk (the reference
+/// engine's `walkability::Pair`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Pair {
+    /// The plan's.
+    pub now: Margins,
+    /// The next cycle's, keeping the command (none after a stop).
+    pub next: Margins,
+    /// The cycle's after, the steady walk (none after a stop).
+    pub steady: Margins,
+}
+
+impl Pair {
+    /// Whether a new command may be taken: all three plans meet their
+    /// margins.
+    pub fn takes(&self) -> bool {
+        self.now.takes() && self.next.takes() && self.steady.takes()
+    }
+
+    /// Whether the command may be kept: all three within the slack.
+    pub fn keeps(&self) -> bool {
+        self.now.keeps() && self.next.keeps() && self.steady.keeps()
+    }
+
+    /// The plan's own smallest margin.
+    pub fn least_now(&self) -> I16F16 {
+        self.now.least()
+    }
+
+    fn all(&self) -> impl Iterator<Item = I16F16> + '_ {
+        self.now
+            .0
+            .iter()
+            .chain(&self.next.0)
+            .chain(&self.steady.0)
+            .copied()
+    }
+}
+
+/// The margins of `plan`, planned from `from`, and of the two cycles after
+/// it keeping its command; only the plan's own when it is not walkable or
+/// a stop (as the reference engine's).
+pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
+    let now = margins(gait, from, plan);
+    if plan.final_left.is_some() || !now.keeps() {
+        return Pair {
+            now,
+            next: Margins::NONE,
+            steady: Margins::NONE,
+        };
+    }
+    let keep = |from: &CycleStart| {
+        crate::plan::plan_command(gait, from, plan.command, false, crate::Limits::NONE)
+    };
+    let then = plan.successor();
+    let kept = keep(&then);
+    let after = kept.successor();
+    let steady = keep(&after);
+    Pair {
+        now,
+        next: margins(gait, &then, &kept),
+        steady: margins(gait, &after, &steady),
+    }
+}
+
+/// The largest k in 0..=16 for which every margin of the three plans,
+/// moved linearly from `held` (k = 0) towards `wanted` (k = 16), stays
+/// at least zero: four halvings of 16 b >= k (b - a), in 64-bit integers
+/// (b and a below 2^31 in bits, k at most 16); a rule below zero at
+/// `held` allows no change.
+pub fn sixteenths(held: &Pair, wanted: &Pair) -> u32 {
+    let floor = 0i64;
+    let mut most = 16;
+    for (b, a) in held.all().zip(wanted.all()) {
+        let (b, a) = (i64::from(b.to_bits()), i64::from(a.to_bits()));
+        if a >= floor || b == i64::from(i32::MAX) {
+            continue;
+        }
+        if b < floor {
+            return 0;
+        }
+        let mut k = 0;
+        for bit in [8, 4, 2, 1] {
+            if 16 * (b - floor) >= (k + bit) * (b - a) {
+                k += bit;
+            }
+        }
+        most = most.min(k as u32);
+    }
+    most
+}
+
+/// `from` moved `k` sixteenths of the way to `to`, per component: bits
+/// p + ((t - p) k + 8) / 16, rounded down.
+pub fn scale(from: crate::Command, to: crate::Command, k: u32) -> crate::Command {
+    let axis = |p: I16F16, t: I16F16| {
+        let (p, t) = (i64::from(p.to_bits()), i64::from(t.to_bits()));
+        let step = ((t - p) * i64::from(k) + 8) >> 4;
+        I16F16::from_bits((p + step) as i32)
+    };
+    crate::Command::new(
+        axis(from.forward, to.forward),
+        axis(from.side, to.side),
+        axis(from.turn, to.turn),
+    )
+}
