@@ -129,8 +129,9 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
 /// the two cycles after it keeping the command: the walker starts each
 /// cycle where the last plan ended, which is where the command's steady
 /// walk passes (2.2), so the second of them is that steady walk, and
-/// keeping a command once taken stays walkable in every cycle to come. In
-/// order:
+/// keeping a command once taken stays walkable in every cycle to come: a
+/// command kept from the cycle before is planned without checking again
+/// (one plan, as in a steady walk). A new command is tried in order:
 ///
 /// 1. the command within its speed and change limits;
 /// 2. for a stop, a walking cycle with the command at zero instead (the
@@ -151,7 +152,8 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
 /// Should the previous command fail (it cannot while the walker starts
 /// from the state the plans predict, and validation keeps stepping in
 /// place walkable), the closer of 1 and 5 to walkable is walked, flagged
-/// `UNWALKABLE`. Each step plans three cycles: at most fifteen plans. The
+/// `UNWALKABLE`. Each step plans three cycles: at most fifteen plans
+/// (the fixed engine's cycles: `cargo xcheck report --targets`). The
 /// limits that acted say which way was taken (`WALKABILITY` from 2 on). A
 /// stopping walker first brings the command to zero at the change limits;
 /// the first cycle whose command is zero is the stop cycle, if walkable.
@@ -160,6 +162,12 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let wanted = if stopping { Command::ZERO } else { target };
     let command = limits::command(gait, wanted, from.command, &mut acted);
     let stop = stopping && command == Command::ZERO;
+    // A command kept was checked when it was taken, with the two cycles
+    // after it: this is the first of them, from the state that plan
+    // predicted (the walker always starts there).
+    if command == from.command && !stop {
+        return plan_command(gait, from, command, false, acted);
+    }
     let (plan, margins) = candidate(gait, from, command, stop, acted);
     if margins.takes() {
         return plan;
@@ -210,7 +218,9 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
 
 /// The plan of `command` from `from`, and the margins of it, of the next
 /// cycle keeping the command, and of the one after, which is the steady
-/// walk of the command (none for a stop).
+/// walk of the command (none for a stop). Not inlined: plan_cycle calls
+/// it five times, and five copies of a plan do not fit a small chip.
+#[inline(never)]
 fn candidate(
     gait: &Gait,
     from: &CycleStart,
@@ -225,7 +235,8 @@ fn candidate(
 
 /// The plan of `command` (already within its limits; a stop when `stop`)
 /// from `from`, with the limits `acted` so far: one candidate of
-/// [`plan_cycle`].
+/// [`plan_cycle`]. Not inlined, for the same reason.
+#[inline(never)]
 pub fn plan_command(
     gait: &Gait,
     from: &CycleStart,

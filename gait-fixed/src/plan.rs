@@ -127,6 +127,12 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let wanted = if stopping { Command::ZERO } else { target };
     let command = limits::command(gait, wanted, from.command, &mut acted);
     let stop = stopping && command == Command::ZERO;
+    // A command kept was checked when it was taken, with the two cycles
+    // after it: this is the first of them, from the state that plan
+    // predicted (the walker always starts there).
+    if command == from.command && !stop {
+        return plan_command(gait, from, command, false, acted);
+    }
     let (plan, margins) = candidate(gait, from, command, stop, acted);
     if margins.takes() {
         return plan;

@@ -58,7 +58,10 @@ impl Margins {
 }
 
 /// The ZMP margins of a stance with `heading` for the COM `offset` from
-/// it: along the foot, then across, each on both sides.
+/// it: along the foot, then across, each on both sides. Always inlined:
+/// its 16 bytes of vectors and the array it returns would not fit AVR's
+/// argument registers (docs/AVR-TOOLCHAIN.md).
+#[inline(always)]
 fn zmp(gait: &Gait, offset: Vec2, heading: Unit) -> [I16F16; 4] {
     let share = gait.point_mass_share;
     let along = mul(share, offset.along(heading));
@@ -94,6 +97,8 @@ pub fn clearance(gait: &Gait, turn: Unit) -> I16F16 {
 }
 
 /// How far `left` is beyond `right` along `across`, less `spacing`.
+/// Always inlined, for the same reason as [`zmp`].
+#[inline(always)]
 fn apart(left: Vec2, right: Vec2, across: Unit, spacing: I16F16) -> I16F16 {
     sub((left - right).along(across), spacing)
 }

@@ -13,18 +13,27 @@ use gait_f64::{Command, Config, Gait, Plan, Sample, Walker};
 /// decimal limits, 0.05 m/s per cycle say, are not Q16.16 numbers; with
 /// them the f64 walker needed one more cycle to stop).
 pub fn gait() -> Result<Gait, gait_f64::ConfigError> {
-    config(&crate::GAIT).validate()
+    // From the configuration, not the validated `crate::GAIT`: the f64
+    // firmware would carry its 2 KB of tables for nothing.
+    let fixed = crate::config();
+    let n = gait_types::ticks_per_step(fixed.cycle_time.to_bits(), fixed.tick.to_bits());
+    values(&fixed, n as u16).validate()
 }
 
 /// The f64 configuration with exactly the values of a validated fixed one
 /// (Q16.16 bits / 2^16); the tick is the one the fixed tables use, T/(2n).
 pub fn config(g: &gait_fixed::Gait) -> Config {
-    let fixed = g.config();
+    values(g.config(), g.ticks_per_step())
+}
+
+/// The f64 configuration with the values of `fixed`, whose steps have
+/// `ticks_per_step` ticks.
+fn values(fixed: &gait_fixed::Config, ticks_per_step: u16) -> Config {
     let mut c = Config::drake();
     for f in gait_fixed::Field::ALL {
         c.set(f, f64::from(fixed.get(f).to_bits()) / 65536.0);
     }
-    c.tick = c.cycle_time / f64::from(g.ticks_per_cycle());
+    c.tick = c.cycle_time / f64::from(2 * ticks_per_step);
     c.yaw_split = fixed.yaw_split;
     c
 }

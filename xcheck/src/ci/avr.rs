@@ -421,6 +421,9 @@ pub struct Peer {
     pub f64_tick_cycles: Spread,
     /// size_of the reference walker on the chip.
     pub f64_walker_bytes: u64,
+    /// Why the reference firmware was not run: it does not fit the chip's
+    /// flash (the linker's words), or `None` when it ran.
+    pub f64_does_not_fit: Option<String>,
 }
 
 impl Peer {
@@ -792,9 +795,29 @@ pub fn all() -> Result<Outcome, Error> {
     let labels = schedule();
     let peer_fixed = build(PEER_CHIP, "golden")?;
     let (peer_text, peer_cycles) = simulate(&peer_fixed, PEER_CHIP)?;
-    let reference = build(PEER_CHIP, "f64")?;
-    let (ref_text, ref_cycles) = simulate(&reference, PEER_CHIP)?;
+    // The reference (soft-float, libm, and since the walkability rules a
+    // plan of up to fifteen candidates) may outgrow the chip's 128 KB, the
+    // most a 2-byte-PC AVR has: then it is reported, not run.
+    let (ref_text, ref_cycles, f64_does_not_fit) = match build(PEER_CHIP, "f64") {
+        Ok(reference) => {
+            let (text, cycles) = simulate(&reference, PEER_CHIP)?;
+            (text, cycles, None)
+        }
+        Err(Error::Build { output, .. }) if output.contains("overflowed by") => {
+            let line = output
+                .lines()
+                .find(|l| l.contains("overflowed by"))
+                .map(|l| l.rsplit("ld: ").next().unwrap_or(l).trim().to_string())
+                .unwrap_or_default();
+            (String::new(), Cycles::default(), Some(line))
+        }
+        Err(e) => return Err(e),
+    };
     let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &REFERENCE_LINES);
+    let f64_matches_host = match f64_does_not_fit {
+        None => ref_got == reference_expected()?,
+        Some(_) => false,
+    };
     Ok(Outcome {
         bit_exact: got == want && products == product_lines(),
         mul_cycles: cycles.products.unwrap_or(0) as f64 / PRODUCTS as f64,
@@ -812,12 +835,13 @@ pub fn all() -> Result<Outcome, Error> {
         stack_args,
         peer: Peer {
             fixed_bit_exact: split(&peer_text, &FIXED_LINES).0 == want,
-            f64_matches_host: ref_got == reference_expected()?,
+            f64_matches_host,
             fixed_plan_cycles: Spread::of(peer_cycles.plans),
             fixed_tick_cycles: Spread::of(peer_cycles.ticks),
             f64_plan_cycles: Spread::of(ref_cycles.plans),
             f64_tick_cycles: Spread::of(ref_cycles.ticks),
             f64_walker_bytes,
+            f64_does_not_fit,
         },
         streams: streams()?,
     })

@@ -434,6 +434,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         "f64_tick_cycles": spread(&p.f64_tick_cycles),
         "f64_ratio": { "plan": plan_ratio, "tick": tick_ratio },
         "f64_matches_host": p.f64_matches_host,
+        "f64_does_not_fit": p.f64_does_not_fit,
         "f64_walker_bytes": p.f64_walker_bytes,
         "fixed_on_f64_chip": {
             "bit_exact": p.fixed_bit_exact,
@@ -471,13 +472,22 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         &p.fixed_plan_cycles,
         &p.fixed_tick_cycles,
     ));
-    md.push_str(&row(
-        crate::ci::avr::PEER_CHIP,
-        "gait-f64",
-        p.f64_matches_host,
-        &p.f64_plan_cycles,
-        &p.f64_tick_cycles,
-    ));
+    match &p.f64_does_not_fit {
+        None => md.push_str(&row(
+            crate::ci::avr::PEER_CHIP,
+            "gait-f64",
+            p.f64_matches_host,
+            &p.f64_plan_cycles,
+            &p.f64_tick_cycles,
+        )),
+        Some(why) => {
+            let _ = writeln!(
+                md,
+                "| {} | gait-f64 | does not fit: {why} | | |",
+                crate::ci::avr::PEER_CHIP
+            );
+        }
+    }
     let _ = write!(
         md,
         "\nA whole tick that plans (`Walker::tick`: planning input, plan, sample, step on) on the {}: {} / {} / {} cycles (min / median / max).\n\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
@@ -552,7 +562,7 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
         chips_ok &= avr.bit_exact
             && avr.stack_args.is_empty()
             && avr.peer.fixed_bit_exact
-            && avr.peer.f64_matches_host;
+            && (avr.peer.f64_matches_host || avr.peer.f64_does_not_fit.is_some());
         let (v, table) = avr_section(&avr);
         doc["targets"]["avr"] = v;
         md.push_str(&table);
