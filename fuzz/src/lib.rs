@@ -51,8 +51,34 @@ pub fn encode(e: &Event, out: &mut Vec<u8>) {
     }
 }
 
+/// Whether a sample is walkable, by the cross-check's own geometry
+/// (`xcheck::crosscheck::walkable`, as xcheck/tests/walkable.rs checks):
+/// the point-mass ZMP at least zmp_margin inside the support polygon, the
+/// feet at least min_foot_gap apart, each within the planners' slack and
+/// 4 LSB of the fixed engine's rounding.
+fn walkable(gait: &Gait, sample: &gait_fixed::Sample) {
+    let c = gait.config();
+    let lsb = |v: I16F16| f64::from(v.to_bits()) / 65536.0;
+    let tolerance = f64::from(xcheck::crosscheck::walkable::SLACK + 4) / 65536.0;
+    let s = xcheck::crosscheck::convert::sample(*sample);
+    let m = xcheck::crosscheck::walkable::measure(&s, lsb(c.foot_length), lsb(c.foot_width));
+    assert!(
+        m.zmp_margin >= lsb(c.zmp_margin) - tolerance,
+        "ZMP {} mm inside at tick {}",
+        m.zmp_margin * 1e3,
+        s.tick
+    );
+    assert!(
+        m.foot_gap >= lsb(c.min_foot_gap) - tolerance,
+        "feet {} mm apart at tick {}",
+        m.foot_gap * 1e3,
+        s.tick
+    );
+}
+
 /// Drives a walker through `events`, checking after every step what the
-/// configuration promises; panics (a fuzz finding) when a promise breaks.
+/// configuration promises (walkable samples among them); panics (a fuzz
+/// finding) when a promise breaks.
 pub fn drive(gait: &Gait, events: &[Event]) {
     let mut w = Walker::new(gait);
     let c = gait.config();
@@ -88,6 +114,10 @@ pub fn drive(gait: &Gait, events: &[Event]) {
                             "saturated near the origin"
                         );
                     }
+                    if let Some(p) = t.plan {
+                        assert!(!p.limits.contains(Limits::UNWALKABLE), "no walkable plan");
+                    }
+                    walkable(gait, &t.sample);
                     let s = t.sample;
                     assert!(s.left.z >= I16F16::ZERO && s.right.z >= I16F16::ZERO);
                     assert!(

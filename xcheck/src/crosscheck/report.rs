@@ -200,7 +200,7 @@ impl Report {
         let _ = writeln!(s, "# gait-fixed against gait-f64\n");
         let _ = writeln!(
             s,
-            "{} cases per class ({}, {} and {} free-running comparisons cut at the first foot-gap plan); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s). The envelope's and validated figures are divided by each configuration's amplification g, the larger of e^(wT/2)^2 and the foot solve's conditioning (w g for velocities; see `amplification` in xcheck/src/crosscheck/cases.rs): they are LSB per unit of g. The validated class draws configurations across everything validation accepts and compares only the plans both engines find walkable (the point-mass ZMP on the feet; free-running cut at the first that is not): {} of its {} plans were, the rest not.\n",
+            "{} cases per class ({}, {} and {} free-running comparisons cut at the first foot-gap plan or edge decision); 1 LSB = 2^-16 (15.3 µm, µrad, µm/s). The envelope's and validated figures are divided by each configuration's amplification g, the larger of e^(wT/2)^2 and the foot solve's conditioning (w g for velocities; see `amplification` in xcheck/src/crosscheck/cases.rs): they are LSB per unit of g. The validated class draws configurations across everything validation accepts and compares only the plans both engines find a walkable way for (free-running cut at the first that is not): {} of its {} plans were, the rest not. Where the two engines' walkability rules take different commands (an edge decision, measured as limit_edge) their walks part and are compared no further.\n",
             self.drake.cases,
             self.drake.cut,
             self.envelope.cut,

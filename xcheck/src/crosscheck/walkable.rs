@@ -11,6 +11,10 @@
 
 use gait_f64::{Sample, Support, Vec2};
 
+/// The planners' slack in grid units (`gait_types::WALKABLE_SLACK`): a
+/// walkability measure may come this far under its promise.
+pub const SLACK: i32 = gait_types::WALKABLE_SLACK;
+
 /// A foot's sole on the ground (or its shadow, for a swinging foot).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Footprint {

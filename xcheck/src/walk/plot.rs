@@ -1,7 +1,7 @@
 //! `walk.svg` (top view, like Fig. 11) and `timeline.svg` (Figs. 7-9).
 
 use crate::walk::record::Record;
-use gait_f64::{zmp::foot_corners, Config, Vec2};
+use gait_f64::{zmp::foot_corners, Config, Limits, Vec2};
 use plotters::prelude::*;
 
 type Err = Box<dyn std::error::Error>;
@@ -10,6 +10,8 @@ const LEFT: RGBColor = RGBColor(31, 119, 180);
 const RIGHT: RGBColor = RGBColor(214, 39, 40);
 const COM: RGBColor = RGBColor(30, 30, 30);
 const VELOCITY: RGBColor = RGBColor(44, 160, 44);
+const HELD: RGBColor = RGBColor(255, 127, 14);
+const REAL_ZMP: RGBColor = RGBColor(148, 103, 189);
 
 fn bounds(points: impl Iterator<Item = Vec2>) -> (f64, f64, f64, f64) {
     let mut b = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
@@ -129,6 +131,32 @@ fn top_view_into(rec: &Record, config: &Config, title: &str, svg: &mut String) -
                 VELOCITY.stroke_width(1),
             )
         });
+    // Where the planner did less than the command asked, to stay
+    // walkable (orange), or found no walkable plan (red): a ring at the
+    // COM where that cycle starts.
+    let held = |unwalkable: bool| {
+        let flag = if unwalkable {
+            Limits::UNWALKABLE
+        } else {
+            Limits::WALKABILITY
+        };
+        rec.plans
+            .iter()
+            .filter(move |(_, p)| {
+                p.limits.contains(flag) && (unwalkable || !p.limits.contains(Limits::UNWALKABLE))
+            })
+            .map(|(_, p)| (p.start.position.x, p.start.position.y))
+            .collect::<Vec<_>>()
+    };
+    let ring = |colour: RGBColor| move |c: (f64, f64)| Circle::new(c, 6, colour.stroke_width(2));
+    chart
+        .draw_series(held(false).into_iter().map(ring(HELD)))?
+        .label("cycle held back to stay walkable")
+        .legend(|(x, y)| Circle::new((x + 10, y), 5, HELD.stroke_width(2)));
+    chart
+        .draw_series(held(true).into_iter().map(ring(RIGHT)))?
+        .label("cycle with no walkable plan")
+        .legend(|(x, y)| Circle::new((x + 10, y), 5, RIGHT.stroke_width(2)));
     chart
         .draw_series(arrows)?
         .label("end velocity (0.3 s)")
@@ -194,8 +222,10 @@ fn panel(
     Ok(())
 }
 
-/// Lateral (world y) and forward (world x) COM and feet against time
-/// (Figs. 7-8), and the foot heights (Fig. 9), as SVG text.
+/// Lateral (world y) and forward (world x) COM, feet and real
+/// (point-mass) ZMP against time (Figs. 7-8), the foot heights (Fig. 9),
+/// and how far inside the support polygon the real ZMP is, against the
+/// configured margin, as SVG text.
 pub fn timeline(rec: &Record, title: &str) -> Result<String, Err> {
     let mut svg = String::new();
     timeline_into(rec, title, &mut svg)?;
@@ -207,7 +237,8 @@ fn timeline_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err>
     root.fill(&WHITE)?;
     let (head, body) = root.split_vertically(40);
     head.titled(title, ("sans-serif", 22))?;
-    let areas = body.split_evenly((3, 1));
+    let areas = body.split_evenly((4, 1));
+    let real = |s: &gait_f64::Sample| rec.walkability(s).zmp_real;
     panel(
         &areas[0],
         rec,
@@ -217,6 +248,7 @@ fn timeline_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err>
             ("COM", COM, &|s| s.com.position.y),
             ("left foot", LEFT, &|s| s.left.position.y),
             ("right foot", RIGHT, &|s| s.right.position.y),
+            ("real ZMP", REAL_ZMP, &|s| real(s).y),
         ],
     )?;
     panel(
@@ -228,6 +260,20 @@ fn timeline_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err>
             ("COM", COM, &|s| s.com.position.x),
             ("left foot", LEFT, &|s| s.left.position.x),
             ("right foot", RIGHT, &|s| s.right.position.x),
+            ("real ZMP", REAL_ZMP, &|s| real(s).x),
+        ],
+    )?;
+    let margin = rec.zmp_margin * 1e3;
+    panel(
+        &areas[3],
+        rec,
+        "real (point-mass) ZMP inside the support polygon",
+        "mm",
+        &[
+            ("ZMP margin", REAL_ZMP, &|s| {
+                rec.walkability(s).zmp_margin * 1e3
+            }),
+            ("zmp_margin", HELD, &|_| margin),
         ],
     )?;
     panel(

@@ -17,6 +17,8 @@ pub struct Record {
     pub cycle_time: f64,
     /// Foot length and width (m).
     pub foot: (f64, f64),
+    /// How far inside the support polygon the point-mass ZMP is to stay (m).
+    pub zmp_margin: f64,
 }
 
 impl Record {
@@ -45,6 +47,7 @@ pub fn run(
         tick: gait.tick(),
         cycle_time: gait.config().cycle_time,
         foot: (gait.config().foot_length, gait.config().foot_width),
+        zmp_margin: gait.config().zmp_margin,
         ..Record::default()
     };
     let tick = |engine: &mut dyn Engine, rec: &mut Record| {
