@@ -32,6 +32,16 @@
 //! and its speeds are the start's, no more than walking in place.
 //! Method: bisection to 1e-15 s, closed forms. Error: a few ulp.
 
+/// The peak height of the start's and the stop's swing, a quarter of a
+/// walking step's `step_height`: they swing in T/4, half a walking
+/// swing's time, and the quartic's vertical acceleration 16 h (1 - 6s +
+/// 6s^2) / tau^2 grows as 1/tau^2: at h/4 it peaks no higher than a
+/// walking step's. (The first and the last step are short: the foot
+/// clears the ground by h/4 over a step of a few millimetres.)
+pub fn swing_height(step_height: f64) -> f64 {
+    step_height / 4.0
+}
+
 /// The ratio y / (v t) at the merge time, which fixes the ellipse's shape.
 pub const MERGE_RATIO: f64 = 0.4;
 

@@ -346,7 +346,7 @@ impl<'g> Walker<'g> {
                 &self.stance.left,
                 &self.next.left,
                 s,
-                g.config().step_height,
+                crate::start::swing_height(g.config().step_height),
             );
             sample.support = Support::Right;
         }
@@ -368,7 +368,12 @@ impl<'g> Walker<'g> {
         let accel = across * acc;
         let (left, support) = match g.start().stop_swing_phase(i, g.ticks_per_step()) {
             Some(s) => (
-                swing::foot(&p.left, final_left, s, g.config().step_height),
+                swing::foot(
+                    &p.left,
+                    final_left,
+                    s,
+                    crate::start::swing_height(g.config().step_height),
+                ),
                 Support::Right,
             ),
             None => (Foot::ground(final_left), Support::Double),

@@ -43,7 +43,7 @@ pub fn lateral(g: &Gait, j: u16) -> Lateral {
 }
 
 /// The left foot's (blend, height) at start tick `j`, or `None` before it
-/// lifts at 3T/4. Its phase (t - 3T/4)/(T/4) = (2j - 3n)/n is on the step
+/// lifts at 3T/4; the height a quarter of a walking step's. Its phase (t - 3T/4)/(T/4) = (2j - 3n)/n is on the step
 /// grid of the swing tables.
 pub fn left_swing(g: &Gait, j: u16) -> Option<(I16F16, I16F16)> {
     let n = g.ticks_per_step;
@@ -51,5 +51,15 @@ pub fn left_swing(g: &Gait, j: u16) -> Option<(I16F16, I16F16)> {
         return None;
     }
     let k = usize::from((2 * j.min(2 * n)).saturating_sub(3 * n).min(n));
-    Some((read(&g.tables.blend, k), read(&g.tables.height, k)))
+    Some((
+        read(&g.tables.blend, k),
+        swing_height(read(&g.tables.height, k)),
+    ))
+}
+
+/// The start's and the stop's swing height from a walking swing's, a
+/// quarter of it (the reference engine's `start::swing_height` says why):
+/// a shift, rounded down.
+pub fn swing_height(z: I16F16) -> I16F16 {
+    z >> 2
 }

@@ -462,7 +462,10 @@ impl<'g> Walker<'g> {
         let k = 2 * i;
         let (left, support) = if k < n {
             let k = usize::from(k);
-            let (b, z) = (read(&g.tables.blend, k), read(&g.tables.height, k));
+            let (b, z) = (
+                read(&g.tables.blend, k),
+                start::swing_height(read(&g.tables.height, k)),
+            );
             (swing::foot(&p.left, last, b, z), Support::Right)
         } else {
             (Foot::ground(last), Support::Double)

@@ -163,3 +163,124 @@ fn the_example_scenarios_are_walkable() {
         }
     }
 }
+
+/// How hard a stretch of a walk is: the largest swing-foot acceleration
+/// (second differences of the sampled foot, all three axes, over a swing),
+/// the largest COM speed, and the largest distance between the two feet
+/// while both are down.
+#[derive(Debug, Default, Clone, Copy)]
+struct Violence {
+    swing_accel: f64,
+    com_speed: f64,
+    spread: f64,
+}
+
+impl Violence {
+    fn of(run: &[gait_f64::Sample], dt: f64, keep: impl Fn(&gait_f64::Sample) -> bool) -> Violence {
+        let mut v = Violence::default();
+        for w in run.windows(3) {
+            if !w.iter().all(&keep) {
+                continue;
+            }
+            for foot in [
+                |s: &gait_f64::Sample| s.left,
+                |s: &gait_f64::Sample| s.right,
+            ] {
+                let (a, b, c) = (foot(&w[0]), foot(&w[1]), foot(&w[2]));
+                if b.z > 0.0 {
+                    let d2 = |p: f64, q: f64, r: f64| (p - 2.0 * q + r) / (dt * dt);
+                    let acc = (d2(a.position.x, b.position.x, c.position.x).powi(2)
+                        + d2(a.position.y, b.position.y, c.position.y).powi(2)
+                        + d2(a.z, b.z, c.z).powi(2))
+                    .sqrt();
+                    v.swing_accel = v.swing_accel.max(acc);
+                }
+            }
+            let s = &w[1];
+            v.com_speed = v.com_speed.max(s.com.velocity.norm());
+            if s.left.z == 0.0 && s.right.z == 0.0 {
+                v.spread = v.spread.max((s.left.position - s.right.position).norm());
+            }
+        }
+        v
+    }
+}
+
+/// The start and the stop are no more violent than walking at the speed
+/// limits (item 4 of the walkability issue): on Drake, walking steadily at
+/// each speed limit (forward, side, turn, and all three), the start step
+/// and the stop (the stop cycle and the start backwards, from full speed
+/// forward) reach no higher swing-foot acceleration, COM speed or spread
+/// of the feet than the walk.
+#[test]
+fn start_and_stop_are_gentler_than_walking_at_the_limits() {
+    let config = gait_fixed::Config::drake();
+    let c = config;
+    let bits = |v: fixed::types::I16F16| v.to_bits();
+    let walk = |command: [i32; 3]| {
+        let per = 20u16;
+        let steps = vec![
+            gait_golden::Segment {
+                action: gait_golden::Action::Start,
+                command,
+                ticks: per,
+            },
+            gait_golden::Segment {
+                action: gait_golden::Action::Walk,
+                command,
+                ticks: 30 * per,
+            },
+            gait_golden::Segment {
+                action: gait_golden::Action::Stop,
+                command,
+                ticks: 20 * per,
+            },
+        ];
+        let case = Case {
+            config,
+            steps,
+            decimal: None,
+        };
+        let pair = Pair::of(&case).unwrap();
+        samples(&pair, &case).0
+    };
+    let dt = 0.025;
+    let limits = [
+        [bits(c.max_forward), 0, 0],
+        [0, bits(c.max_side), 0],
+        [0, 0, bits(c.max_turn)],
+        [bits(c.max_forward), bits(c.max_side), bits(c.max_turn)],
+    ];
+    let mut walking = Violence::default();
+    for command in limits {
+        let run = walk(command);
+        // Cycles 12-24 of the walk: steady at whatever the rules allow.
+        let steady = Violence::of(&run[20 + 12 * 20..20 + 24 * 20], dt, |s| {
+            s.phase == gait_f64::Phase::Walking
+        });
+        walking.swing_accel = walking.swing_accel.max(steady.swing_accel);
+        walking.com_speed = walking.com_speed.max(steady.com_speed);
+        walking.spread = walking.spread.max(steady.spread);
+    }
+    let full = walk([bits(c.max_forward), 0, 0]);
+    let start = Violence::of(&full, dt, |s| s.phase == gait_f64::Phase::Starting);
+    // The stop cycle and the start backwards: the last 2.5 cycles before
+    // standing (the ramp down before them is walking, at lower speeds).
+    let standing = full
+        .iter()
+        .rposition(|s| s.phase != gait_f64::Phase::Standing)
+        .unwrap();
+    let stop = Violence::of(&full[standing - 50..=standing + 1], dt, |_| true);
+    for (what, v) in [("start", start), ("stop", stop)] {
+        assert!(
+            v.swing_accel <= walking.swing_accel
+                && v.com_speed <= walking.com_speed
+                && v.spread <= walking.spread,
+            "{what} {v:?} against walking {walking:?}"
+        );
+        assert!(
+            v.swing_accel > 0.0 && v.com_speed > 0.0 && v.spread > 0.0,
+            "{what} {v:?}"
+        );
+    }
+}

@@ -36,6 +36,9 @@ pub struct Summary {
     /// The smallest gap between the footprints while a foot swings, and
     /// when (m, s; negative: overlapping).
     pub smallest_swing_gap: (f64, f64),
+    /// The longest stop: the time and the COM's distance from the stop
+    /// request to standing (s, m), and how many stops there were.
+    pub longest_stop: Option<(f64, f64, usize)>,
 }
 
 impl Summary {
@@ -91,6 +94,29 @@ impl Summary {
             .last()
             .map(|s| s.com.position)
             .unwrap_or_default();
+        // Each stop: from its first stopping sample to the first standing one.
+        let mut stops: Vec<(f64, f64)> = Vec::new();
+        let mut asked = None;
+        for s in &rec.samples {
+            match (s.phase, asked) {
+                (Phase::Stopping, None) => asked = Some(s),
+                (Phase::Standing, Some(a)) => {
+                    let t = rec.time(s.tick) - rec.time(a.tick);
+                    stops.push((t, (s.com.position - a.com.position).norm()));
+                    asked = None;
+                }
+                (Phase::Starting | Phase::Walking, Some(_)) => asked = None,
+                _ => {}
+            }
+        }
+        let longest_stop = stops
+            .iter()
+            .copied()
+            .fold(None::<(f64, f64)>, |best, s| match best {
+                Some(b) if b.0 >= s.0 => Some(b),
+                _ => Some(s),
+            })
+            .map(|(t, d)| (t, d, stops.len()));
         Summary {
             cycles: rec.plans.len(),
             duration: rec.samples.len() as f64 * rec.tick,
@@ -104,6 +130,7 @@ impl Summary {
             worst_zmp_margin: zmp,
             smallest_foot_gap: gap,
             smallest_swing_gap: swing,
+            longest_stop,
         }
     }
 }
@@ -164,6 +191,13 @@ impl fmt::Display for Summary {
             "foot gap      {} with both feet down, {} while one swings (smallest)",
             mm(self.smallest_foot_gap),
             mm(self.smallest_swing_gap)
-        )
+        )?;
+        if let Some((t, d, n)) = self.longest_stop {
+            write!(
+                f,
+                "\nstop          {t:.2} s and {d:.3} m from the request to standing (the longest of {n})"
+            )?;
+        }
+        Ok(())
     }
 }
