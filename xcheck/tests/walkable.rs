@@ -211,7 +211,7 @@ impl Violence {
 /// each speed limit (forward, side, turn, and all three), the start step
 /// and the stop (the stop cycle and the start backwards, from full speed
 /// forward) reach no higher swing-foot acceleration, COM speed or spread
-/// of the feet than the walk.
+/// of the feet than the walk, on both engines.
 #[test]
 fn start_and_stop_are_gentler_than_walking_at_the_limits() {
     let config = gait_fixed::Config::drake();
@@ -242,7 +242,7 @@ fn start_and_stop_are_gentler_than_walking_at_the_limits() {
             decimal: None,
         };
         let pair = Pair::of(&case).unwrap();
-        samples(&pair, &case).0
+        samples(&pair, &case)
     };
     let dt = 0.025;
     let limits = [
@@ -251,36 +251,45 @@ fn start_and_stop_are_gentler_than_walking_at_the_limits() {
         [0, 0, bits(c.max_turn)],
         [bits(c.max_forward), bits(c.max_side), bits(c.max_turn)],
     ];
-    let mut walking = Violence::default();
-    for command in limits {
-        let run = walk(command);
-        // Cycles 12-24 of the walk: steady at whatever the rules allow.
-        let steady = Violence::of(&run[20 + 12 * 20..20 + 24 * 20], dt, |s| {
-            s.phase == gait_f64::Phase::Walking
-        });
-        walking.swing_accel = walking.swing_accel.max(steady.swing_accel);
-        walking.com_speed = walking.com_speed.max(steady.com_speed);
-        walking.spread = walking.spread.max(steady.spread);
-    }
-    let full = walk([bits(c.max_forward), 0, 0]);
-    let start = Violence::of(&full, dt, |s| s.phase == gait_f64::Phase::Starting);
-    // The stop cycle and the start backwards: the last 2.5 cycles before
-    // standing (the ramp down before them is walking, at lower speeds).
-    let standing = full
-        .iter()
-        .rposition(|s| s.phase != gait_f64::Phase::Standing)
-        .unwrap();
-    let stop = Violence::of(&full[standing - 50..=standing + 1], dt, |_| true);
-    for (what, v) in [("start", start), ("stop", stop)] {
-        assert!(
-            v.swing_accel <= walking.swing_accel
-                && v.com_speed <= walking.com_speed
-                && v.spread <= walking.spread,
-            "{what} {v:?} against walking {walking:?}"
-        );
-        assert!(
-            v.swing_accel > 0.0 && v.com_speed > 0.0 && v.spread > 0.0,
-            "{what} {v:?}"
-        );
+    for engine in [false, true] {
+        let pick = |runs: (Vec<gait_f64::Sample>, Vec<gait_f64::Sample>)| {
+            if engine {
+                runs.1
+            } else {
+                runs.0
+            }
+        };
+        let mut walking = Violence::default();
+        for command in limits {
+            let run = pick(walk(command));
+            // Cycles 12-24 of the walk: steady at whatever the rules allow.
+            let steady = Violence::of(&run[20 + 12 * 20..20 + 24 * 20], dt, |s| {
+                s.phase == gait_f64::Phase::Walking
+            });
+            walking.swing_accel = walking.swing_accel.max(steady.swing_accel);
+            walking.com_speed = walking.com_speed.max(steady.com_speed);
+            walking.spread = walking.spread.max(steady.spread);
+        }
+        let full = pick(walk([bits(c.max_forward), 0, 0]));
+        let start = Violence::of(&full, dt, |s| s.phase == gait_f64::Phase::Starting);
+        // The stop cycle and the start backwards: the last 2.5 cycles before
+        // standing (the ramp down before them is walking, at lower speeds).
+        let standing = full
+            .iter()
+            .rposition(|s| s.phase != gait_f64::Phase::Standing)
+            .unwrap();
+        let stop = Violence::of(&full[standing - 50..=standing + 1], dt, |_| true);
+        for (what, v) in [("start", start), ("stop", stop)] {
+            assert!(
+                v.swing_accel <= walking.swing_accel
+                    && v.com_speed <= walking.com_speed
+                    && v.spread <= walking.spread,
+                "{what} (fixed: {engine}) {v:?} against walking {walking:?}"
+            );
+            assert!(
+                v.swing_accel > 0.0 && v.com_speed > 0.0 && v.spread > 0.0,
+                "{what} {v:?}"
+            );
+        }
     }
 }
