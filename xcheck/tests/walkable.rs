@@ -14,10 +14,9 @@
 //! each within the planners' slack (`gait_types::WALKABLE_SLACK`, 0.12 mm)
 //! and a micrometre of rounding.
 
-use gait_golden::stream::Stream;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
-use xcheck::crosscheck::cases::{self, Case, Rng};
+use xcheck::crosscheck::cases::{self, Case};
 use xcheck::crosscheck::compare::Pair;
 use xcheck::crosscheck::convert;
 use xcheck::crosscheck::walkable::measure;
@@ -108,16 +107,12 @@ proptest! {
 
     #[test]
     fn drake_walks_are_walkable(seed in any::<u32>(), far in 1u32..=10) {
-        let config = gait_fixed::Config::drake();
-        let steps = Stream::new(&config, seed, far).take(24).collect();
-        check(&Case { config, steps, decimal: None })?;
+        check(&cases::stream_case(None, seed, far))?;
     }
 
     #[test]
     fn validated_walks_are_walkable(seed in any::<u64>(), far in 1u32..=10) {
-        let config = cases::config_validated(&mut Rng::new(seed));
-        let steps = Stream::new(&config, seed as u32, far).take(24).collect();
-        check(&Case { config, steps, decimal: None })?;
+        check(&cases::stream_case(Some(seed), seed as u32, far))?;
     }
 }
 

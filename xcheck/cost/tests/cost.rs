@@ -60,16 +60,12 @@ proptest! {
 
     #[test]
     fn drake_plans_and_ticks_within_the_cost_maxima(seed in any::<u32>(), far in 1u32..=10) {
-        let config = gait_fixed::Config::drake();
-        let steps = Stream::new(&config, seed, far).take(24).collect();
-        check(&Case { config, steps, decimal: None })?;
+        check(&cases::stream_case(None, seed, far))?;
     }
 
     #[test]
     fn validated_plans_and_ticks_within_the_cost_maxima(seed in any::<u64>(), far in 1u32..=10) {
-        let config = cases::config_validated(&mut Rng::new(seed));
-        let steps = Stream::new(&config, seed as u32, far).take(24).collect();
-        check(&Case { config, steps, decimal: None })?;
+        check(&cases::stream_case(Some(seed), seed as u32, far))?;
     }
 }
 

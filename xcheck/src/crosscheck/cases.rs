@@ -645,6 +645,25 @@ pub fn steps(rng: &mut Rng, config: &x::Config, len: usize, max_ticks: u16) -> V
     steps_beyond(rng, config, len, max_ticks, 2.0)
 }
 
+/// The random stream the chips time and the property tests walk
+/// (`gait_golden::stream`): 24 segments of commands up to `far` times the
+/// limits of `config`, from `seed`; on Drake when `seed_config` is `None`,
+/// else on [`config_validated`] of that seed.
+pub fn stream_case(seed_config: Option<u64>, seed: u32, far: u32) -> Case {
+    let config = match seed_config {
+        None => x::Config::drake(),
+        Some(k) => config_validated(&mut Rng::new(k)),
+    };
+    let steps = gait_golden::stream::Stream::new(&config, seed, far)
+        .take(24)
+        .collect();
+    Case {
+        config,
+        steps,
+        decimal: None,
+    }
+}
+
 /// [`steps`] with commands up to `factor` times the limits, each
 /// component's sign drawn afresh every step.
 pub fn steps_beyond(
