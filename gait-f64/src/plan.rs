@@ -126,7 +126,9 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
 /// a plan the robot can walk ([`crate::walkability`]) and keep walking.
 ///
 /// A command is taken when its plan is walkable and so are the plans of
-/// the two cycles after it keeping the command: the walker starts each
+/// the two cycles after it keeping the command, none of them moved by the
+/// foot-gap clamp (a clamped plan depends on the stances before it, and
+/// the steady walk would not yet be reached): the walker starts each
 /// cycle where the last plan ended, which is where the command's steady
 /// walk passes (2.2), so the second of them is that steady walk, and
 /// keeping a command once taken stays walkable in every cycle to come: a

@@ -183,21 +183,30 @@ pub struct Pair {
     pub next: Margins,
     /// The cycle's after, the steady walk (none after a stop).
     pub steady: Margins,
+    /// Whether the foot-gap clamp moved a stance in any of the three: a
+    /// clamped plan depends on the stances before it, so the cycle after
+    /// next is not yet the steady walk, and a new command is not taken.
+    pub clamped: bool,
 }
 
 impl Pair {
     /// The margins; a stop has no cycles after it, whose margins are
     /// infinite.
-    pub fn new(now: Margins, later: Option<(Margins, Margins)>) -> Pair {
+    pub fn new(now: Margins, later: Option<(Margins, Margins)>, clamped: bool) -> Pair {
         let none = Margins([f64::INFINITY; RULES]);
         let (next, steady) = later.unwrap_or((none, none));
-        Pair { now, next, steady }
+        Pair {
+            now,
+            next,
+            steady,
+            clamped,
+        }
     }
 
     /// Whether a new command may be taken: all three plans meet their
     /// margins.
     pub fn takes(&self) -> bool {
-        self.now.takes() && self.next.takes() && self.steady.takes()
+        !self.clamped && self.now.takes() && self.next.takes() && self.steady.takes()
     }
 
     /// Whether the command may be kept: all three within the slack.
@@ -226,6 +235,8 @@ impl Pair {
 /// reads) or a stop.
 pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
     let now = margins(gait, from, plan);
+    let gap = crate::Limits::FOOT_GAP;
+    let mut clamped = plan.limits.contains(gap);
     let later = if plan.final_left.is_some() || !now.keeps() {
         None
     } else {
@@ -236,9 +247,10 @@ pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
         let kept = keep(&then);
         let after = kept.successor();
         let steady = keep(&after);
+        clamped |= kept.limits.contains(gap) || steady.limits.contains(gap);
         Some((margins(gait, &then, &kept), margins(gait, &after, &steady)))
     };
-    Pair::new(now, later)
+    Pair::new(now, later, clamped)
 }
 
 /// The largest k in 0..=16 for which every margin of the three plans, moved

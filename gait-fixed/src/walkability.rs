@@ -158,13 +158,16 @@ pub struct Pair {
     pub next: Margins,
     /// The cycle's after, the steady walk (none after a stop).
     pub steady: Margins,
+    /// Whether the foot-gap clamp moved a stance in any of the three (a
+    /// new command is then not taken, as in the reference engine).
+    pub clamped: bool,
 }
 
 impl Pair {
     /// Whether a new command may be taken: all three plans meet their
     /// margins.
     pub fn takes(&self) -> bool {
-        self.now.takes() && self.next.takes() && self.steady.takes()
+        !self.clamped && self.now.takes() && self.next.takes() && self.steady.takes()
     }
 
     /// Whether the command may be kept: all three within the slack.
@@ -192,11 +195,13 @@ impl Pair {
 /// a stop (as the reference engine's).
 pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
     let now = margins(gait, from, plan);
+    let gap = crate::Limits::FOOT_GAP;
     if plan.final_left.is_some() || !now.keeps() {
         return Pair {
             now,
             next: Margins::NONE,
             steady: Margins::NONE,
+            clamped: plan.limits.contains(gap),
         };
     }
     let keep = |from: &CycleStart| {
@@ -210,6 +215,9 @@ pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
         now,
         next: margins(gait, &then, &kept),
         steady: margins(gait, &after, &steady),
+        clamped: plan.limits.contains(gap)
+            || kept.limits.contains(gap)
+            || steady.limits.contains(gap),
     }
 }
 

@@ -60,3 +60,83 @@ fn fuzz_differential_f1950fdf() {
     steps.push((210, [-1, 0, 57], 255));
     check(18_446_744_073_709_551_560, &steps, false);
 }
+
+/// fuzz/commands, crash-ef51889b: Drake commanded far past its forward and
+/// side limits; the command ramped up with the foot-gap clamp moving its
+/// stances, and three cycles later no command was walkable. A clamped plan
+/// depends on the stances before it, so the cycle after next was not yet
+/// the steady walk the planner takes it for; a new command is now taken
+/// only if no clamp acts in its three plans. Every sample walkable, no
+/// UNWALKABLE plan.
+#[test]
+fn fuzz_commands_ef51889b() {
+    use fixed::types::I16F16;
+    use gait_fixed::{Command, Limits, Walker};
+    enum E {
+        C(i32, i32, i32),
+        Start,
+        T(u8),
+    }
+    use E::*;
+    let events = [
+        C(9830, 0, 0),
+        C(1_102_053_376, 4, 0),
+        T(194),
+        T(194),
+        T(194),
+        T(194),
+        T(194),
+        T(194),
+        T(194),
+        T(194),
+        T(22),
+        C(3_801_088, 4096, 0),
+        Start,
+        T(198),
+        T(194),
+        T(194),
+        T(194),
+        C(50_331_706, -1_610_612_736, 0),
+    ];
+    let gait = gait_fixed::Config::drake().validate().unwrap();
+    let c = gait.config();
+    let lsb = |v: I16F16| f64::from(v.to_bits()) / 65536.0;
+    let tolerance = f64::from(gait_types::WALKABLE_SLACK + 4) / 65536.0;
+    let mut w = Walker::new(&gait);
+    for e in events {
+        match e {
+            C(f, s, t) => w
+                .command(Command::new(
+                    I16F16::from_bits(f),
+                    I16F16::from_bits(s),
+                    I16F16::from_bits(t),
+                ))
+                .unwrap(),
+            Start => w.start().unwrap(),
+            T(n) => {
+                for _ in 0..n {
+                    let t = w.tick();
+                    if let Some(p) = t.plan {
+                        assert!(!p.limits.contains(Limits::UNWALKABLE), "cycle {}", p.cycle);
+                    }
+                    let s = xcheck::crosscheck::convert::sample(t.sample);
+                    let m = xcheck::crosscheck::walkable::measure(
+                        &s,
+                        lsb(c.foot_length),
+                        lsb(c.foot_width),
+                    );
+                    assert!(
+                        m.zmp_margin >= lsb(c.zmp_margin) - tolerance,
+                        "tick {}",
+                        s.tick
+                    );
+                    assert!(
+                        m.foot_gap >= lsb(c.min_foot_gap) - tolerance,
+                        "tick {}",
+                        s.tick
+                    );
+                }
+            }
+        }
+    }
+}
