@@ -49,6 +49,17 @@ impl Gait {
     pub fn ticks_per_cycle(&self) -> u16 {
         2 * self.ticks_per_step
     }
+    /// The tick in whole microseconds, T/(2n) rounded to nearest, as the
+    /// fixed engine's (`gait_types::tick_micros`, on the grid value of T).
+    ///
+    /// ```
+    /// let gait = gait_f64::Config::drake().validate().unwrap();
+    /// assert_eq!(gait.tick_micros(), 25_000);
+    /// ```
+    pub fn tick_micros(&self) -> u32 {
+        let bits = crate::config::grid_saturating(self.config.cycle_time);
+        gait_types::tick_micros(bits, self.ticks_per_step)
+    }
     /// The length of one tick, T / (2n) (s).
     pub fn tick(&self) -> f64 {
         self.config.cycle_time / f64::from(self.ticks_per_cycle())

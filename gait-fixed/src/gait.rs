@@ -119,6 +119,20 @@ impl Gait {
     pub fn tick(&self) -> I16F16 {
         self.tick
     }
+    /// The tick in whole microseconds, T/(2n) rounded to nearest: what a
+    /// firmware sets its timer to (`gait_types::tick_micros`).
+    ///
+    /// ```
+    /// const GAIT: gait_fixed::Gait = match gait_fixed::Config::drake().validate() {
+    ///     Ok(g) => g,
+    ///     Err(_) => panic!(),
+    /// };
+    /// const TIMER_US: u32 = GAIT.tick_micros();
+    /// assert_eq!(TIMER_US, 25_000);
+    /// ```
+    pub const fn tick_micros(&self) -> u32 {
+        gait_types::tick_micros(self.config.cycle_time.to_bits(), self.ticks_per_step)
+    }
     /// The start step's merge time T_m (s).
     pub fn start_merge(&self) -> I16F16 {
         self.start_merge

@@ -308,3 +308,19 @@ pub const fn nominal_zmp_fits(
     let room = (width as i64 - 2 * margin as i64) * (1i64 << 32);
     zmp <= room && 2 * margin as i64 <= length as i64
 }
+
+/// The tick in whole microseconds, T/(2n) rounded to nearest (halves up),
+/// from the cycle time's grid value (Q16.16 bits) and the ticks per step:
+/// what a firmware sets its timer to. Exact in 64-bit integers.
+///
+/// ```
+/// // Drake: T = 0.5 s (32768 units), 10 ticks a step: 25,000 us.
+/// assert_eq!(gait_types::tick_micros(32768, 10), 25_000);
+/// ```
+pub const fn tick_micros(cycle_time: i32, ticks_per_step: u16) -> u32 {
+    let den = 2 * 65536 * ticks_per_step as i64;
+    if den == 0 || cycle_time <= 0 {
+        return 0;
+    }
+    ((cycle_time as i64 * 1_000_000 + den / 2) / den) as u32
+}

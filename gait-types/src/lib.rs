@@ -25,8 +25,8 @@ mod limits;
 mod walk;
 
 pub use config::{
-    nominal_zmp_fits, spacing_fits, tick_divides, ticks_per_step, ConfigError, Field, Reason,
-    YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE,
+    nominal_zmp_fits, spacing_fits, tick_divides, tick_micros, ticks_per_step, ConfigError, Field,
+    Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE,
 };
 pub use lcg::Lcg;
 pub use limits::{Limits, WALKABLE_SLACK};

@@ -172,3 +172,21 @@ fn limit_flags_that_differ_are_measured() {
     let half_width = convert::f(pair.fixed.config().foot_width) / 2.0;
     assert!(m > 0.0 && m < half_width, "{m}");
 }
+
+/// Both engines give the same whole-microsecond tick, the nearest to the
+/// reference's T/(2n), over configurations from all that validation
+/// accepts.
+#[test]
+fn the_tick_in_microseconds_is_the_nearest_and_the_same() {
+    for seed in 0..500 {
+        let c = cases::config_validated(&mut Rng::new(seed));
+        let pair = xcheck::crosscheck::compare::Pair::new(c).unwrap();
+        let (x, r) = (pair.fixed.tick_micros(), pair.reference.tick_micros());
+        assert_eq!(x, r, "seed {seed}");
+        let exact = pair.reference.tick() * 1e6;
+        assert!(
+            (f64::from(r) - exact).abs() <= 0.5 + 1e-9,
+            "{r} against {exact}"
+        );
+    }
+}
