@@ -52,28 +52,14 @@ pub fn encode(e: &Event, out: &mut Vec<u8>) {
 }
 
 /// Whether a sample is walkable, by the cross-check's own geometry
-/// (`xcheck::crosscheck::walkable`, as xcheck/tests/walkable.rs checks):
-/// the point-mass ZMP at least zmp_margin inside the support polygon, the
-/// feet at least min_foot_gap apart, each within the planners' slack and
-/// 4 LSB of the fixed engine's rounding.
+/// (`xcheck::crosscheck::walkable::broken`, which xcheck/tests/walkable.rs
+/// holds every walk to).
 fn walkable(gait: &Gait, sample: &gait_fixed::Sample) {
-    let c = gait.config();
-    let lsb = |v: I16F16| f64::from(v.to_bits()) / 65536.0;
-    let tolerance = f64::from(xcheck::crosscheck::walkable::SLACK + 4) / 65536.0;
+    let c = xcheck::crosscheck::convert::config(gait);
     let s = xcheck::crosscheck::convert::sample(*sample);
-    let m = xcheck::crosscheck::walkable::measure(&s, lsb(c.foot_length), lsb(c.foot_width));
-    assert!(
-        m.zmp_margin >= lsb(c.zmp_margin) - tolerance,
-        "ZMP {} mm inside at tick {}",
-        m.zmp_margin * 1e3,
-        s.tick
-    );
-    assert!(
-        m.foot_gap >= lsb(c.min_foot_gap) - tolerance,
-        "feet {} mm apart at tick {}",
-        m.foot_gap * 1e3,
-        s.tick
-    );
+    if let Some(b) = xcheck::crosscheck::walkable::broken(&s, &c) {
+        panic!("{b}");
+    }
 }
 
 /// Drives a walker through `events`, checking after every step what the

@@ -99,9 +99,7 @@ fn fuzz_commands_ef51889b() {
         C(50_331_706, -1_610_612_736, 0),
     ];
     let gait = gait_fixed::Config::drake().validate().unwrap();
-    let c = gait.config();
-    let lsb = |v: I16F16| f64::from(v.to_bits()) / 65536.0;
-    let tolerance = f64::from(gait_types::WALKABLE_SLACK + 4) / 65536.0;
+    let c = xcheck::crosscheck::convert::config(&gait);
     let mut w = Walker::new(&gait);
     for e in events {
         match e {
@@ -120,21 +118,8 @@ fn fuzz_commands_ef51889b() {
                         assert!(!p.limits.contains(Limits::UNWALKABLE), "cycle {}", p.cycle);
                     }
                     let s = xcheck::crosscheck::convert::sample(t.sample);
-                    let m = xcheck::crosscheck::walkable::measure(
-                        &s,
-                        lsb(c.foot_length),
-                        lsb(c.foot_width),
-                    );
-                    assert!(
-                        m.zmp_margin >= lsb(c.zmp_margin) - tolerance,
-                        "tick {}",
-                        s.tick
-                    );
-                    assert!(
-                        m.foot_gap >= lsb(c.min_foot_gap) - tolerance,
-                        "tick {}",
-                        s.tick
-                    );
+                    let broken = xcheck::crosscheck::walkable::broken(&s, &c);
+                    assert!(broken.is_none(), "{broken:?}");
                 }
             }
         }

@@ -11,15 +11,15 @@
 //! Walkable: the point-mass ZMP at least `zmp_margin` inside the stance
 //! foot (in double support, the hull of both feet), and the two footprints
 //! at least `min_foot_gap` apart at every tick, both down or one swinging;
-//! each within the planners' slack (`gait_types::WALKABLE_SLACK`, 0.12 mm)
-//! and a micrometre of rounding.
+//! each within `walkable::TOLERANCE` (the planners' slack, 0.12 mm, and a
+//! micrometre of rounding).
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
 use xcheck::crosscheck::cases::{self, Case};
 use xcheck::crosscheck::compare::Pair;
 use xcheck::crosscheck::convert;
-use xcheck::crosscheck::walkable::measure;
+use xcheck::crosscheck::walkable;
 
 fn config() -> Config {
     let cases = std::env::var("GAIT_PROPTEST_CASES")
@@ -31,14 +31,6 @@ fn config() -> Config {
         rng_seed: RngSeed::Fixed(20_261_215),
         ..Config::default()
     }
-}
-
-/// How far under a promise a measure may come: the planners' slack, and
-/// a micrometre of rounding (f64) or 4 LSB (the fixed engine's samples
-/// and margins round their products on different paths).
-fn tolerance(fixed: bool) -> f64 {
-    let rounding = if fixed { 4.0 / 65536.0 } else { 1e-6 };
-    f64::from(gait_types::WALKABLE_SLACK) / 65536.0 + rounding
 }
 
 /// The samples of `case` walked by the f64 engine and by the fixed one.
@@ -63,40 +55,18 @@ fn samples(pair: &Pair, case: &Case) -> (Vec<gait_f64::Sample>, Vec<gait_f64::Sa
 }
 
 /// The first tick of `run` that breaks a promise, described.
-fn broken(run: &[gait_f64::Sample], c: &gait_f64::Config, fixed: bool) -> Option<String> {
-    let tol = tolerance(fixed);
-    run.iter().find_map(|s| {
-        let m = measure(s, c.foot_length, c.foot_width);
-        if m.zmp_margin < c.zmp_margin - tol {
-            Some(format!(
-                "tick {}: ZMP {:.2} mm inside ({:?}), margin {} mm",
-                s.tick,
-                m.zmp_margin * 1e3,
-                s.support,
-                c.zmp_margin * 1e3
-            ))
-        } else if m.foot_gap < c.min_foot_gap - tol {
-            Some(format!(
-                "tick {}: feet {:.2} mm apart ({:?}), gap {} mm",
-                s.tick,
-                m.foot_gap * 1e3,
-                s.support,
-                c.min_foot_gap * 1e3
-            ))
-        } else {
-            None
-        }
-    })
+fn broken(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option<String> {
+    run.iter().find_map(|s| walkable::broken(s, c))
 }
 
 fn check(case: &Case) -> Result<(), TestCaseError> {
     let pair = Pair::of(case).unwrap();
     let c = *pair.reference.config();
     let (r, x) = samples(&pair, case);
-    if let Some(b) = broken(&r, &c, false) {
+    if let Some(b) = broken(&r, &c) {
         prop_assert!(false, "f64: {b} in {}", case.describe());
     }
-    if let Some(b) = broken(&x, &c, true) {
+    if let Some(b) = broken(&x, &c) {
         prop_assert!(false, "fixed: {b} in {}", case.describe());
     }
     Ok(())
@@ -145,8 +115,7 @@ fn the_example_scenarios_are_walkable() {
             xcheck::walk::EngineKind::Fixed,
         ] {
             let rec = xcheck::walk::record(&scenario, engine).unwrap();
-            let fixed = engine == xcheck::walk::EngineKind::Fixed;
-            if let Some(b) = broken(&rec.samples, &c, fixed) {
+            if let Some(b) = broken(&rec.samples, &c) {
                 panic!("{name}, {engine:?}: {b}");
             }
             let stops = rec

@@ -11,9 +11,38 @@
 
 use gait_f64::{Sample, Support, Vec2};
 
-/// The planners' slack in grid units (`gait_types::WALKABLE_SLACK`): a
-/// walkability measure may come this far under its promise.
-pub const SLACK: i32 = gait_types::WALKABLE_SLACK;
+/// How far under its promises a sample may come (m): the planners'
+/// slack (`gait_types::WALKABLE_SLACK`, 0.12 mm: a kept command's margins
+/// may drift that far) and a micrometre of rounding. Measured: with no
+/// slack the fixed engine's walks come 8 LSB under within 1,000 property
+/// cases; with it, neither engine's do.
+pub const TOLERANCE: f64 = gait_types::WALKABLE_SLACK as f64 / 65536.0 + 1e-6;
+
+/// The promise sample `s` of a walk of configuration `c` breaks, described:
+/// the point-mass ZMP less than `zmp_margin` inside the support polygon, or
+/// the footprints nearer than `min_foot_gap`, by more than [`TOLERANCE`].
+pub fn broken(s: &Sample, c: &gait_f64::Config) -> Option<String> {
+    let m = measure(s, c.foot_length, c.foot_width);
+    if m.zmp_margin < c.zmp_margin - TOLERANCE {
+        Some(format!(
+            "tick {}: ZMP {:.2} mm inside ({:?}), margin {} mm",
+            s.tick,
+            m.zmp_margin * 1e3,
+            s.support,
+            c.zmp_margin * 1e3
+        ))
+    } else if m.foot_gap < c.min_foot_gap - TOLERANCE {
+        Some(format!(
+            "tick {}: feet {:.2} mm apart ({:?}), gap {} mm",
+            s.tick,
+            m.foot_gap * 1e3,
+            s.support,
+            c.min_foot_gap * 1e3
+        ))
+    } else {
+        None
+    }
+}
 
 /// A foot's sole on the ground (or its shadow, for a swinging foot).
 #[derive(Clone, Copy, Debug, PartialEq)]
