@@ -184,13 +184,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     } else {
         (plan, margins)
     };
-    // A deferred stop from a standstill already planned the previous
-    // command (zero, walking).
-    let (held, held_margins) = if plan.final_left.is_none() && plan.command == from.command {
-        (plan, margins)
-    } else {
-        candidate(gait, from, from.command, false, acted)
-    };
+    let (held, held_margins) = candidate(gait, from, from.command, false, acted);
     if held_margins.keeps() {
         let k = walkability::sixteenths(&held_margins, &margins);
         if k > 0 {

@@ -147,13 +147,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     } else {
         (plan, margins)
     };
-    // A deferred stop from a standstill already planned the previous
-    // command (zero, walking).
-    let (held, held_margins) = if plan.final_left.is_none() && plan.command == from.command {
-        (plan, margins)
-    } else {
-        candidate(gait, from, from.command, false, acted)
-    };
+    let (held, held_margins) = candidate(gait, from, from.command, false, acted);
     if held_margins.keeps() {
         let k = walkability::sixteenths(&held_margins, &margins);
         if k > 0 {
@@ -198,14 +192,15 @@ fn candidate(
     stop: bool,
     acted: Limits,
 ) -> (Plan, walkability::Pair) {
-    let (plan, headings) = plan_headed(gait, from, command, stop, acted);
-    let margins = walkability::pair_headed(gait, from, &plan, headings);
+    let plan = plan_command(gait, from, command, stop, acted);
+    let margins = walkability::pair(gait, from, &plan);
     (plan, margins)
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)
 /// from `from`, with the limits `acted` so far: one candidate of
 /// [`plan_cycle`], which makes up to fifteen (public for the cost tests).
+#[inline(never)]
 pub fn plan_command(
     gait: &Gait,
     from: &CycleStart,
@@ -213,20 +208,6 @@ pub fn plan_command(
     stop: bool,
     acted: Limits,
 ) -> Plan {
-    plan_headed(gait, from, command, stop, acted).0
-}
-
-/// [`plan_command`], and the headings of its left and right stances: the
-/// walkability margins read them, and a sine and cosine is not computed
-/// twice for one angle.
-#[inline(never)]
-pub(crate) fn plan_headed(
-    gait: &Gait,
-    from: &CycleStart,
-    command: Command,
-    stop: bool,
-    acted: Limits,
-) -> (Plan, [Unit; 2]) {
     let c = &gait.config;
     let mut acted = acted;
     let start = from.state;
@@ -324,7 +305,7 @@ pub(crate) fn plan_headed(
         position: mid.position + offset,
         yaw: yaw_right,
     });
-    let plan = Plan {
+    Plan {
         cycle: from.cycle,
         command,
         start,
@@ -344,6 +325,5 @@ pub(crate) fn plan_headed(
         end,
         final_left,
         limits: acted,
-    };
-    (plan, [heading_left, heading_right])
+    }
 }

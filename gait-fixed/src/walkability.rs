@@ -105,28 +105,14 @@ fn apart(left: Vec2, right: Vec2, across: Unit, spacing: I16F16) -> I16F16 {
 
 /// The margins of `plan`, planned from `from`.
 pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
-    let heading_left = Unit::of(plan.left.yaw);
-    let heading_right = if plan.right.yaw == plan.left.yaw {
-        heading_left
-    } else {
-        Unit::of(plan.right.yaw)
-    };
-    let old_right = Unit::of(from.right.yaw);
-    margins_headed(gait, from, plan, [heading_left, heading_right], old_right)
-}
-
-/// [`margins`], given the headings of the plan's stances and of the old
-/// right stance (the same bits as computing them: a unit vector is a
-/// function of its angle).
-fn margins_headed(
-    gait: &Gait,
-    from: &CycleStart,
-    plan: &Plan,
-    [heading_left, heading_right]: [Unit; 2],
-    old_right_heading: Unit,
-) -> Margins {
     let mut m = Margins::NONE.0;
     let (l, r) = (&plan.left, &plan.right);
+    let heading_left = Unit::of(l.yaw);
+    let heading_right = if r.yaw == l.yaw {
+        heading_left
+    } else {
+        Unit::of(r.yaw)
+    };
     m[0..4].copy_from_slice(&zmp(gait, plan.start.position - l.position, heading_left));
     m[4..8].copy_from_slice(&zmp(gait, plan.mid.position - l.position, heading_left));
     if plan.final_left.is_none() {
@@ -140,7 +126,7 @@ fn margins_headed(
     m[17] = apart(l.position, r.position, across, around_left);
     // The left foot swung around the old right stance.
     let (old_left, old_right) = (&from.left, &from.right);
-    let across = old_right_heading.left();
+    let across = Unit::of(old_right.yaw).left();
     let around_old = clearance(gait, turned(old_right.yaw, old_left.yaw, l.yaw));
     m[18] = apart(old_left.position, old_right.position, across, around_old);
     m[19] = apart(l.position, old_right.position, across, around_old);
@@ -208,20 +194,7 @@ impl Pair {
 /// it keeping its command; only the plan's own when it is not walkable or
 /// a stop (as the reference engine's).
 pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
-    let heading_left = Unit::of(plan.left.yaw);
-    let heading_right = if plan.right.yaw == plan.left.yaw {
-        heading_left
-    } else {
-        Unit::of(plan.right.yaw)
-    };
-    pair_headed(gait, from, plan, [heading_left, heading_right])
-}
-
-/// [`pair`], given the headings of the plan's stances (from
-/// `plan::plan_headed`): each plan's sine and cosine pairs are computed
-/// once, by the plan, and the next plan's old right stance is this one's.
-pub(crate) fn pair_headed(gait: &Gait, from: &CycleStart, plan: &Plan, heads: [Unit; 2]) -> Pair {
-    let now = margins_headed(gait, from, plan, heads, Unit::of(from.right.yaw));
+    let now = margins(gait, from, plan);
     let gap = crate::Limits::FOOT_GAP;
     if plan.final_left.is_some() || !now.keeps() {
         return Pair {
@@ -232,16 +205,16 @@ pub(crate) fn pair_headed(gait: &Gait, from: &CycleStart, plan: &Plan, heads: [U
         };
     }
     let keep = |from: &CycleStart| {
-        crate::plan::plan_headed(gait, from, plan.command, false, crate::Limits::NONE)
+        crate::plan::plan_command(gait, from, plan.command, false, crate::Limits::NONE)
     };
     let then = plan.successor();
-    let (kept, kept_heads) = keep(&then);
+    let kept = keep(&then);
     let after = kept.successor();
-    let (steady, steady_heads) = keep(&after);
+    let steady = keep(&after);
     Pair {
         now,
-        next: margins_headed(gait, &then, &kept, kept_heads, heads[1]),
-        steady: margins_headed(gait, &after, &steady, steady_heads, kept_heads[1]),
+        next: margins(gait, &then, &kept),
+        steady: margins(gait, &after, &steady),
         clamped: plan.limits.contains(gap)
             || kept.limits.contains(gap)
             || steady.limits.contains(gap),
