@@ -25,6 +25,8 @@ use fixed::types::I16F16;
 const F: u32 = 60;
 /// ln 2 in Q60.
 const LN2: i128 = 799_144_290_325_165_979;
+/// pi in Q60.
+pub const PI: W = W(3_622_009_729_038_561_421);
 
 /// `?` for `Option` in a `const fn`.
 macro_rules! q {
@@ -179,6 +181,35 @@ impl W {
         Some((q!(p.add(m)).half(), q!(p.sub(m)).half()))
     }
 
+    /// |self|.
+    pub const fn abs(self) -> W {
+        W(self.0.abs())
+    }
+
+    /// (sin self, cos self), for |self| <= 64: reduced by whole turns to
+    /// r in [-pi, pi), then the Taylor series to 30 terms (the last below
+    /// pi^31/31! < 2^-61).
+    pub const fn sin_cos(self) -> Option<(W, W)> {
+        if self.0 > (64i128 << F) || self.0 < -(64i128 << F) {
+            return None;
+        }
+        let tau = 2 * PI.0;
+        let r = W((self.0 + PI.0).rem_euclid(tau) - PI.0);
+        let x2 = q!(r.mul(r));
+        let (mut sin, mut cos) = (r, W::ONE);
+        let (mut s_term, mut c_term) = (r, W::ONE);
+        let mut n = 1;
+        while n <= 15 {
+            // x^(2n+1)/(2n+1)! and x^(2n)/(2n)! from the terms before.
+            s_term = W(q!(s_term.mul(x2)).0 / ((2 * n) * (2 * n + 1))).neg();
+            c_term = W(q!(c_term.mul(x2)).0 / ((2 * n - 1) * (2 * n))).neg();
+            sin = q!(sin.add(s_term));
+            cos = q!(cos.add(c_term));
+            n += 1;
+        }
+        Some((sin, cos))
+    }
+
     /// sqrt(self), for self >= 0, floored to 2^-60 below 2^6 and to
     /// 2^(-60+k) above 2^(6+2k-2).
     pub const fn sqrt(self) -> Option<W> {
@@ -235,6 +266,30 @@ mod tests {
         let one = c.mul(c).unwrap().sub(s.mul(s).unwrap()).unwrap();
         assert!(close(one, W::ONE, 4096));
     }
+
+    #[test]
+    fn sine_and_cosine_identities() {
+        // sin^2 + cos^2 = 1, and the double angle, across the range used.
+        for k in -60..=60 {
+            let x = W(k * (1 << F) / 2 + 98_765);
+            let (s, c) = x.sin_cos().unwrap();
+            let one = s.mul(s).unwrap().add(c.mul(c).unwrap()).unwrap();
+            assert!(close(one, W::ONE, 256), "{k}");
+            let (s2, _) = W(2 * x.0).sin_cos().unwrap();
+            let double = W::int(2).mul(s.mul(c).unwrap()).unwrap();
+            assert!(close(s2, double, 1024), "{k}");
+        }
+        // sin(pi/6) = 1/2.
+        let (s, _) = PI_SIXTH.sin_cos().unwrap();
+        assert!(close(s, W::ONE.half(), 256));
+        // Whole turns away, the same values.
+        let (s7, c7) = W(PI_SIXTH.0 + 2 * PI.0).sin_cos().unwrap();
+        assert!(close(s7, W::ONE.half(), 1024) && close(c7, PI_SIXTH.sin_cos().unwrap().1, 1024));
+        assert_eq!(W::int(65).sin_cos(), None);
+    }
+
+    /// pi/6 in Q60.
+    const PI_SIXTH: W = W(603_668_288_173_093_570);
 
     #[test]
     fn sqrt_and_division_invert_multiplication() {
