@@ -73,7 +73,7 @@ impl Config {
         if start.max_zmp() > hull {
             return Err(ConfigError::new(FootWidth, Reason::StartZmpOutside));
         }
-        Ok(Gait {
+        let gait = Gait {
             config: c,
             omega,
             cosh,
@@ -81,6 +81,10 @@ impl Config {
             ticks_per_step: n as u16,
             feet,
             start,
-        })
+        };
+        match crate::walkability::unreachable_limit(&gait) {
+            Some(field) => Err(ConfigError::new(field, Reason::SpeedNotWalkable)),
+            None => Ok(gait),
+        }
     }
 }

@@ -76,6 +76,13 @@ pub struct Plan {
     /// For a stop cycle, where the left foot lands, a quarter cycle after
     /// mid-cycle.
     pub final_left: Option<Pose>,
+    /// How far the left stance (from the right stance before it, along
+    /// its across axis) and the right stance (from the left, along its)
+    /// were beyond the foot spacing before the foot-gap clamp: negative
+    /// when the clamp moved the stance that far (a stop's right stance is
+    /// never moved, only flagged). The planner's walkability rules read
+    /// them ([`crate::walkability`]).
+    pub unclamped_gaps: [f64; 2],
     /// The limits that acted.
     pub limits: Limits,
 }
@@ -108,16 +115,15 @@ impl Plan {
     }
 }
 
-/// Moves `foot` along `across` (a unit vector) so that it is at least
-/// `spacing` on the positive side of `other`; returns whether it moved.
-fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
-    let gap = (*foot - other).dot(across);
-    if gap < spacing {
-        *foot += across * (spacing - gap);
-        true
-    } else {
-        false
+/// How far `foot` is beyond `spacing` on the positive side of `other`
+/// along `across` (a unit vector), negative when nearer; when `clamp`,
+/// moves it along `across` to the spacing if nearer.
+fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64, clamp: bool) -> f64 {
+    let room = (*foot - other).dot(across) - spacing;
+    if clamp && room < 0.0 {
+        *foot += across * -room;
     }
+    room
 }
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a
@@ -139,10 +145,10 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
 /// 2. for a stop, a walking cycle with the command at zero instead (the
 ///    stop waits a cycle);
 /// 3. the previous cycle's command with as much of the change to the
-///    wanted one as keeps every margin walkable, in sixteenths: between
-///    two commands of the same turn the margins are linear in the
-///    command, so the sixteenth follows from the margins of the previous
-///    command's plans and the wanted one's; a change of turn bends them a
+///    wanted one as keeps every margin walkable, in 256ths: between two
+///    commands of the same turn the margins are linear in the command, so
+///    the fraction follows from the margins of the previous command's
+///    plans and the wanted one's; a change of turn bends them a
 ///    little, so the plans it gives are checked;
 /// 4. the changes of the wanted command that slow a component down, the
 ///    other components held: a change that is not walkable in one
@@ -154,8 +160,10 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64) -> bool {
 /// Should the previous command fail (it cannot while the walker starts
 /// from the state the plans predict, and validation keeps stepping in
 /// place walkable), the closer of 1 and 5 to walkable is walked, flagged
-/// `UNWALKABLE`. Each step plans three cycles: at most fifteen plans
-/// (the fixed engine's cycles: `cargo xcheck report --targets`). The
+/// `UNWALKABLE`, planned again with the foot-gap clamp. Each step plans
+/// three cycles: at most fifteen plans (five candidates; the fallback
+/// follows three, and plans once more) (the fixed engine's cycles:
+/// `cargo xcheck report --targets`). The
 /// limits that acted say which way was taken (`WALKABILITY` from 2 on). A
 /// stopping walker first brings the command to zero at the change limits;
 /// the first cycle whose command is zero is the stop cycle, if walkable.
@@ -168,15 +176,15 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     // after it: this is the first of them, from the state that plan
     // predicted (the walker always starts there).
     if command == from.command && !stop {
-        return plan_command(gait, from, command, false, acted);
+        return plan_command(gait, from, command, false, true, acted);
     }
-    let (plan, margins) = candidate(gait, from, command, stop, acted);
+    let (plan, margins) = candidate(gait, from, command, stop, false, acted);
     if margins.takes() {
         return plan;
     }
     acted.insert(Limits::WALKABILITY);
     let (plan, margins) = if stop {
-        let walk = candidate(gait, from, Command::ZERO, false, acted);
+        let walk = candidate(gait, from, Command::ZERO, false, false, acted);
         if walk.1.takes() {
             return walk.0;
         }
@@ -184,19 +192,19 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     } else {
         (plan, margins)
     };
-    let (held, held_margins) = candidate(gait, from, from.command, false, acted);
+    let (held, held_margins) = candidate(gait, from, from.command, false, true, acted);
     if held_margins.keeps() {
-        let k = walkability::sixteenths(&held_margins, &margins);
+        let k = walkability::fraction(&held_margins, &margins);
         if k > 0 {
             let scaled = walkability::scale(from.command, plan.command, k);
-            let (p, m) = candidate(gait, from, scaled, false, acted);
+            let (p, m) = candidate(gait, from, scaled, false, false, acted);
             if m.takes() {
                 return p;
             }
         }
         let slower = limits::slowing_only(from.command, plan.command);
         if slower != from.command {
-            let (p, m) = candidate(gait, from, slower, false, acted);
+            let (p, m) = candidate(gait, from, slower, false, false, acted);
             if m.takes() {
                 return p;
             }
@@ -212,10 +220,16 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         (held, held_margins)
     };
     acted.flag(Limits::ZMP, !m.now.zmp_keeps());
-    Plan {
-        limits: closest.limits.union(acted),
-        ..closest
-    }
+    // The candidates were planned without the foot-gap clamp.
+    let stop = closest.final_left.is_some();
+    plan_command(
+        gait,
+        from,
+        closest.command,
+        stop,
+        true,
+        closest.limits.union(acted),
+    )
 }
 
 /// The plan of `command` from `from`, and the margins of it, of the next
@@ -228,22 +242,30 @@ fn candidate(
     from: &CycleStart,
     command: Command,
     stop: bool,
+    clamp: bool,
     acted: Limits,
 ) -> (Plan, walkability::Pair) {
-    let plan = plan_command(gait, from, command, stop, acted);
+    let plan = plan_command(gait, from, command, stop, clamp, acted);
     let margins = walkability::pair(gait, from, &plan);
     (plan, margins)
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)
 /// from `from`, with the limits `acted` so far: one candidate of
-/// [`plan_cycle`]. Not inlined, for the same reason.
+/// [`plan_cycle`]. With `clamp`, the foot-gap clamp moves a stance nearer
+/// the other foot than the spacing (a command kept, whose gaps may drift
+/// by the slack); without, the plan keeps its stances and only measures
+/// the gaps ([`Plan::unclamped_gaps`]): a new command must keep them
+/// unclamped, and its margins then stay linear in the command, which the
+/// scaling of a change relies on ([`walkability::fraction`]). Not inlined,
+/// for the same reason.
 #[inline(never)]
 pub fn plan_command(
     gait: &Gait,
     from: &CycleStart,
     command: Command,
     stop: bool,
+    clamp: bool,
     acted: Limits,
 ) -> Plan {
     let c = gait.config();
@@ -271,31 +293,27 @@ pub fn plan_command(
     let spacing = gait.min_foot_spacing();
     let across_left = Vec2::left_of(yaw_left);
     let across_right = Vec2::left_of(yaw_right);
-    if keep_gap(&mut left, from.right.position, across_left, spacing) {
-        acted.insert(Limits::FOOT_GAP);
-    }
+    let left_gap = keep_gap(&mut left, from.right.position, across_left, spacing, clamp);
     let mid = propagate_with(start, left, w, ch, sh);
     // The right stance from the divergent component, so that a moved left
     // stance is made up for within the cycle (see `foot_solve`); a stop's
     // is D/2 to the right of the COM at mid-cycle, where the backward start
     // begins.
-    let (right, end) = if stop {
+    let (right, end, right_gap) = if stop {
         let right = mid.position - offset;
-        let gap = (left - right).dot(across_right);
-        acted.flag(Limits::FOOT_GAP, gap < spacing);
-        (right, ComState::new(mid.position, Vec2::ZERO))
+        let gap = (left - right).dot(across_right) - spacing;
+        (right, ComState::new(mid.position, Vec2::ZERO), gap)
     } else {
         let right = gait
             .feet()
             .right_reaching(mid, waypoint + end_velocity * (1.0 / w));
         // The right foot must stay to the right of the left: negate the axis.
         let mut mirrored = -right;
-        if keep_gap(&mut mirrored, -left, across_right, spacing) {
-            acted.insert(Limits::FOOT_GAP);
-        }
+        let gap = keep_gap(&mut mirrored, -left, across_right, spacing, clamp);
         let right = -mirrored;
-        (right, propagate_with(mid, right, w, ch, sh))
+        (right, propagate_with(mid, right, w, ch, sh), gap)
     };
+    acted.flag(Limits::FOOT_GAP, left_gap < 0.0 || right_gap < 0.0);
     // A stop's target is where its COM comes to rest, beside the right stance.
     let waypoint = if stop { mid.position } else { waypoint };
     let final_left = stop.then(|| Pose {
@@ -321,6 +339,7 @@ pub fn plan_command(
         mid,
         end,
         final_left,
+        unclamped_gaps: [left_gap, right_gap],
         limits: acted,
     }
 }

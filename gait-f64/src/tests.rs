@@ -443,11 +443,13 @@ fn bad_configurations_name_their_field() {
 /// The nominal stance's point-mass ZMP, |1 - f^2| D/2 from the foot's
 /// centre (sec. 1.4), must keep the margin: validation accepts a margin up
 /// to W/2 minus that offset and refuses one a tenth of a millimetre more,
-/// for omega factors below and above 1.
+/// for omega factors below and above 1. Stepping in place only: a margin
+/// so near the edge leaves no room to walk.
 #[test]
 fn the_zmp_margin_must_fit_the_nominal_stance() {
     for f in [0.5, 0.7, 0.9, 1.0, 1.1, 1.2] {
         let mut c = Config::drake();
+        (c.max_forward, c.max_side, c.max_turn) = (0.0, 0.0, 0.0);
         c.omega_factor = f;
         c.foot_separation = 0.07;
         let offset = libm::fabs(1.0 - f * f) * c.foot_separation / 2.0;

@@ -39,9 +39,37 @@
 //! linearly, which is how the planner scales a change of command back to
 //! the edge of what is walkable ([`crate::plan`]).
 //!
+//! # Limits the planner can reach
+//!
+//! Each cycle of a command's steady walk is the cycle before moved by the
+//! rigid motion of one cycle: turned by TS T and carried along the chord
+//! of (2.1). So the steady walk's plan is the plan from the COM at the
+//! origin at yaw 0 moving at the end velocity (2.2.3.1), with the stances
+//! before it that plan's stances moved back ([`steady`]).
+//!
+//! The planner takes of a change of command the share that keeps every
+//! margin of the three plans it checks ([`fraction`]), so a limit is
+//! reached from stepping in place when every change of one grid step on
+//! the way keeps the margins. For a given turn every margin of such a
+//! change is linear in the speed it starts from (the stances are), so the
+//! smallest is concave along the way and least at one of its ends: the
+//! change from stepping in place to one step, or the change from one step
+//! below the limit to the limit (whose last plan is the limit's steady
+//! walk). Validation refuses a speed limit, that speed alone and either
+//! sign, for which one of these two, or stepping in place, keeps a rule
+//! by less than [`gait_types::REACH_MARGIN`], twice the reserve a scaled
+//! change keeps ([`unreachable_limit`]). The commands then
+//! approach the limit by at least a step a cycle, in larger shares where
+//! the margins leave room; a turn bends the margins a little, which the
+//! property tests measure.
+//!
 //! Method: direct evaluation. Error: a few ulp.
 
+use crate::command::Command;
+use crate::config::Field;
+use crate::end_velocity;
 use crate::gait::Gait;
+use crate::pendulum::ComState;
 use crate::plan::{CycleStart, Plan, Pose};
 use crate::vec2::Vec2;
 use crate::yaw;
@@ -52,8 +80,11 @@ use crate::yaw;
 /// right stance and the new right stance along the left's across axis,
 /// the old and the new left stance from the old right stance along its
 /// across axis, the new left stance from the new right stance along its
-/// across axis, and for a stop the final left foot from it.
-pub const RULES: usize = 22;
+/// across axis, and for a stop the final left foot from it; last, the
+/// two stances' gaps before the foot-gap clamp ([`Plan::unclamped_gaps`]):
+/// a clamped plan depends on the stances before it, so the steady walk
+/// would not be reached, and a new command is not taken.
+pub const RULES: usize = 24;
 
 /// Every rule's margin (m), [`RULES`] of them; a rule a plan does not have
 /// has an infinite margin.
@@ -166,7 +197,95 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
     if let Some(last) = &plan.final_left {
         m[21] = apart(last.position, r.position, r, around_right);
     }
+    m[22..24].copy_from_slice(&plan.unclamped_gaps);
     Margins(m)
+}
+
+/// The steady walk of `command` (within the speed limits): its plan,
+/// starting at the origin at yaw 0, the cycle before it, and the plan's
+/// margins (see the module docs).
+pub fn steady(gait: &Gait, command: Command) -> (CycleStart, Plan, Margins) {
+    let state = ComState::new(Vec2::ZERO, end_velocity::world(gait, command, 0.0));
+    // Stances far to the right first, which no clamp moves towards, to
+    // find the steady stances; then the plan from the stances before it.
+    let far = Pose {
+        position: Vec2::new(0.0, -1e6),
+        yaw: 0.0,
+    };
+    let mut from = CycleStart {
+        cycle: 1,
+        state,
+        yaw: 0.0,
+        command,
+        left: far,
+        right: far,
+    };
+    let none = crate::Limits::NONE;
+    let first = crate::plan::plan_command(gait, &from, command, false, false, none);
+    let back = |p: &Pose| Pose {
+        position: (p.position - first.end.position).rotated(-first.turn),
+        yaw: p.yaw - first.turn,
+    };
+    from.left = back(&first.left);
+    from.right = back(&first.right);
+    let plan = crate::plan::plan_command(gait, &from, command, false, false, none);
+    let m = margins(gait, &from, &plan);
+    (from, plan, m)
+}
+
+/// The smallest margin of the change from the steady walk of `held` to
+/// `wanted`: of the cycle that takes it and of the two after ([`pair`]),
+/// as the planner checks a new command.
+pub fn change(gait: &Gait, held: Command, wanted: Command) -> f64 {
+    let (_, base, _) = steady(gait, held);
+    let from = base.successor();
+    let plan = crate::plan::plan_command(gait, &from, wanted, false, false, crate::Limits::NONE);
+    pair(gait, &from, &plan).least()
+}
+
+/// The first speed limit, in the order forward, side, turn, that the
+/// planner would not reach from stepping in place (see the module docs):
+/// stepping in place keeps a rule by less than
+/// [`gait_types::REACH_MARGIN`], or for either
+/// sign the change from it to one grid step (2^-16) or the change from one
+/// step below the limit to the limit does. None for a limit of zero,
+/// which is stepping in place.
+///
+/// ```
+/// use gait_f64::{Config, Field, Reason};
+/// // Drake's feet reach 0.0323 m/s sideways and 0.5418 rad/s turning
+/// // (the defaults are 0.03 and 0.5), not a grid step of 1e-4 more.
+/// let mut c = Config::drake();
+/// (c.max_side, c.max_turn) = (0.0323, 0.5418);
+/// assert!(c.validate().is_ok());
+/// c.max_side = 0.0324;
+/// let e = c.validate().unwrap_err();
+/// assert_eq!((e.field, e.reason), (Field::MaxSide, Reason::SpeedNotWalkable));
+/// (c.max_side, c.max_turn) = (0.0323, 0.5419);
+/// assert_eq!(c.validate().unwrap_err().field, Field::MaxTurn);
+/// ```
+pub fn unreachable_limit(gait: &Gait) -> Option<Field> {
+    let c = gait.config();
+    let axes = [
+        (
+            Field::MaxForward,
+            Command::new(1.0, 0.0, 0.0),
+            c.max_forward,
+        ),
+        (Field::MaxSide, Command::new(0.0, 1.0, 0.0), c.max_side),
+        (Field::MaxTurn, Command::new(0.0, 0.0, 1.0), c.max_turn),
+    ];
+    let keep = reach_margin();
+    let in_place = steady(gait, Command::ZERO).2.least() < keep;
+    let grid = 1.0 / 65536.0;
+    axes.into_iter().find_map(|(field, unit, limit)| {
+        let at = |v: f64| Command::new(unit.forward * v, unit.side * v, unit.turn * v);
+        let fails = |s: f64| {
+            change(gait, Command::ZERO, at(s * grid)) < keep
+                || change(gait, at(s * (limit - grid)), at(s * limit)) < keep
+        };
+        (limit != 0.0 && (in_place || fails(1.0) || fails(-1.0))).then_some(field)
+    })
 }
 
 /// The margins of a plan, of the next cycle keeping its command, and of
@@ -183,30 +302,21 @@ pub struct Pair {
     pub next: Margins,
     /// The cycle's after, the steady walk (none after a stop).
     pub steady: Margins,
-    /// Whether the foot-gap clamp moved a stance in any of the three: a
-    /// clamped plan depends on the stances before it, so the cycle after
-    /// next is not yet the steady walk, and a new command is not taken.
-    pub clamped: bool,
 }
 
 impl Pair {
     /// The margins; a stop has no cycles after it, whose margins are
     /// infinite.
-    pub fn new(now: Margins, later: Option<(Margins, Margins)>, clamped: bool) -> Pair {
+    pub fn new(now: Margins, later: Option<(Margins, Margins)>) -> Pair {
         let none = Margins([f64::INFINITY; RULES]);
         let (next, steady) = later.unwrap_or((none, none));
-        Pair {
-            now,
-            next,
-            steady,
-            clamped,
-        }
+        Pair { now, next, steady }
     }
 
     /// Whether a new command may be taken: all three plans meet their
     /// margins.
     pub fn takes(&self) -> bool {
-        !self.clamped && self.now.takes() && self.next.takes() && self.steady.takes()
+        self.now.takes() && self.next.takes() && self.steady.takes()
     }
 
     /// Whether the command may be kept: all three within the slack.
@@ -217,6 +327,11 @@ impl Pair {
     /// The plan's own smallest margin.
     pub fn least_now(&self) -> f64 {
         self.now.least()
+    }
+
+    /// The smallest margin of the three.
+    pub fn least(&self) -> f64 {
+        self.all().fold(f64::INFINITY, f64::min)
     }
 
     fn all(&self) -> impl Iterator<Item = f64> + '_ {
@@ -231,64 +346,90 @@ impl Pair {
 
 /// The margins of `plan`, planned from `from`, and of the two cycles after
 /// it keeping its command ([`Pair`]); only the plan's own when it is not
-/// walkable (the others are then infinite, which only [`sixteenths`]
+/// walkable (the others are then infinite, which only [`fraction`]
 /// reads) or a stop.
 pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
     let now = margins(gait, from, plan);
-    let gap = crate::Limits::FOOT_GAP;
-    let mut clamped = plan.limits.contains(gap);
     let later = if plan.final_left.is_some() || !now.keeps() {
         None
     } else {
         let keep = |from: &CycleStart| {
-            crate::plan::plan_command(gait, from, plan.command, false, crate::Limits::NONE)
+            crate::plan::plan_command(gait, from, plan.command, false, false, crate::Limits::NONE)
         };
         let then = plan.successor();
         let kept = keep(&then);
         let after = kept.successor();
         let steady = keep(&after);
-        clamped |= kept.limits.contains(gap) || steady.limits.contains(gap);
         Some((margins(gait, &then, &kept), margins(gait, &after, &steady)))
     };
-    Pair::new(now, later, clamped)
+    Pair::new(now, later)
 }
 
-/// The largest k in 0..=16 for which every margin of the three plans, moved
-/// linearly from `held` (k = 0) towards `wanted` (k = 16), stays
-/// at least zero: for a rule at b >= 0 at `held` and a < 0 at `wanted`,
-/// k <= 16 b/(b - a), found by four halvings of the compare
-/// 16 b >= k (b - a), as the fixed engine does. A rule below zero at
-/// `held` (kept within the slack) allows no change.
-pub fn sixteenths(held: &Pair, wanted: &Pair) -> u32 {
-    let floor = 0.0;
-    let mut most = 16;
+/// The steps of a change of command [`fraction`] counts in: fine enough
+/// that some step is walkable whenever the previous command keeps its
+/// margins by more than [`reserve`].
+pub const STEPS: u32 = 1 << 16;
+
+/// What a scaled change keeps of every margin, the slack: the fixed
+/// engine's margins of the scaled plan round a few LSB away from the
+/// linear ones.
+pub fn reserve() -> f64 {
+    slack()
+}
+
+/// [`gait_types::REACH_MARGIN`] in metres.
+pub fn reach_margin() -> f64 {
+    f64::from(gait_types::REACH_MARGIN) / 65536.0
+}
+
+/// The largest power of two k in 1..=[`STEPS`] (or 0) for which every
+/// margin of the three plans, moved linearly from `held` (k = 0) towards
+/// `wanted` (k = STEPS), keeps at least [`reserve`]: of the rules at b >=
+/// 0 at `held` and a < 0 at `wanted`, the one of least (b - r)/(b - a)
+/// (compared crosswise), and for it the largest rung k with
+/// STEPS (b - r) >= k (b - a), from STEPS down, as the fixed engine does.
+/// The ladder of powers of two keeps the two engines' choices the same
+/// unless a share lies at a rung (their margins differ by a few LSB), and
+/// is fine enough to take a grid step of the change whenever the margins
+/// allow two. A rule below the reserve at `held` allows no change.
+pub fn fraction(held: &Pair, wanted: &Pair) -> u32 {
+    let r = reserve();
+    let mut worst: Option<(f64, f64)> = None;
     for (b, a) in held.all().zip(wanted.all()) {
-        if a >= floor || !b.is_finite() {
+        if a >= 0.0 || !b.is_finite() {
             continue;
         }
-        if b < floor {
+        if b < r {
             return 0;
         }
-        let mut k = 0;
-        for bit in [8, 4, 2, 1] {
-            if 16.0 * (b - floor) >= f64::from(k + bit) * (b - a) {
-                k += bit;
-            }
-        }
-        most = most.min(k);
+        let (room, d) = (b - r, b - a);
+        worst = match worst {
+            Some((wr, wd)) if wr * d <= room * wd => Some((wr, wd)),
+            _ => Some((room, d)),
+        };
     }
-    most
+    let Some((room, d)) = worst else {
+        return STEPS;
+    };
+    // The rungs of the ladder, from the whole change down.
+    let mut k = STEPS;
+    while k > 0 && f64::from(STEPS) * room < f64::from(k) * d {
+        k /= 2;
+    }
+    k
 }
-/// `from` moved `k` sixteenths of the way to `to`, per component on the
-/// Q16.16 grid: bits p + ((t - p) k + 8) / 16, rounded down, as the fixed
-/// engine does.
+
+/// `from` moved `k` [`STEPS`] of the way to `to`, per component on the
+/// Q16.16 grid: bits p + (t - p) k / STEPS, truncated towards p (never
+/// past the fraction, whose margins are kept), as the fixed engine does.
 pub fn scale(from: crate::Command, to: crate::Command, k: u32) -> crate::Command {
     let axis = |p: f64, t: f64| {
         let (p, t) = (
             crate::config::grid_saturating(p),
             crate::config::grid_saturating(t),
         );
-        let step = ((i64::from(t) - i64::from(p)) * i64::from(k) + 8) >> 4;
+        let step = (i64::from(t) - i64::from(p)) * i64::from(k);
+        let step = if step < 0 { -(-step >> 16) } else { step >> 16 };
         (i64::from(p) + step) as f64 / 65536.0
     };
     crate::Command::new(

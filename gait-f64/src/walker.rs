@@ -140,6 +140,7 @@ impl<'g> Walker<'g> {
             mid: ComState::new(position, Vec2::ZERO),
             end: ComState::new(position, Vec2::ZERO),
             final_left: None,
+            unclamped_gaps: [0.0; 2],
             limits: crate::Limits::NONE,
         };
         Walker {

@@ -5,11 +5,9 @@
 
 use crate::config::{Config, ConfigError, Field, Reason, MAX_TICKS_PER_STEP, PHASE_RANGE};
 use crate::gait::{FootConstants, Gait, Tables, ZERO_STEP_TABLE, ZERO_TABLE};
-use crate::wide::{q, W};
+use crate::steady;
+use crate::wide::{q, PI, W};
 use fixed::types::I16F16;
-
-/// pi in Q60.
-const PI: W = W(3_622_009_729_038_561_421);
 
 /// An `Option` into the result: `None` (past the i128 range, or a
 /// constant past the Q16.16 range) refuses the configuration, naming `$f`
@@ -33,43 +31,8 @@ const fn q16(x: W) -> Option<I16F16> {
     x.to_q16()
 }
 
-/// The largest |d| of an exact Q16.16 x Q2.30 sum (d 2^-46 metres along
-/// one side of the foot) with |share d| within half of `side`:
-/// 2 |share_bits| |d| / 2^62 <= side_bits / 2^16, i.e.
-/// |d| <= side_bits 2^45 / |share_bits|, floored (d is an integer), and
-/// 2^62 at most, which no such sum reaches (no limit: also when the share
-/// is 0, the point-mass ZMP then being the stance); with twice that. The
-/// share is negative for omega factors above 1.
-const fn zmp_reach(side: I16F16, share: I16F16) -> (u64, u64) {
-    let side = side.to_bits() as i128;
-    let share = (share.to_bits() as i128).abs();
-    let most = 1i128 << 62;
-    let reach = if share == 0 {
-        most
-    } else {
-        (side << 45) / share
-    };
-    let reach = if reach > most {
-        most
-    } else if reach < 0 {
-        0
-    } else {
-        reach
-    };
-    (reach as u64, 2 * reach as u64)
-}
-
-/// A side of the foot less the margin at both ends, `side - 2 margin`.
-const fn shrunk(side: I16F16, margin: I16F16) -> I16F16 {
-    I16F16::from_bits(
-        side.to_bits()
-            .saturating_sub(margin.to_bits().saturating_mul(2)),
-    )
-}
-
-/// The foot-solve constants (2.3.5)-(2.3.14) in the local frame, see
-/// [`crate::foot_solve`].
-const fn foot_constants(omega: W, ch: W, sh: W, lateral_speed: W) -> Option<FootConstants> {
+/// Row 1 of A^-1 (2.3.7)-(2.3.10), (2.3.14).
+const fn walk_row(omega: W, ch: W, sh: W) -> Option<(W, W)> {
     let one = W::ONE;
     let two = W::int(2);
     let c2 = q!(ch.mul(ch));
@@ -78,11 +41,19 @@ const fn foot_constants(omega: W, ch: W, sh: W, lateral_speed: W) -> Option<Foot
     let a12 = q!(one.sub(ch));
     let a21 = q!(q!(omega.mul(sh)).mul(q!(one.sub(q!(two.mul(ch))))));
     let a22 = q!(omega.mul(sh)).neg();
-    let k1 = q!(c2.add(s2));
-    let k2 = q!(q!(q!(two.mul(ch)).mul(sh)).div(omega));
     // Row 1 of the inverse of [[a11, b], [a21, a22]]: (a22, -b) / det.
     let det = q!(q!(a11.mul(a22)).sub(q!(a12.mul(a21))));
-    let (m11, m12) = (q!(a22.div(det)), q!(a12.neg().div(det)));
+    Some((q!(a22.div(det)), q!(a12.neg().div(det))))
+}
+
+/// The foot-solve constants (2.3.5)-(2.3.14) in the local frame, see
+/// [`crate::foot_solve`].
+const fn foot_constants(omega: W, ch: W, sh: W, lateral_speed: W) -> Option<FootConstants> {
+    let one = W::ONE;
+    let two = W::int(2);
+    let k1 = q!(q!(ch.mul(ch)).add(q!(sh.mul(sh))));
+    let k2 = q!(q!(q!(two.mul(ch)).mul(sh)).div(omega));
+    let (m11, m12) = q!(walk_row(omega, ch, sh));
     let free_m = q!(q!(m11.mul(k2)).add(q!(m12.mul(k1)))).neg();
     let ws = q!(omega.mul(sh));
     let e = q!(ch.add(sh));
@@ -365,6 +336,35 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     let f = w(c.omega_factor);
     let f2 = t!(f.mul(f), OmegaFactor);
     let share = t!(q16(t!(one.sub(f2), OmegaFactor)), OmegaFactor);
+    let half_diagonal = t!(
+        q16(t!(
+            t!(
+                t!(w(c.foot_length).mul(w(c.foot_length)), FootLength)
+                    .add(t!(w(c.foot_width).mul(w(c.foot_width)), FootWidth)),
+                FootWidth
+            )
+            .sqrt(),
+            FootWidth
+        )
+        .half()),
+        FootWidth
+    );
+    let (m11, m12) = t!(walk_row(omega, ch, sh), CycleTime);
+    let pendulum = steady::Pendulum {
+        omega,
+        ch,
+        sh,
+        m11,
+        m12,
+        lateral_speed,
+        forward_gain,
+        share: t!(one.sub(f2), OmegaFactor),
+    };
+    match steady::unreachable_limit(&pendulum, &c, half_diagonal) {
+        Ok(None) => {}
+        Ok(Some(field)) => return Err(ConfigError::new(field, Reason::SpeedNotWalkable)),
+        Err(()) => return Err(ConfigError::new(MaxForward, Reason::Unrepresentable)),
+    }
     let units_per_rate =
         (c.cycle_time.to_bits() as i128 * crate::trig::UNITS_PER_RAD_Q32 as i128 + (1 << 31)) >> 32;
     Ok(Gait {
@@ -380,12 +380,6 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         lateral_speed: t!(q16(lateral_speed), FootSeparation),
         lateral_speed_fine: t!(lateral_speed.to_q24(), FootSeparation),
         point_mass_share: share,
-        // The foot shrunk by the margin on every side; validation keeps
-        // both sides non-negative (nominal_zmp_fits).
-        zmp_reach: [
-            zmp_reach(shrunk(c.foot_length, c.zmp_margin), share),
-            zmp_reach(shrunk(c.foot_width, c.zmp_margin), share),
-        ],
         factor_sq: t!(q16(f2), OmegaFactor),
         spacing: I16F16::from_bits(spacing),
         zmp_room: [
@@ -398,19 +392,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
                 ZmpMargin
             ),
         ],
-        half_diagonal: t!(
-            q16(t!(
-                t!(
-                    t!(w(c.foot_length).mul(w(c.foot_length)), FootLength)
-                        .add(t!(w(c.foot_width).mul(w(c.foot_width)), FootWidth)),
-                    FootWidth
-                )
-                .sqrt(),
-                FootWidth
-            )
-            .half()),
-            FootWidth
-        ),
+        half_diagonal,
         start_lift: ((3 * n + 1) / 2) as u16,
         start_merge: t!(q16(start.merge), CycleTime),
         feet,

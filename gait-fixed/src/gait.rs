@@ -69,10 +69,6 @@ pub struct Gait {
     pub(crate) lateral_speed_fine: i32,
     /// 1 - f^2: the point-mass ZMP's share of the COM offset.
     pub(crate) point_mass_share: I16F16,
-    /// The largest |offset . heading| r (along the foot, then across), in
-    /// the exact bits of a Q16.16 x Q2.30 sum, whose point-mass ZMP is on
-    /// the foot, with 2r: (r, 2r) ([`crate::zmp::on_foot`]).
-    pub(crate) zmp_reach: [(u64, u64); 2],
     /// foot_width + min_foot_gap.
     pub(crate) spacing: I16F16,
     /// Half the foot's length and width less the ZMP margin: what the

@@ -105,6 +105,7 @@ pub mod pendulum;
 pub mod plan;
 #[doc(hidden)]
 pub mod start;
+mod steady;
 #[doc(hidden)]
 pub mod swing;
 #[doc(hidden)]

@@ -73,6 +73,10 @@ pub struct Plan {
     /// For a stop cycle, where the left foot lands, a quarter cycle after
     /// mid-cycle (the backward start, see the walker).
     pub final_left: Option<Pose>,
+    /// How far the left and the right stance were beyond the foot spacing
+    /// before the foot-gap clamp, negative when it moved them (the
+    /// reference engine's `Plan::unclamped_gaps`).
+    pub unclamped_gaps: [I16F16; 2],
     /// The limits that acted.
     pub limits: Limits,
 }
@@ -105,18 +109,17 @@ impl Plan {
     }
 }
 
-/// Moves `foot` along `across` so that it is at least `spacing` on the
-/// positive side of `other`; returns whether it moved. Always inlined: its
-/// 22 bytes of arguments would not fit AVR's argument registers (docs/AVR-TOOLCHAIN.md).
+/// How far `foot` is beyond `spacing` on the positive side of `other`
+/// along `across`, negative when nearer; when `clamp`, moves it along
+/// `across` to the spacing if nearer. Always inlined: its 22 bytes of
+/// arguments would not fit AVR's argument registers (docs/AVR-TOOLCHAIN.md).
 #[inline(always)]
-fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16) -> bool {
+fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16, clamp: bool) -> I16F16 {
     let gap = (*foot - other).along(across);
-    if gap < spacing {
+    if clamp && gap < spacing {
         *foot = *foot + Vec2::of_unit(across, spacing.saturating_sub(gap));
-        true
-    } else {
-        false
     }
+    gap.saturating_sub(spacing)
 }
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a
@@ -131,15 +134,15 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     // after it: this is the first of them, from the state that plan
     // predicted (the walker always starts there).
     if command == from.command && !stop {
-        return plan_command(gait, from, command, false, acted);
+        return plan_command(gait, from, command, false, true, acted);
     }
-    let (plan, margins) = candidate(gait, from, command, stop, acted);
+    let (plan, margins) = candidate(gait, from, command, stop, false, acted);
     if margins.takes() {
         return plan;
     }
     acted.insert(Limits::WALKABILITY);
     let (plan, margins) = if stop {
-        let walk = candidate(gait, from, Command::ZERO, false, acted);
+        let walk = candidate(gait, from, Command::ZERO, false, false, acted);
         if walk.1.takes() {
             return walk.0;
         }
@@ -147,19 +150,19 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     } else {
         (plan, margins)
     };
-    let (held, held_margins) = candidate(gait, from, from.command, false, acted);
+    let (held, held_margins) = candidate(gait, from, from.command, false, true, acted);
     if held_margins.keeps() {
-        let k = walkability::sixteenths(&held_margins, &margins);
+        let k = walkability::fraction(&held_margins, &margins);
         if k > 0 {
             let scaled = walkability::scale(from.command, plan.command, k);
-            let (p, m) = candidate(gait, from, scaled, false, acted);
+            let (p, m) = candidate(gait, from, scaled, false, false, acted);
             if m.takes() {
                 return p;
             }
         }
         let slower = limits::slowing_only(from.command, plan.command);
         if slower != from.command {
-            let (p, m) = candidate(gait, from, slower, false, acted);
+            let (p, m) = candidate(gait, from, slower, false, false, acted);
             if m.takes() {
                 return p;
             }
@@ -175,10 +178,16 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         (held, held_margins)
     };
     acted.flag(Limits::ZMP, !m.now.zmp_keeps());
-    Plan {
-        limits: closest.limits.union(acted),
-        ..closest
-    }
+    // The candidates were planned without the foot-gap clamp.
+    let stop = closest.final_left.is_some();
+    plan_command(
+        gait,
+        from,
+        closest.command,
+        stop,
+        true,
+        closest.limits.union(acted),
+    )
 }
 
 /// The plan of `command` from `from`, and the margins of it, of the next
@@ -190,22 +199,26 @@ fn candidate(
     from: &CycleStart,
     command: Command,
     stop: bool,
+    clamp: bool,
     acted: Limits,
 ) -> (Plan, walkability::Pair) {
-    let plan = plan_command(gait, from, command, stop, acted);
+    let plan = plan_command(gait, from, command, stop, clamp, acted);
     let margins = walkability::pair(gait, from, &plan);
     (plan, margins)
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)
 /// from `from`, with the limits `acted` so far: one candidate of
-/// [`plan_cycle`], which makes up to fifteen (public for the cost tests).
+/// [`plan_cycle`], which makes up to fifteen (public for the cost tests);
+/// `clamp` as in the reference engine's `plan_command`: whether the
+/// foot-gap clamp moves a stance or only measures the gaps.
 #[inline(never)]
 pub fn plan_command(
     gait: &Gait,
     from: &CycleStart,
     command: Command,
     stop: bool,
+    clamp: bool,
     acted: Limits,
 ) -> Plan {
     let c = &gait.config;
@@ -257,31 +270,26 @@ pub fn plan_command(
     };
     let mut left = origin + local_left;
     let spacing = gait.spacing;
-    acted.flag(
-        Limits::FOOT_GAP,
-        keep_gap(&mut left, from.right.position, across_left, spacing),
-    );
+    let left_gap = keep_gap(&mut left, from.right.position, across_left, spacing, clamp);
     let n = gait.ticks_per_step;
     // The first half depends on the left stance alone.
     let mid = pendulum::at(gait, n, &start, &left, &left);
     // A stop's right stance is D/2 to the right of the COM at mid-cycle,
     // where the backward start begins (the reference engine's `start`).
-    let (right, end) = if stop {
+    let (right, end, right_gap) = if stop {
         let right = mid.position - offset;
-        let gap = (left - right).along(across_right);
-        acted.flag(Limits::FOOT_GAP, gap < spacing);
-        (right, ComState::new(mid.position, Vec2::ZERO))
+        let gap = (left - right).along(across_right).saturating_sub(spacing);
+        (right, ComState::new(mid.position, Vec2::ZERO), gap)
     } else {
         let local_left = left - origin;
         let local_right = foot_solve::right(k, &chord_fine, &end_fine, &local_left, &v0);
         let mut mirrored = -(origin + local_right);
-        acted.flag(
-            Limits::FOOT_GAP,
-            keep_gap(&mut mirrored, -left, across_right, spacing),
-        );
+        let gap = keep_gap(&mut mirrored, -left, across_right, spacing, clamp);
         let right = -mirrored;
-        (right, pendulum::at(gait, 2 * n, &start, &left, &right))
+        (right, pendulum::at(gait, 2 * n, &start, &left, &right), gap)
     };
+    let clamped = left_gap < I16F16::ZERO || right_gap < I16F16::ZERO;
+    acted.flag(Limits::FOOT_GAP, clamped);
     let waypoint = if stop { mid.position } else { origin + chord };
     // Saturated values sit at the ends of the range: report them.
     let ends = |v: Vec2| {
@@ -324,6 +332,7 @@ pub fn plan_command(
         mid,
         end,
         final_left,
+        unclamped_gaps: [left_gap, right_gap],
         limits: acted,
     }
 }

@@ -20,8 +20,9 @@ use crate::vec2::{Unit, Vec2};
 use crate::yaw;
 use fixed::types::I16F16;
 
-/// The number of margins of a plan, in the reference engine's order.
-pub const RULES: usize = 22;
+/// The number of margins of a plan, in the reference engine's order: the
+/// ZMP's 16, the clearances' 6, the gaps before the foot-gap clamp.
+pub const RULES: usize = 24;
 
 /// Every rule's margin (m); a rule a plan does not have reads as the
 /// largest value.
@@ -144,6 +145,7 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
     if let Some(last) = &plan.final_left {
         m[21] = apart(last.position, r.position, across, around_right);
     }
+    m[22..24].copy_from_slice(&plan.unclamped_gaps);
     Margins(m)
 }
 
@@ -158,16 +160,13 @@ pub struct Pair {
     pub next: Margins,
     /// The cycle's after, the steady walk (none after a stop).
     pub steady: Margins,
-    /// Whether the foot-gap clamp moved a stance in any of the three (a
-    /// new command is then not taken, as in the reference engine).
-    pub clamped: bool,
 }
 
 impl Pair {
     /// Whether a new command may be taken: all three plans meet their
     /// margins.
     pub fn takes(&self) -> bool {
-        !self.clamped && self.now.takes() && self.next.takes() && self.steady.takes()
+        self.now.takes() && self.next.takes() && self.steady.takes()
     }
 
     /// Whether the command may be kept: all three within the slack.
@@ -195,17 +194,15 @@ impl Pair {
 /// a stop (as the reference engine's).
 pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
     let now = margins(gait, from, plan);
-    let gap = crate::Limits::FOOT_GAP;
     if plan.final_left.is_some() || !now.keeps() {
         return Pair {
             now,
             next: Margins::NONE,
             steady: Margins::NONE,
-            clamped: plan.limits.contains(gap),
         };
     }
     let keep = |from: &CycleStart| {
-        crate::plan::plan_command(gait, from, plan.command, false, crate::Limits::NONE)
+        crate::plan::plan_command(gait, from, plan.command, false, false, crate::Limits::NONE)
     };
     let then = plan.successor();
     let kept = keep(&then);
@@ -215,45 +212,59 @@ pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
         now,
         next: margins(gait, &then, &kept),
         steady: margins(gait, &after, &steady),
-        clamped: plan.limits.contains(gap)
-            || kept.limits.contains(gap)
-            || steady.limits.contains(gap),
     }
 }
 
-/// The largest k in 0..=16 for which every margin of the three plans,
-/// moved linearly from `held` (k = 0) towards `wanted` (k = 16), stays
-/// at least zero: four halvings of 16 b >= k (b - a), in 64-bit integers
-/// (b and a below 2^31 in bits, k at most 16); a rule below zero at
-/// `held` allows no change.
-pub fn sixteenths(held: &Pair, wanted: &Pair) -> u32 {
-    let floor = 0i64;
-    let mut most = 16;
+/// The steps of a change of command [`fraction`] counts in (the
+/// reference engine's `STEPS`).
+pub const STEPS: u32 = 1 << 16;
+
+/// What a scaled change keeps of every margin, in bits: the slack (the
+/// reference engine's `reserve`).
+const RESERVE: i64 = gait_types::WALKABLE_SLACK as i64;
+
+/// The largest power of two k in 1..=[`STEPS`] (or 0) for which every
+/// margin of the three plans, moved linearly from `held` (k = 0) towards
+/// `wanted` (k = STEPS), keeps at least the reserve (the reference
+/// engine's `fraction`): the rule of least (b - r)/(b - a) by crosswise
+/// compares, then the largest rung with STEPS (b - r) >= k (b - a), in
+/// 64-bit integers (b - r and b - a below 2^32 in bits, k at most 2^16,
+/// so each product is below 2^63); a rule below the reserve at `held`
+/// allows no change.
+pub fn fraction(held: &Pair, wanted: &Pair) -> u32 {
+    let mut worst: Option<(i64, i64)> = None;
     for (b, a) in held.all().zip(wanted.all()) {
         let (b, a) = (i64::from(b.to_bits()), i64::from(a.to_bits()));
-        if a >= floor || b == i64::from(i32::MAX) {
+        if a >= 0 || b == i64::from(i32::MAX) {
             continue;
         }
-        if b < floor {
+        if b < RESERVE {
             return 0;
         }
-        let mut k = 0;
-        for bit in [8, 4, 2, 1] {
-            if 16 * (b - floor) >= (k + bit) * (b - a) {
-                k += bit;
-            }
-        }
-        most = most.min(k as u32);
+        let (room, d) = (b - RESERVE, b - a);
+        worst = match worst {
+            Some((wr, wd)) if wr * d <= room * wd => Some((wr, wd)),
+            _ => Some((room, d)),
+        };
     }
-    most
+    let Some((room, d)) = worst else {
+        return STEPS;
+    };
+    // The rungs of the ladder, from the whole change down.
+    let mut k = STEPS;
+    while k > 0 && i64::from(STEPS) * room < i64::from(k) * d {
+        k /= 2;
+    }
+    k
 }
 
-/// `from` moved `k` sixteenths of the way to `to`, per component: bits
-/// p + ((t - p) k + 8) / 16, rounded down.
+/// `from` moved `k` [`STEPS`] of the way to `to`, per component: bits
+/// p + (t - p) k / STEPS, truncated towards p.
 pub fn scale(from: crate::Command, to: crate::Command, k: u32) -> crate::Command {
     let axis = |p: I16F16, t: I16F16| {
         let (p, t) = (i64::from(p.to_bits()), i64::from(t.to_bits()));
-        let step = ((t - p) * i64::from(k) + 8) >> 4;
+        let step = (t - p) * i64::from(k);
+        let step = if step < 0 { -(-step >> 16) } else { step >> 16 };
         I16F16::from_bits((p + step) as i32)
     };
     crate::Command::new(

@@ -109,7 +109,7 @@ proptest! {
         };
         // The plan of the command itself, before the walkability rules
         // choose among candidates.
-        let p = x::plan::plan_command(&g, &from, cmd, false, x::Limits::NONE);
+        let p = x::plan::plan_command(&g, &from, cmd, false, true, x::Limits::NONE);
         let wr = gait_f64::waypoint::waypoint(gait_f64::Vec2::ZERO, yr, cr, 0.5);
         prop_assert!((f(p.waypoint.x) - wr.x).abs() <= LSB && (f(p.waypoint.y) - wr.y).abs() <= LSB);
         let vr = gait_f64::end_velocity::world(&r, cr, yr + cr.turn * 0.5);
@@ -263,6 +263,8 @@ fn saturation_at_the_edge_of_the_range_is_refused_or_reported() {
     // Feet long enough to walk 2 m/s: the point-mass ZMP runs 0.51 F/4
     // ahead and behind a foot's centre, F = 1 m a step.
     c.foot_length = I16F16::from_num(0.5);
+    // Feet that long hit each other turning: walk straight only.
+    c.max_turn = I16F16::ZERO;
     let g = c.validate().unwrap();
     let edge = x::Vec2::new(I16F16::MAX - I16F16::from_num(0.2), I16F16::ZERO);
     let refused = x::Walker::standing_at(&g, edge, x::Angle(0)).unwrap_err();

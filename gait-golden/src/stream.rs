@@ -102,16 +102,16 @@ pub const CONFIGS: [(&str, Config); 4] = [
 ];
 
 /// omega T/2 near its largest (2.97): H 0.1 m, omega factor 1, T 0.6 s;
-/// speed limits at 2 m/s, 1 m/s, 4 rad/s... as far as the turn per cycle
-/// allows.
+/// 2 m/s forward, and side and turn limits just under the largest
+/// validation accepts (0.0444 m/s, 0.4626 rad/s).
 const fn fast() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("0.1");
     c.omega_factor = I16F16::lit("1");
     c.cycle_time = I16F16::lit("0.6");
     c.max_forward = I16F16::lit("2");
-    c.max_side = I16F16::lit("1");
-    c.max_turn = I16F16::lit("2.5");
+    c.max_side = I16F16::lit("0.04");
+    c.max_turn = I16F16::lit("0.45");
     c.max_forward_change = I16F16::lit("2");
     c.max_side_change = I16F16::lit("1");
     c.max_turn_change = I16F16::lit("4");
@@ -119,21 +119,26 @@ const fn fast() -> Config {
 }
 
 /// omega T/2 near its smallest (0.12) with 2 ticks a step: H 1.5 m, omega
-/// factor 0.6, T 0.15 s, tick 37.5 ms; a 1 mm ZMP margin, about what the
-/// nominal stance leaves (0.64 x 45 mm of the foot's 30 mm half width).
+/// factor 0.6, T 0.15 s, tick 37.5 ms; a 0.5 mm ZMP margin, 0.7 mm less
+/// than the nominal stance leaves (0.64 x 45 mm of the foot's 30 mm half
+/// width), and side steps 10 mm/s.
 const fn slow() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("1.5");
     c.omega_factor = I16F16::lit("0.6");
     c.cycle_time = I16F16::lit("0.15");
     c.tick = I16F16::lit("0.0375");
-    c.zmp_margin = I16F16::lit("0.001");
+    c.zmp_margin = I16F16::lit("0.0005");
+    c.max_side = I16F16::lit("0.01");
     c
 }
 
 /// 32 ticks a step (the most), omega factor 1.25 (about the largest whose
 /// nominal stance keeps the point-mass ZMP on Drake's foot: |1 - f^2| D/2
-/// <= W/2 - m): H 0.6 m, T 0.8 s, tick 12.5 ms, the half yaw split.
+/// <= W/2 - m): H 0.6 m, T 0.8 s, tick 12.5 ms, the half yaw split; side
+/// steps 2.5 mm/s and turns 0.5 rad/s (validation refuses more than 2.79
+/// mm/s: a side step with so divergent a pendulum takes much of the
+/// foot).
 const fn fine() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("0.6");
@@ -141,6 +146,7 @@ const fn fine() -> Config {
     c.cycle_time = I16F16::lit("0.8");
     c.tick = I16F16::lit("0.0125");
     c.yaw_split = gait_fixed::YawSplit::Half;
-    c.max_turn = I16F16::lit("0.9");
+    c.max_side = I16F16::lit("0.0025");
+    c.max_turn = I16F16::lit("0.5");
     c
 }

@@ -187,6 +187,12 @@ pub enum Reason {
     /// the point-mass ZMP is nearer a foot's edge than zmp_margin, or the
     /// margin is more than half the foot's length ([`nominal_zmp_fits`]).
     ZmpOffNominalStance,
+    /// The planner would never reach a speed limit (forward, side or turn
+    /// on its own, either sign) from stepping in place: stepping in place,
+    /// the first grid step of the speed or the last step to the limit
+    /// (which ends in its steady walk) keeps a walkability rule by less
+    /// than [`crate::REACH_MARGIN`].
+    SpeedNotWalkable,
     /// With the other values, gives a derived constant past the fixed
     /// engine's range. The field ranges are chosen so that no accepted
     /// configuration does; the reference engine never gives it.
@@ -208,6 +214,9 @@ impl Reason {
             Reason::StartZmpOutside => "is too small for the start step's ZMP",
             Reason::ZmpOffNominalStance => {
                 "leaves no room for the point-mass ZMP at the nominal stance"
+            }
+            Reason::SpeedNotWalkable => {
+                "cannot be reached within the walkability rules from stepping in place"
             }
             Reason::Unrepresentable => "gives a constant beyond the fixed engine's range",
         }

@@ -5,6 +5,13 @@
 /// walkable lands within this of it after the fixed engine's rounding.
 pub const WALKABLE_SLACK: i32 = 8;
 
+/// What validation asks every margin of the ways to a speed limit to keep,
+/// in grid units (16 = 0.24 mm): the planner keeps [`WALKABLE_SLACK`] of
+/// every margin when it scales a change, and the fixed engine's margins
+/// round up to that again away from the exact ones, so that a grid step
+/// of the change is always taken.
+pub const REACH_MARGIN: i32 = 2 * WALKABLE_SLACK;
+
 /// The set of limits that acted on a plan.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Limits(u16);

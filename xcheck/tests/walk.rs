@@ -1,6 +1,7 @@
 //! The `walk` tool end to end: scenario errors name their line, every
 //! example scenario runs, and the output files carry the promised headers.
 
+use xcheck::crosscheck::walkable;
 use xcheck::walk::output::{CYCLES_HEADER, FOOTSTEPS_HEADER, SAMPLES_HEADER};
 use xcheck::walk::scenario::Scenario;
 use xcheck::walk::{load, walk, EngineKind};
@@ -290,10 +291,14 @@ fn walk_writes_the_five_files_with_their_headers() {
     std::fs::remove_dir_all(out).unwrap();
 }
 
-/// Every example scenario walks the same on both engines: the same number
-/// of cycles and, tick by tick, the same phase and support (fira-sprint
-/// walked 54 cycles on f64 and 52 on fixed when the reference took its
-/// decimals off the grid).
+/// Every example scenario walks the same on both engines: tick by tick
+/// the same phase and support, plan by plan the same cycle, kind and
+/// limits (fira-sprint walked 54 cycles on f64 and 52 on fixed when the
+/// reference took its decimals off the grid), to the end or to where the
+/// engines' walkability rules take different commands; that must be at an
+/// edge (the fixed engine's plan, under the reference engine's rules,
+/// walkable within `walkable::TOLERANCE`), and the walks part there, as
+/// the cross-check parts them.
 #[test]
 fn example_scenarios_walk_alike_on_both_engines() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
@@ -302,9 +307,32 @@ fn example_scenarios_walk_alike_on_both_engines() {
         let s = load(Some(&path)).unwrap();
         let r = xcheck::walk::record(&s, EngineKind::F64).unwrap();
         let x = xcheck::walk::record(&s, EngineKind::Fixed).unwrap();
-        assert_eq!(r.plans.len(), x.plans.len(), "{}", path.display());
-        assert_eq!(r.samples.len(), x.samples.len(), "{}", path.display());
+        let gait = s.config.validate().unwrap();
+        let parting = r
+            .plans
+            .iter()
+            .zip(&x.plans)
+            .position(|((_, a), (_, b))| a.command != b.command || a.kind() != b.kind());
+        if let Some(i) = parting {
+            assert!(i > 0, "{}: the first plans differ", path.display());
+            let before = &r.plans[i - 1].1;
+            let from = before.successor();
+            let least = gait_f64::walkability::pair(&gait, &from, &x.plans[i].1).least();
+            assert!(
+                least >= -walkable::TOLERANCE,
+                "{}: cycle {} parts {least} m from walkable",
+                path.display(),
+                x.plans[i].1.cycle
+            );
+        } else {
+            assert_eq!(r.plans.len(), x.plans.len(), "{}", path.display());
+            assert_eq!(r.samples.len(), x.samples.len(), "{}", path.display());
+        }
+        let upto = parting.map_or(u32::MAX, |i| r.plans[i].0);
         for (a, b) in r.samples.iter().zip(&x.samples) {
+            if a.tick >= upto {
+                break;
+            }
             assert_eq!(
                 (a.phase, a.support),
                 (b.phase, b.support),
@@ -313,7 +341,8 @@ fn example_scenarios_walk_alike_on_both_engines() {
                 a.tick
             );
         }
-        for ((_, a), (_, b)) in r.plans.iter().zip(&x.plans) {
+        let plans = parting.unwrap_or(r.plans.len());
+        for ((_, a), (_, b)) in r.plans.iter().zip(&x.plans).take(plans) {
             assert_eq!(
                 (a.cycle, a.kind(), a.limits),
                 (b.cycle, b.kind(), b.limits),

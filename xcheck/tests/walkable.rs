@@ -86,6 +86,119 @@ proptest! {
     }
 }
 
+/// Each speed limit validation accepts, forward, side and turn, at either
+/// sign and the other two at zero, is reached by both engines' walkers
+/// commanded from standing: when `exact`, exactly within the cycles of
+/// its change limit's ramp and 400 more; else the f64 engine's command
+/// comes within 1 % of the limit or keeps rising (a grid step in every
+/// ten cycles) for as long, never stuck below it, and the fixed engine's
+/// within 10 %. A robot whose ZMP room is small accelerates slowly (a
+/// margin-limited share of the change a cycle); the fixed engine's
+/// rounding of the margins, amplified by the foot solve's gains where
+/// omega T/2 nears its largest, can hold it a few percent short. Validation's walks (`gait_fixed` `steady`, a closed
+/// form of its own in Q67.60) and the planners agree on what the robot
+/// can reach. Limits whose ramp alone takes more than 200 cycles are left
+/// out (the ramp would be tested).
+fn check_limits_reached(c: gait_fixed::Config, exact: bool) -> Result<(), TestCaseError> {
+    use gait_fixed::Field;
+    let pair = Pair::new(c).unwrap();
+    let axes = [
+        (Field::MaxForward, Field::MaxForwardChange),
+        (Field::MaxSide, Field::MaxSideChange),
+        (Field::MaxTurn, Field::MaxTurnChange),
+    ];
+    for (i, (limit, change)) in axes.into_iter().enumerate() {
+        let (l, d) = (c.get(limit).to_bits(), c.get(change).to_bits());
+        if l == 0 || l / d.max(1) > 200 {
+            continue;
+        }
+        // Within 1 % (the f64 engine) and 10 % (the fixed one).
+        let (short_r, short_x) = if exact { (0, 0) } else { (l / 100, l / 10) };
+        for sign in [1, -1] {
+            let mut bits = [0; 3];
+            bits[i] = sign * l;
+            let q = fixed::types::I16F16::from_bits;
+            let command = gait_fixed::Command::new(q(bits[0]), q(bits[1]), q(bits[2]));
+            let along = |c: [i32; 3]| c[i] * sign;
+            let mut wr = gait_f64::Walker::new(&pair.reference);
+            let mut wx = gait_fixed::Walker::new(&pair.fixed);
+            wr.command(convert::command(command)).unwrap();
+            wx.command(command).unwrap();
+            wr.start().unwrap();
+            wx.start().unwrap();
+            let cycles = (l / d.max(1)) as u32 + 400;
+            // Per engine: the best command so far and the cycle it came.
+            let (mut r, mut x) = ((0, 0), (0, 0));
+            let near_r = |best: (i32, u32)| best.0 >= l - short_r;
+            let near_x = |best: (i32, u32)| best.0 >= l - short_x;
+            let mut n = 0;
+            while n < cycles && !(near_r(r) && near_x(x)) {
+                if let Some(p) = wr.tick().plan {
+                    let p = p.command;
+                    let g = |v: f64| convert::q(v).to_bits();
+                    let now = along([g(p.forward), g(p.side), g(p.turn)]);
+                    if now > r.0 {
+                        r = (now, n);
+                    }
+                    n += 1;
+                }
+                if let Some(p) = wx.tick().plan {
+                    let p = p.command;
+                    let now = along([p.forward, p.side, p.turn].map(|v| v.to_bits()));
+                    if now > x.0 {
+                        x = (now, n);
+                    }
+                }
+                let stuck = |near: bool, best: (i32, u32)| !near && n > best.1 + 10;
+                prop_assert!(
+                    !(stuck(near_r(r), r) || stuck(near_x(x), x)),
+                    "{} {} stuck at {} (f64), {} (fixed) of {} LSB at cycle {n}: {:?}",
+                    limit.name(),
+                    sign,
+                    r.0,
+                    x.0,
+                    l,
+                    c
+                );
+            }
+            if exact {
+                prop_assert!(
+                    near_r(r) && near_x(x),
+                    "{} {} reached {} (f64), {} (fixed) of {} LSB in {n} cycles: {:?}",
+                    limit.name(),
+                    sign,
+                    r.0,
+                    x.0,
+                    l,
+                    c
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn validated_limits_are_reached(seed in any::<u64>()) {
+        let mut rng = cases::Rng::new(seed);
+        check_limits_reached(cases::config_validated(&mut rng), false)?;
+    }
+}
+
+/// Drake's and the chips' stream configurations reach their limits
+/// exactly.
+#[test]
+fn the_stream_configurations_reach_their_limits() {
+    for (name, c) in gait_golden::stream::CONFIGS {
+        check_limits_reached(c, true)
+            .map_err(|e| format!("{name}: {e}"))
+            .unwrap();
+    }
+}
+
 /// Every example scenario and the built-in demo, on both engines: the
 /// walk tool's own records, measured tick by tick.
 #[test]

@@ -65,15 +65,16 @@ pub fn walk(case: &Case) -> Result<Cost, gait_fixed::ConfigError> {
                     core::hint::black_box(p);
                     cost.plan.add(take());
                     // The pieces, each counted alone: the first candidate
-                    // (the command within its limits) and the margins of
-                    // the plan taken.
+                    // (the command within its limits), planned with the
+                    // foot-gap clamp as a kept command is, whose longest
+                    // path it is, and the margins of the plan taken.
                     let stopping = w.is_stopping();
                     let wanted = if stopping { Command::ZERO } else { w.target() };
                     let mut acted = Limits::NONE;
                     let c = gait_fixed::limits::command(&gait, wanted, from.command, &mut acted);
                     let stop = stopping && c == Command::ZERO;
                     take();
-                    let first = gait_fixed::plan::plan_command(&gait, &from, c, stop, acted);
+                    let first = gait_fixed::plan::plan_command(&gait, &from, c, stop, true, acted);
                     cost.plan_command.add(take());
                     core::hint::black_box(gait_fixed::walkability::margins(&gait, &from, &p));
                     cost.margins.add(take());

@@ -89,7 +89,7 @@ fn the_chips_streams_within_the_cost_maxima() {
 }
 
 /// The walks that reach each piece's maximum (seeds k = 0, 1, 2, ...
-/// drawn as here; 12 is the first to reach a candidate plan's, 0 the
+/// drawn as here; 2 is the first to reach a candidate plan's, 0 the
 /// margins' and the tick's): each is reached exactly, so a product added
 /// on a piece's longest path fails here (and one taken off it says the
 /// maxima can come down), whatever the random cases above happen to draw.
@@ -113,7 +113,7 @@ fn the_longest_paths_reach_the_maxima_exactly() {
         })
         .unwrap()
     };
-    assert_eq!(walk(12).plan_command.counts, b.plan_command.counts());
+    assert_eq!(walk(2).plan_command.counts, b.plan_command.counts());
     assert_eq!(walk(0).margins.counts, b.margins.counts());
     assert_eq!(walk(0).tick.counts, b.tick.counts());
 }

@@ -423,6 +423,35 @@ impl Rng {
     }
 }
 
+/// `c` with each speed limit the planner could never reach
+/// ([`x::Reason::SpeedNotWalkable`]) lowered to the largest it reaches, a
+/// multiple of `grid` LSB, found by halving on the fixed engine's
+/// validation; the other values as they were. The walkable speeds of a
+/// steady walk from zero up form an interval (the margins are concave in
+/// the speed for a given turn), so halving finds its end.
+pub fn reachable(mut c: x::Config, grid: i32) -> x::Config {
+    for field in [x::Field::MaxForward, x::Field::MaxSide, x::Field::MaxTurn] {
+        let refused = |c: &x::Config| {
+            c.validate().err() == Some(x::ConfigError::new(field, x::Reason::SpeedNotWalkable))
+        };
+        if !refused(&c) {
+            continue;
+        }
+        let (mut lo, mut hi) = (0, c.get(field).to_bits() / grid);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            c.set(field, I16F16::from_bits(mid * grid));
+            if refused(&c) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        c.set(field, I16F16::from_bits(lo * grid));
+    }
+    c
+}
+
 /// A random valid configuration across the documented envelope: COM
 /// height 0.12-0.6 m, omega factor 0.5-1.0, T 0.3-1.2 s, 4-20 ticks a
 /// step, feet 0.05-0.2 m apart, both yaw splits, limits from gentle to
@@ -463,6 +492,7 @@ pub fn config(rng: &mut Rng) -> x::Config {
         ] {
             c.set(field, q(value));
         }
+        let c = reachable(c, 1);
         if Pair::new(c).is_ok() {
             return c;
         }
@@ -516,6 +546,7 @@ pub fn config_validated(rng: &mut Rng) -> x::Config {
         ] {
             c.set(field, q(value));
         }
+        let c = reachable(c, 1);
         if Pair::new(c).is_ok() {
             return c;
         }
@@ -597,10 +628,21 @@ pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, Error> {
         }
         c.yaw_split = split(rng);
         c.zmp_margin = decimals(rng.range(0.0, 0.01), 3);
-        match Pair::decimal(&c) {
-            Ok(_) => return Ok(c),
-            Err(Error::BothRefused(_)) => continue,
-            Err(e) => return Err(e),
+        // A speed limit the robot cannot reach is halved, in hundredths,
+        // until it can: as a user would lower it after the error.
+        loop {
+            match Pair::decimal(&c) {
+                Ok(_) => return Ok(c),
+                Err(Error::BothRefused(e))
+                    if e.reason == r::Reason::SpeedNotWalkable && c.get(e.field) > 0.0 =>
+                {
+                    // Halved and floored to hundredths: 0.01 becomes 0.
+                    let halved = (c.get(e.field) * 50.0).floor() / 100.0;
+                    c.set(e.field, halved);
+                }
+                Err(Error::BothRefused(_)) => break,
+                Err(e) => return Err(e),
+            }
         }
     }
 }

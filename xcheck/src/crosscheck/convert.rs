@@ -123,6 +123,7 @@ pub fn plan(p: x::Plan) -> r::Plan {
         mid: com(p.mid),
         end: com(p.end),
         final_left: p.final_left.map(pose),
+        unclamped_gaps: p.unclamped_gaps.map(|g| g.to_num()),
         limits: r::Limits::from_bits(p.limits.bits()),
     }
 }

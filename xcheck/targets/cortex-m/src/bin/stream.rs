@@ -17,7 +17,13 @@ const fn valid(k: usize) -> Gait {
     }
 }
 
-static GAITS: [Gait; 4] = [valid(0), valid(1), valid(2), valid(3)];
+// One static each: a configuration's validation is one constant
+// evaluation, within the compiler's step count; four in one are not.
+static DRAKE: Gait = valid(0);
+static FAST: Gait = valid(1);
+static SLOW: Gait = valid(2);
+static FINE: Gait = valid(3);
+static GAITS: [&Gait; 4] = [&DRAKE, &FAST, &SLOW, &FINE];
 
 #[entry]
 fn main() -> ! {

@@ -1,0 +1,445 @@
+//! Whether each speed limit can be reached: the steady walk at the limit
+//! and the first and last changes of the way there, in the Q67.60
+//! arithmetic of [`crate::wide`], as `const fn`s for
+//! [`crate::Config::validate`]. The same walks and rules as the reference
+//! engine's `walkability::steady`, `walkability::change` and
+//! `walkability::unreachable_limit` (whose docs give the reasoning).
+//!
+//! A walking cycle here is the planner's: from the COM state, yaw and the
+//! stances before, the stances solve (2.3.14) to the chord of (2.1) and
+//! the end velocity (2.2.3.1), the right one from the divergent component
+//! ([`crate::foot_solve`]), the COM follows the pendulum (2.3.1)-(2.3.4),
+//! and the margins are the planner's ([`crate::walkability`]): the ZMP at
+//! the four step ends, the five clearances and the two gaps before the
+//! foot-gap clamps. Each cycle of a steady walk is the cycle before moved
+//! by one cycle's rigid motion, so its stances before are its own moved
+//! back.
+//!
+//! Method: direct evaluation; sine and cosine by their series
+//! ([`W::sin_cos`]). Error: a few hundred units of 2^-60, against a
+//! margin of 2^-12 m.
+
+use crate::config::{Config, Field, YawSplit};
+use crate::wide::{q, W};
+use fixed::types::I16F16;
+
+/// A point or vector in the plane.
+#[derive(Clone, Copy)]
+struct P {
+    x: W,
+    y: W,
+}
+
+impl P {
+    const ZERO: P = P {
+        x: W::ZERO,
+        y: W::ZERO,
+    };
+    const fn add(self, o: P) -> Option<P> {
+        Some(P {
+            x: q!(self.x.add(o.x)),
+            y: q!(self.y.add(o.y)),
+        })
+    }
+    const fn sub(self, o: P) -> Option<P> {
+        Some(P {
+            x: q!(self.x.sub(o.x)),
+            y: q!(self.y.sub(o.y)),
+        })
+    }
+    const fn scale(self, k: W) -> Option<P> {
+        Some(P {
+            x: q!(self.x.mul(k)),
+            y: q!(self.y.mul(k)),
+        })
+    }
+    const fn dot(self, o: P) -> Option<W> {
+        q!(self.x.mul(o.x)).add(q!(self.y.mul(o.y)))
+    }
+    /// Turned by the angle of (sin, cos).
+    const fn turned(self, (s, c): (W, W)) -> Option<P> {
+        Some(P {
+            x: q!(q!(self.x.mul(c)).sub(q!(self.y.mul(s)))),
+            y: q!(q!(self.x.mul(s)).add(q!(self.y.mul(c)))),
+        })
+    }
+}
+
+/// The unit vectors along and across (to the left of) a foot at `yaw`.
+const fn axes(yaw: W) -> Option<(P, P)> {
+    let (s, c) = q!(yaw.sin_cos());
+    Some((P { x: c, y: s }, P { x: s.neg(), y: c }))
+}
+
+/// What the steady walk needs of the derived gait, in Q60.
+#[derive(Clone, Copy)]
+pub(crate) struct Pendulum {
+    /// omega.
+    pub omega: W,
+    /// cosh and sinh of omega T/2.
+    pub ch: W,
+    /// See `ch`.
+    pub sh: W,
+    /// Row 1 of A^-1 (2.3.14).
+    pub m11: W,
+    /// See `m11`.
+    pub m12: W,
+    /// The end velocity's lateral term and forward gain (2.2.1.3),
+    /// (2.2.2.3).
+    pub lateral_speed: W,
+    /// See `lateral_speed`.
+    pub forward_gain: W,
+    /// 1 - f^2, the point-mass share of the COM offset (sec. 1.4).
+    pub share: W,
+}
+
+/// The products and quotients of [`Pendulum`] every cycle uses, once.
+#[derive(Clone, Copy)]
+struct Terms {
+    /// 2 c s / w and 2 c s w, c^2 + s^2 (2.3.12)-(2.3.13).
+    cross_over_w: W,
+    cross_w: W,
+    sum_sq: W,
+    /// s / w and w s (2.3.1)-(2.3.2).
+    s_over_w: W,
+    w_s: W,
+    /// 1 / w, e = c + s and 1 / (1 - e) (crate::foot_solve).
+    inv_w: W,
+    growth: W,
+    inv_one_minus_growth: W,
+    /// The stances' shares of the turn (2.3.16)-(2.3.17).
+    left_share: W,
+    right_share: W,
+}
+
+impl Terms {
+    const fn of(p: &Pendulum, split: YawSplit) -> Option<Terms> {
+        let (ch, sh, w) = (p.ch, p.sh, p.omega);
+        let two_cs = q!(W::int(2).mul(q!(ch.mul(sh))));
+        let growth = q!(ch.add(sh));
+        let (left_share, right_share) = q!(shares(split));
+        Some(Terms {
+            cross_over_w: q!(two_cs.div(w)),
+            cross_w: q!(two_cs.mul(w)),
+            sum_sq: q!(q!(ch.mul(ch)).add(q!(sh.mul(sh)))),
+            s_over_w: q!(sh.div(w)),
+            w_s: q!(w.mul(sh)),
+            inv_w: q!(W::ONE.div(w)),
+            growth,
+            inv_one_minus_growth: q!(W::ONE.div(q!(W::ONE.sub(growth)))),
+            left_share,
+            right_share,
+        })
+    }
+}
+
+/// The margins of one stance's ZMP: |share d . a| within the half side
+/// less the zmp margin along each foot axis a; the smallest.
+const fn zmp_room(p: &Pendulum, c: &Config, offset: P, (along, across): (P, P)) -> Option<W> {
+    let d = q!(offset.scale(p.share));
+    let m = W::from_q16(c.zmp_margin);
+    let l = q!(q!(W::from_q16(c.foot_length).half().sub(m)).sub(q!(d.dot(along)).abs()));
+    let w = q!(q!(W::from_q16(c.foot_width).half().sub(m)).sub(q!(d.dot(across)).abs()));
+    Some(if l.lt(w) { l } else { w })
+}
+
+/// S of the clearance rule for a foot turned by up to `delta`.
+const fn clearance(c: &Config, delta: W, half_diagonal: W) -> Option<W> {
+    let (s, cos) = q!(delta.sin_cos());
+    let s = s.abs();
+    let (l, w) = (W::from_q16(c.foot_length), W::from_q16(c.foot_width));
+    let reach = if q!(cos.mul(l)).lt(q!(s.mul(w))) {
+        half_diagonal
+    } else {
+        q!(q!(w.half().mul(cos)).add(q!(l.half().mul(s))))
+    };
+    q!(w.half().add(W::from_q16(c.min_foot_gap))).add(reach)
+}
+
+/// The larger of |a - stance| and |b - stance|.
+const fn turned(stance: W, a: W, b: W) -> Option<W> {
+    let (da, db) = (q!(a.sub(stance)).abs(), q!(b.sub(stance)).abs());
+    Some(if da.lt(db) { db } else { da })
+}
+
+/// (left - right) . across - spacing, with `across` of a stance's axes.
+const fn apart(left: P, right: P, (_, across): (P, P), spacing: W) -> Option<W> {
+    q!(q!(left.sub(right)).dot(across)).sub(spacing)
+}
+
+/// What a cycle starts from: the COM state and yaw, and the stances of
+/// the cycle before.
+#[derive(Clone, Copy)]
+struct From {
+    x: P,
+    v: P,
+    yaw: W,
+    left: P,
+    left_yaw: W,
+    right: P,
+    right_yaw: W,
+}
+
+/// A planned walking cycle.
+#[derive(Clone, Copy)]
+struct Cycle {
+    from: From,
+    theta: W,
+    yl: W,
+    yr: W,
+    left: P,
+    right: P,
+    mid: P,
+    end: P,
+    end_v: P,
+}
+
+impl Cycle {
+    /// Where the next cycle starts.
+    const fn successor(&self) -> Option<From> {
+        Some(From {
+            x: self.end,
+            v: self.end_v,
+            yaw: q!(self.from.yaw.add(self.theta)),
+            left: self.left,
+            left_yaw: self.yl,
+            right: self.right,
+            right_yaw: self.yr,
+        })
+    }
+}
+
+/// The speeds of a command, in Q60: forward, side, turn.
+type Speeds = [W; 3];
+
+/// The stance shares of the turn (2.3.16)-(2.3.17).
+const fn shares(split: YawSplit) -> Option<(W, W)> {
+    Some(match split {
+        YawSplit::Quarter => (q!(W::int(3).div(W::int(4))), q!(W::ONE.div(W::int(4)))),
+        YawSplit::Half => (W::ONE.half(), W::ONE.half()),
+    })
+}
+
+/// One step on the pendulum about `pivot` for T/2 from (x, v) (2.3.1)-(2.3.2).
+const fn step(p: &Pendulum, t: &Terms, x: P, v: P, pivot: P) -> Option<(P, P)> {
+    let rel = q!(x.sub(pivot));
+    let x1 = q!(q!(q!(rel.scale(p.ch)).add(q!(v.scale(t.s_over_w)))).add(pivot));
+    let v1 = q!(q!(rel.scale(t.w_s)).add(q!(v.scale(p.ch))));
+    Some((x1, v1))
+}
+
+/// The walking cycle of `speeds` from `from`, as the planner plans it
+/// without the foot-gap clamp.
+const fn plan(p: &Pendulum, t: &Terms, c: &Config, from: &From, speeds: Speeds) -> Option<Cycle> {
+    let period = W::from_q16(c.cycle_time);
+    let theta = q!(speeds[2].mul(period));
+    let yl = q!(from.yaw.add(q!(theta.mul(t.left_share))));
+    let yr = q!(from.yaw.add(q!(theta.mul(t.right_share))));
+    // The chord: T sinc(theta/2) R(a1 + theta/2) V (2.1).
+    let half = theta.half();
+    let (hs, _) = q!(half.sin_cos());
+    let sinc = if half.0 == 0 {
+        W::ONE
+    } else {
+        q!(hs.div(half))
+    };
+    let v = P {
+        x: speeds[0],
+        y: speeds[1],
+    };
+    let chord = q!(q!(v.turned(q!(q!(from.yaw.add(half)).sin_cos()))).scale(q!(period.mul(sinc))));
+    // The end velocity R(a2) [v_f, v_y] (2.2.3.1).
+    let body = P {
+        x: q!(p.forward_gain.mul(speeds[0])),
+        y: q!(p.lateral_speed.add(speeds[1])),
+    };
+    let ve = q!(body.turned(q!(q!(from.yaw.add(theta)).sin_cos())));
+    // (2.3.12)-(2.3.14): b1 = xe - x0 (c^2+s^2) - v0 2cs/w,
+    // b2 = ve - x0 2csw - v0 (c^2+s^2), L = m11 b1 + m12 b2.
+    let (x0, v0) = (from.x, from.v);
+    let xe = q!(x0.add(chord));
+    let px = q!(q!(x0.scale(t.sum_sq)).add(q!(v0.scale(t.cross_over_w))));
+    let pv = q!(q!(x0.scale(t.cross_w)).add(q!(v0.scale(t.sum_sq))));
+    let (b1, b2) = (q!(xe.sub(px)), q!(ve.sub(pv)));
+    let left = q!(q!(b1.scale(p.m11)).add(q!(b2.scale(p.m12))));
+    let (mid, mid_v) = q!(step(p, t, x0, v0, left));
+    // The right stance from the divergent component (crate::foot_solve).
+    let xi = q!(mid.add(q!(mid_v.scale(t.inv_w))));
+    let target = q!(xe.add(q!(ve.scale(t.inv_w))));
+    let right = q!(q!(target.sub(q!(xi.scale(t.growth)))).scale(t.inv_one_minus_growth));
+    let (end, end_v) = q!(step(p, t, mid, mid_v, right));
+    Some(Cycle {
+        from: *from,
+        theta,
+        yl,
+        yr,
+        left,
+        right,
+        mid,
+        end,
+        end_v,
+    })
+}
+
+/// The smallest margin of `cycle`, the planner's rules
+/// ([`crate::walkability::margins`]) of a walking cycle.
+const fn least(p: &Pendulum, t: &Terms, c: &Config, cycle: &Cycle, half_diagonal: W) -> Option<W> {
+    let f = &cycle.from;
+    let (left, right, yl, yr) = (cycle.left, cycle.right, cycle.yl, cycle.yr);
+    let next_yl = q!(q!(f.yaw.add(cycle.theta)).add(q!(cycle.theta.mul(t.left_share))));
+    let around_left = q!(clearance(c, q!(turned(yl, f.right_yaw, yr)), half_diagonal));
+    let around_old = q!(clearance(
+        c,
+        q!(turned(f.right_yaw, f.left_yaw, yl)),
+        half_diagonal
+    ));
+    let around_right = q!(clearance(c, q!(turned(yr, yl, next_yl)), half_diagonal));
+    let spacing = q!(W::from_q16(c.foot_width).add(W::from_q16(c.min_foot_gap)));
+    let (on_left, on_right, on_old) = (q!(axes(yl)), q!(axes(yr)), q!(axes(f.right_yaw)));
+    let margins = [
+        q!(zmp_room(p, c, q!(f.x.sub(left)), on_left)),
+        q!(zmp_room(p, c, q!(cycle.mid.sub(left)), on_left)),
+        q!(zmp_room(p, c, q!(cycle.mid.sub(right)), on_right)),
+        q!(zmp_room(p, c, q!(cycle.end.sub(right)), on_right)),
+        q!(apart(left, f.right, on_left, around_left)),
+        q!(apart(left, right, on_left, around_left)),
+        q!(apart(f.left, f.right, on_old, around_old)),
+        q!(apart(left, f.right, on_old, around_old)),
+        q!(apart(left, right, on_right, around_right)),
+        // The gaps before the planner's foot-gap clamps, left then right.
+        q!(apart(left, f.right, on_left, spacing)),
+        q!(apart(left, right, on_right, spacing)),
+    ];
+    let mut m = margins[0];
+    let mut i = 1;
+    while i < margins.len() {
+        if margins[i].lt(m) {
+            m = margins[i];
+        }
+        i += 1;
+    }
+    Some(m)
+}
+
+/// The steady walk of `speeds`: its cycle from the COM at the origin at
+/// yaw 0, moving at the end velocity, with its own stances moved back as
+/// the stances before.
+const fn steady(p: &Pendulum, t: &Terms, c: &Config, speeds: Speeds) -> Option<Cycle> {
+    let body = P {
+        x: q!(p.forward_gain.mul(speeds[0])),
+        y: q!(p.lateral_speed.add(speeds[1])),
+    };
+    // Stances far to the right first, to find the steady stances.
+    let far = P {
+        x: W::ZERO,
+        y: W::int(-1_000_000),
+    };
+    let mut from = From {
+        x: P::ZERO,
+        v: body,
+        yaw: W::ZERO,
+        left: far,
+        left_yaw: W::ZERO,
+        right: far,
+        right_yaw: W::ZERO,
+    };
+    let first = q!(plan(p, t, c, &from, speeds));
+    let (s, co) = q!(first.theta.sin_cos());
+    let back = (s.neg(), co);
+    from.left = q!(q!(first.left.sub(first.end)).turned(back));
+    from.right = q!(q!(first.right.sub(first.end)).turned(back));
+    from.left_yaw = q!(first.yl.sub(first.theta));
+    from.right_yaw = q!(first.yr.sub(first.theta));
+    plan(p, t, c, &from, speeds)
+}
+
+/// The smallest margin of the change from the steady walk of `held` to
+/// `wanted`: of the cycle that takes it and of the two after, as the
+/// planner checks a new command ([`crate::walkability::pair`]).
+const fn change(
+    p: &Pendulum,
+    t: &Terms,
+    c: &Config,
+    held: Speeds,
+    wanted: Speeds,
+    hd: W,
+) -> Option<W> {
+    let base = q!(steady(p, t, c, held));
+    let now = q!(plan(p, t, c, &q!(base.successor()), wanted));
+    let next = q!(plan(p, t, c, &q!(now.successor()), wanted));
+    let after = q!(plan(p, t, c, &q!(next.successor()), wanted));
+    let a = q!(least(p, t, c, &now, hd));
+    let b = q!(least(p, t, c, &next, hd));
+    let d = q!(least(p, t, c, &after, hd));
+    let m = if a.lt(b) { a } else { b };
+    Some(if m.lt(d) { m } else { d })
+}
+
+/// `v` along axis `i`, the others zero.
+const fn along(i: usize, v: W) -> Speeds {
+    let mut s = [W::ZERO; 3];
+    s[i] = v;
+    s
+}
+
+/// The first speed limit, in the order forward, side, turn, not reached
+/// by the rules of the reference engine's `unreachable_limit`: stepping
+/// in place, and for each sign the change from it to one grid step and
+/// the change from one step below the limit to the limit, keep every
+/// margin by [`gait_types::REACH_MARGIN`]. None for a limit of zero (stepping in place).
+/// `Err(())` past the Q67.60 range.
+pub(crate) const fn unreachable_limit(
+    p: &Pendulum,
+    c: &Config,
+    half_diagonal: I16F16,
+) -> Result<Option<Field>, ()> {
+    let keep = W::from_q16(I16F16::from_bits(gait_types::REACH_MARGIN));
+    let hd = W::from_q16(half_diagonal);
+    let zero = [W::ZERO; 3];
+    let t = match Terms::of(p, c.yaw_split) {
+        Some(t) => t,
+        None => return Err(()),
+    };
+    let in_place = match steady(p, &t, c, zero) {
+        Some(cycle) => match least(p, &t, c, &cycle, hd) {
+            Some(m) => m.lt(keep),
+            None => return Err(()),
+        },
+        None => return Err(()),
+    };
+    let limits = [
+        (Field::MaxForward, c.max_forward),
+        (Field::MaxSide, c.max_side),
+        (Field::MaxTurn, c.max_turn),
+    ];
+    let grid = W::from_q16(I16F16::DELTA);
+    let mut i = 0;
+    while i < limits.len() {
+        let (field, limit) = limits[i];
+        let mut sign = 0;
+        while sign < 2 && limit.to_bits() != 0 {
+            if in_place {
+                return Ok(Some(field));
+            }
+            let (l, g) = if sign == 0 {
+                (W::from_q16(limit), grid)
+            } else {
+                (W::from_q16(limit).neg(), grid.neg())
+            };
+            let below = match l.sub(g) {
+                Some(b) => b,
+                None => return Err(()),
+            };
+            let first = change(p, &t, c, zero, along(i, g), hd);
+            let last = change(p, &t, c, along(i, below), along(i, l), hd);
+            match (first, last) {
+                (Some(a), Some(b)) if a.lt(keep) || b.lt(keep) => return Ok(Some(field)),
+                (Some(_), Some(_)) => {}
+                _ => return Err(()),
+            }
+            sign += 1;
+        }
+        i += 1;
+    }
+    Ok(None)
+}
