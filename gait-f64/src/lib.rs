@@ -52,6 +52,7 @@ mod derive;
 pub mod end_velocity;
 pub mod foot_solve;
 pub mod gait;
+pub mod leg;
 pub mod limits;
 pub mod pendulum;
 pub mod plan;
