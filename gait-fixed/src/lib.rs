@@ -80,6 +80,7 @@
 #[cfg(test)]
 extern crate std;
 
+pub mod arc;
 #[doc(hidden)]
 pub mod command;
 #[doc(hidden)]

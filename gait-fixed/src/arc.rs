@@ -1,0 +1,191 @@
+//! Square root, arctangent and arccosine in integers, for the leg's
+//! inverse kinematics.
+//!
+//! - [`sqrt`]: the integer square root of the Q16.16 bits shifted up by
+//!   16, digit by digit (no division), rounded to nearest: exact to 1/2
+//!   LSB.
+//! - [`atan2`]: CORDIC vectoring. Both coordinates are shifted up until
+//!   the larger has its top bit at 2^60 (a shift does not change the
+//!   angle), turned into the right half plane by a half turn, then turned
+//!   towards the x axis by +/- atan(2^-i), i = 0..31, summing those angles
+//!   in binary units (a table of 32, computed at compile time from the
+//!   series in Q2.60), in units of 2^-64 turn, rounded to 2^-32 at the
+//!   end. Error: at most one unit of 2^-32 turn (1.5e-9 rad; 0.78 seen)
+//!   against the host's atan2 around the circle (`gait-fixed/tests/arc.rs`).
+//! - [`acos`] and [`asin`]: atan2 of sqrt((1 - c)(1 + c)) and c, the root
+//!   taken in Q1.31 of the exact Q32.32 product, so the angle keeps its
+//!   precision near 0 and pi, where 1 - c^2 in Q16.16 would lose it
+//!   (within a unit too; 0.83 seen).
+//!
+//! Overflow: sqrt works in u64 on values below 2^62; atan2's coordinates
+//! stay below 2^61 in i64 (the CORDIC gain is 1.65 < 2).
+
+use crate::trig::Angle;
+use fixed::types::I16F16;
+
+/// Integer square root of `n`, floored, digit by digit.
+fn isqrt(n: u64) -> u64 {
+    let mut rem = n;
+    let mut root = 0u64;
+    let mut bit = 1u64 << 62;
+    while bit > n {
+        bit >>= 2;
+    }
+    while bit != 0 {
+        if rem >= root + bit {
+            rem -= root + bit;
+            root = (root >> 1) + bit;
+        } else {
+            root >>= 1;
+        }
+        bit >>= 2;
+    }
+    root
+}
+
+/// `isqrt(n)` rounded to nearest: r + 1 where n - r^2 > r, as
+/// (r + 1/2)^2 = r^2 + r + 1/4.
+fn isqrt_rounded(n: u64) -> u64 {
+    let r = isqrt(n);
+    if n - r * r > r {
+        r + 1
+    } else {
+        r
+    }
+}
+
+/// sqrt(x), rounded to the nearest Q16.16 value; 0 for x <= 0.
+///
+/// ```
+/// use fixed::types::I16F16;
+/// // sqrt 2 = 1.41421356...: 92681.9 units of 2^-16, rounded.
+/// assert_eq!(gait_fixed::arc::sqrt(I16F16::from_num(2)).to_bits(), 92682);
+/// ```
+pub fn sqrt(x: I16F16) -> I16F16 {
+    let bits = x.to_bits();
+    if bits <= 0 {
+        return I16F16::ZERO;
+    }
+    // sqrt(b 2^-16) = sqrt(b 2^16) 2^-16; below 2^23.5 < 2^31.
+    I16F16::from_bits(isqrt_rounded((bits as u64) << 16) as i32)
+}
+
+/// sqrt((1 - c)(1 + c)) for |c| <= 1 in Q1.31, rounded: the root of the
+/// exact Q32.32 product shifted up by 30 (below 2^62).
+fn sine_of_cosine(c: I16F16) -> i64 {
+    let one = 1i64 << 16;
+    let c = i64::from(c.to_bits());
+    let product = ((one - c) * (one + c)) as u64;
+    isqrt_rounded(product << 30) as i64
+}
+
+/// atan(2^-i) in units of 2^-64 turn, rounded, for the CORDIC rotations
+/// (summed at that precision, so their roundings do not add up at 2^-32).
+const ATAN: [u64; 32] = {
+    // atan x by its series in Q2.60 (|x| <= 1/2: below 2^-64 after 30
+    // terms), atan 1 = pi/4.
+    const ONE: i128 = 1 << 60;
+    const PI_Q60: i128 = 3_622_009_729_038_561_421;
+    let mut t = [0u64; 32];
+    t[0] = 1 << 61;
+    let mut i = 1;
+    while i < 32 {
+        let x = ONE >> i;
+        let x2 = (x * x) >> 60;
+        let mut term = x;
+        let mut sum = 0i128;
+        let mut n = 0;
+        while n < 32 {
+            let v = term / (2 * n + 1);
+            sum += if n % 2 == 0 { v } else { -v };
+            term = (term * x2) >> 60;
+            n += 1;
+        }
+        // units = rad 2^64 / (2 pi) = rad 2^63 / pi, rounded.
+        let units = ((sum << 63) + PI_Q60 / 2) / PI_Q60;
+        t[i] = units as u64;
+        i += 1;
+    }
+    t
+};
+
+/// The angle of (x, y) from the x axis, as a binary angle; 0 for (0, 0).
+///
+/// ```
+/// use fixed::types::I16F16;
+/// use gait_fixed::arc::atan2;
+/// let a = atan2(I16F16::from_num(1), I16F16::from_num(-1)); // 3 pi/4
+/// assert!((a.0 as i64 - (3i64 << 29)).abs() <= 4);
+/// ```
+pub fn atan2(y: I16F16, x: I16F16) -> Angle {
+    atan2_wide(i64::from(y.to_bits()), i64::from(x.to_bits()))
+}
+
+/// The angle of (x, y), both at any one scale below 2^40 in magnitude.
+fn atan2_wide(y: i64, x: i64) -> Angle {
+    let (mut x, mut y) = (x, y);
+    if x == 0 && y == 0 {
+        return Angle::ZERO;
+    }
+    // Into the right half plane: (x, y) and (-x, -y) are a half turn apart.
+    let mut z: u64 = 0;
+    if x < 0 {
+        (x, y) = (-x, -y);
+        z = 1 << 63;
+    }
+    // The larger coordinate's top bit to 2^60: the rotations grow it by
+    // the CORDIC gain, 1.65, below 2^61.
+    let top = 63 - (x.max(y.abs())).leading_zeros() as i32;
+    let shift = 60 - top;
+    (x, y) = (x << shift, y << shift);
+    for (i, step) in ATAN.iter().enumerate() {
+        let (dx, dy) = (y >> i, x >> i);
+        if y > 0 {
+            (x, y) = (x + dx, y - dy);
+            z = z.wrapping_add(*step);
+        } else {
+            (x, y) = (x - dx, y + dy);
+            z = z.wrapping_sub(*step);
+        }
+    }
+    // To 2^-32 turn, rounded.
+    Angle((z.wrapping_add(1 << 31) >> 32) as u32)
+}
+
+/// acos c in [0, pi] as a binary angle, for c clamped to [-1, 1].
+///
+/// ```
+/// use fixed::types::I16F16;
+/// let a = gait_fixed::arc::acos(I16F16::from_num(0.5)); // pi/3
+/// assert!((a.0 as i64 - (1i64 << 32) / 6).abs() <= 4);
+/// ```
+pub fn acos(c: I16F16) -> Angle {
+    let c = c.clamp(-I16F16::ONE, I16F16::ONE);
+    atan2_wide(sine_of_cosine(c), i64::from(c.to_bits()) << 15)
+}
+
+/// asin s in [-pi/2, pi/2] as a binary angle, for s clamped to [-1, 1].
+pub fn asin(s: I16F16) -> Angle {
+    let s = s.clamp(-I16F16::ONE, I16F16::ONE);
+    atan2_wide(i64::from(s.to_bits()) << 15, sine_of_cosine(s))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_cases() {
+        assert_eq!(sqrt(I16F16::from_num(-1)), I16F16::ZERO);
+        assert_eq!(sqrt(I16F16::from_num(49)), I16F16::from_num(7));
+        assert_eq!(sqrt(I16F16::from_bits(1 << 14)), I16F16::from_bits(1 << 15));
+        assert_eq!(atan2(I16F16::ZERO, I16F16::ZERO), Angle::ZERO);
+        let near = |a: Angle, b: u32| (a.0.wrapping_sub(b) as i32).abs() <= 4;
+        assert!(near(atan2(I16F16::ZERO, -I16F16::ONE), 1 << 31));
+        assert!(near(atan2(I16F16::ONE, I16F16::ZERO), 1 << 30));
+        assert!(near(atan2(-I16F16::ONE, I16F16::ZERO), 3 << 30));
+        assert!(near(acos(I16F16::ZERO), 1 << 30));
+        assert!(near(acos(-I16F16::ONE), 1 << 31));
+        assert_eq!(acos(I16F16::from_num(2)), acos(I16F16::ONE));
+    }
+}
