@@ -24,7 +24,7 @@ use crate::trig::Angle;
 use fixed::types::I16F16;
 
 /// Integer square root of `n`, floored, digit by digit.
-fn isqrt(n: u64) -> u64 {
+pub(crate) fn isqrt(n: u64) -> u64 {
     let mut rem = n;
     let mut root = 0u64;
     let mut bit = 1u64 << 62;
@@ -121,8 +121,9 @@ pub fn atan2(y: I16F16, x: I16F16) -> Angle {
     atan2_wide(i64::from(y.to_bits()), i64::from(x.to_bits()))
 }
 
-/// The angle of (x, y), both at any one scale below 2^40 in magnitude.
-fn atan2_wide(y: i64, x: i64) -> Angle {
+/// The angle of (x, y), both at any one scale, each of magnitude below
+/// 2^62.
+pub(crate) fn atan2_wide(y: i64, x: i64) -> Angle {
     let (mut x, mut y) = (x, y);
     if x == 0 && y == 0 {
         return Angle::ZERO;
@@ -137,7 +138,11 @@ fn atan2_wide(y: i64, x: i64) -> Angle {
     // the CORDIC gain, 1.65, below 2^61.
     let top = 63 - (x.max(y.abs())).leading_zeros() as i32;
     let shift = 60 - top;
-    (x, y) = (x << shift, y << shift);
+    (x, y) = if shift >= 0 {
+        (x << shift, y << shift)
+    } else {
+        (x >> -shift, y >> -shift)
+    };
     for (i, step) in ATAN.iter().enumerate() {
         let (dx, dy) = (y >> i, x >> i);
         if y > 0 {

@@ -94,6 +94,7 @@ pub mod end_velocity;
 pub mod foot_solve;
 #[doc(hidden)]
 pub mod gait;
+pub mod leg;
 #[doc(hidden)]
 pub mod limits;
 #[doc(hidden)]
