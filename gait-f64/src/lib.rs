@@ -73,7 +73,7 @@ pub use pendulum::ComState;
 pub use plan::{plan_cycle, CycleKind, CycleStart, Plan, Pose};
 pub use swing::Foot;
 pub use vec2::Vec2;
-pub use walker::{Phase, Sample, Support, Tick, WalkError, Walker};
+pub use walker::{Events, Phase, Sample, Side, Support, Tick, WalkError, Walker};
 
 #[cfg(test)]
 mod tests;

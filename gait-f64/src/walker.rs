@@ -13,7 +13,7 @@ use crate::swing::{self, Foot};
 use crate::vec2::Vec2;
 use crate::yaw;
 use gait_types::{Activity, Mode};
-pub use gait_types::{Phase, Support, WalkError};
+pub use gait_types::{Events, Phase, Side, Support, WalkError};
 
 /// Everything the robot needs at one control tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,6 +36,8 @@ pub struct Sample {
     pub left: Foot,
     /// Right foot.
     pub right: Foot,
+    /// Which foot lifts or lands at this tick, and whether it planned.
+    pub events: Events,
 }
 
 impl Sample {
@@ -90,6 +92,8 @@ pub struct Walker<'g> {
     next: Plan,
     previous_right: Pose,
     target: Command,
+    /// The support at the last tick, for the events of the next.
+    support: Support,
 }
 
 impl<'g> Walker<'g> {
@@ -157,6 +161,7 @@ impl<'g> Walker<'g> {
             next: idle,
             previous_right: right,
             target: Command::ZERO,
+            support: Support::Double,
         }
     }
 
@@ -259,7 +264,8 @@ impl<'g> Walker<'g> {
             self.next = plan_cycle(self.gait, &from, self.target, self.activity.stopping());
             self.next
         });
-        let sample = self.sample();
+        let sample = self.sample(plan.is_some());
+        self.support = sample.support;
         self.advance();
         Tick { sample, plan }
     }
@@ -306,12 +312,16 @@ impl<'g> Walker<'g> {
         }
     }
 
-    fn sample(&self) -> Sample {
-        match self.activity.mode() {
+    /// The sample at the clock, with its events: the support's change
+    /// since the tick before, and whether this tick `planned`.
+    fn sample(&self, planned: bool) -> Sample {
+        let mut s = match self.activity.mode() {
             Mode::Standing => self.standing_sample(),
             Mode::Starting => self.start_sample(),
             Mode::Cycling => self.cycle_sample(),
-        }
+        };
+        s.events = Events::between(self.support, s.support, planned);
+        s
     }
 
     fn standing_sample(&self) -> Sample {
@@ -319,6 +329,7 @@ impl<'g> Walker<'g> {
         let foot = Foot::ground;
         Sample {
             tick: self.tick,
+            events: Events::default(),
             phase: self.phase(),
             support: Support::Double,
             com: ComState::new(s.com, Vec2::ZERO),
@@ -381,6 +392,7 @@ impl<'g> Walker<'g> {
         };
         Sample {
             tick: self.tick,
+            events: Events::default(),
             phase: self.phase(),
             support,
             com,
@@ -421,6 +433,7 @@ impl<'g> Walker<'g> {
         let fraction = f64::from(self.step) / f64::from(g.ticks_per_cycle());
         Sample {
             tick: self.tick,
+            events: Events::default(),
             phase: self.phase(),
             support,
             com,

@@ -13,7 +13,7 @@ use crate::vec2::{Unit, Vec2};
 use crate::{start, yaw, zmp};
 use fixed::types::I16F16;
 use gait_types::{Activity, Mode};
-pub use gait_types::{Phase, Support, WalkError};
+pub use gait_types::{Events, Phase, Side, Support, WalkError};
 
 /// Everything the robot needs at one control tick.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -36,6 +36,8 @@ pub struct Sample {
     pub left: Foot,
     /// Right foot.
     pub right: Foot,
+    /// Which foot lifts or lands at this tick, and whether it planned.
+    pub events: Events,
 }
 
 impl Sample {
@@ -145,6 +147,8 @@ pub struct Walker<'g> {
     end: ComState,
     previous_right: Pose,
     target: Command,
+    /// The support at the last tick, for the events of the next.
+    support: Support,
 }
 
 impl<'g> Walker<'g> {
@@ -204,6 +208,7 @@ impl<'g> Walker<'g> {
             end: idle.start,
             previous_right: right,
             target: Command::ZERO,
+            support: Support::Double,
         }
     }
 
@@ -325,17 +330,19 @@ impl<'g> Walker<'g> {
             Some(from) => {
                 let plan = self.plan_next(&from);
                 let tick = Tick {
-                    sample: self.sample(),
+                    sample: self.sample(true),
                     plan: Some(plan),
                 };
+                self.support = tick.sample.support;
                 self.advance();
                 tick
             }
             None => {
                 let tick = Tick {
-                    sample: self.sample(),
+                    sample: self.sample(false),
                     plan: None,
                 };
+                self.support = tick.sample.support;
                 self.advance();
                 tick
             }
@@ -405,18 +412,23 @@ impl<'g> Walker<'g> {
         }
     }
 
-    fn sample(&self) -> Sample {
-        match self.activity.mode() {
+    /// The sample at the clock, with its events: the support's change
+    /// since the tick before, and whether this tick `planned`.
+    fn sample(&self, planned: bool) -> Sample {
+        let mut s = match self.activity.mode() {
             Mode::Standing => self.standing_sample(),
             Mode::Starting => self.start_sample(),
             Mode::Cycling => self.cycle_sample(),
-        }
+        };
+        s.events = Events::between(self.support, s.support, planned);
+        s
     }
 
     fn standing_sample(&self) -> Sample {
         let s = &self.stance;
         Sample {
             tick: self.tick,
+            events: Events::default(),
             phase: self.phase(),
             support: Support::Double,
             com: ComState::new(s.com, Vec2::ZERO),
@@ -472,6 +484,7 @@ impl<'g> Walker<'g> {
         };
         Sample {
             tick: self.tick,
+            events: Events::default(),
             phase: self.phase(),
             support,
             com: ComState::new(
@@ -502,6 +515,7 @@ impl<'g> Walker<'g> {
         // poses through temporaries cost a memcpy call each.
         let mut s = Sample {
             tick: self.tick,
+            events: Events::default(),
             phase: self.phase(),
             support: if first_half {
                 Support::Left

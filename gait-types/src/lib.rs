@@ -30,7 +30,7 @@ pub use config::{
 };
 pub use lcg::Lcg;
 pub use limits::{Limits, REACH_MARGIN, WALKABLE_SLACK};
-pub use walk::{Activity, Axis, CycleKind, Mode, Phase, Support, WalkError};
+pub use walk::{Activity, Axis, CycleKind, Events, Mode, Phase, Side, Support, WalkError};
 
 /// One unit of the grid, as a power of two: values are multiples of
 /// 2^-`GRID_BITS` (15.3 µm, 15.3 µs, 15.3 µrad/s).

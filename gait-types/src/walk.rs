@@ -69,6 +69,75 @@ impl Support {
     }
 }
 
+impl Support {
+    /// Whether the left foot carries the robot.
+    pub const fn left(self) -> bool {
+        matches!(self, Support::Left | Support::Double)
+    }
+
+    /// Whether the right foot carries the robot.
+    pub const fn right(self) -> bool {
+        matches!(self, Support::Right | Support::Double)
+    }
+}
+
+/// A foot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// The left foot.
+    Left,
+    /// The right foot.
+    Right,
+}
+
+/// What happens at a tick for a firmware to act on: which foot leaves the
+/// ground, which one comes down on it, and whether the tick made a plan.
+/// A foot lifts at the first tick it no longer carries the robot and
+/// lands at the first tick it carries it again, so between its landing
+/// and its next lift it stands still on the ground. While walking the
+/// two happen at the same tick: the swing foot lands as the stance foot
+/// lifts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Events {
+    /// The foot that lifts at this tick.
+    pub lifted: Option<Side>,
+    /// The foot that lands at this tick.
+    pub landed: Option<Side>,
+    /// Whether this tick made the plan of a cycle.
+    pub planned: bool,
+}
+
+impl Events {
+    /// The events from the support of the tick before to this tick's.
+    ///
+    /// ```
+    /// use gait_types::{Events, Side, Support};
+    /// let e = Events::between(Support::Left, Support::Right, false);
+    /// assert_eq!((e.lifted, e.landed), (Some(Side::Left), Some(Side::Right)));
+    /// assert_eq!(Events::between(Support::Double, Support::Double, true).lifted, None);
+    /// ```
+    pub const fn between(before: Support, now: Support, planned: bool) -> Events {
+        let (l0, l1, r0, r1) = (before.left(), now.left(), before.right(), now.right());
+        Events {
+            lifted: one_of(l0 && !l1, r0 && !r1),
+            landed: one_of(!l0 && l1, !r0 && r1),
+            planned,
+        }
+    }
+}
+
+/// The left foot if `left`, else the right if `right`. (The feet never
+/// lift or land together: one of the two always carries the robot.)
+const fn one_of(left: bool, right: bool) -> Option<Side> {
+    if left {
+        Some(Side::Left)
+    } else if right {
+        Some(Side::Right)
+    } else {
+        None
+    }
+}
+
 /// What a cycle does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CycleKind {

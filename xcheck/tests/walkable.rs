@@ -8,6 +8,10 @@
 //! and on every example scenario. `GAIT_PROPTEST_CASES` cases (default 48)
 //! of each property.
 //!
+//! The step events of every tick follow the feet (`events_off_the_feet`),
+//! in both engines (the cross-check compares their supports, from which
+//! the events follow).
+//!
 //! Walkable: the point-mass ZMP at least `zmp_margin` inside the stance
 //! foot (in double support, the hull of both feet), and the two footprints
 //! at least `min_foot_gap` apart at every tick, both down or one swinging;
@@ -59,6 +63,53 @@ fn broken(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option<String> {
     run.iter().find_map(|s| walkable::broken(s, c))
 }
 
+/// The first tick at which `run`'s step events disagree with its feet:
+/// a foot lifts only from the ground and lands only from the air; from
+/// the tick it lands to the tick before it lifts it stands still with its
+/// sole at height 0; and a swing of two ticks or more, with a step height,
+/// leaves the ground. (The first tick's feet stand.)
+fn events_off_the_feet(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option<String> {
+    use gait_f64::Side;
+    let foot = |s: &gait_f64::Sample, side: Side| match side {
+        Side::Left => s.left,
+        Side::Right => s.right,
+    };
+    for side in [Side::Left, Side::Right] {
+        // (down since, tick it lifted and whether it rose since)
+        let mut down: Option<usize> = Some(0);
+        let mut up: Option<(usize, bool)> = None;
+        for (k, s) in run.iter().enumerate() {
+            let e = s.events;
+            if e.lifted == Some(side) {
+                if down.is_none() {
+                    return Some(format!("tick {}: {side:?} lifts in the air", s.tick));
+                }
+                (down, up) = (None, Some((k, false)));
+            }
+            if e.landed == Some(side) {
+                let Some((lift, rose)) = up else {
+                    return Some(format!("tick {}: {side:?} lands on the ground", s.tick));
+                };
+                if k - lift >= 2 && c.step_height > 0.0 && !rose {
+                    return Some(format!("tick {}: {side:?} swung without rising", s.tick));
+                }
+                (down, up) = (Some(k), None);
+            }
+            match (down, &mut up) {
+                (Some(since), _) => {
+                    let (f, then) = (foot(s, side), foot(&run[since], side));
+                    if f.z != 0.0 || f.position != then.position {
+                        return Some(format!("tick {}: {side:?} moves while down", s.tick));
+                    }
+                }
+                (None, Some((_, rose))) => *rose |= foot(s, side).z > 0.0,
+                (None, None) => {}
+            }
+        }
+    }
+    None
+}
+
 fn check(case: &Case) -> Result<(), TestCaseError> {
     let pair = Pair::of(case).unwrap();
     let c = *pair.reference.config();
@@ -68,6 +119,11 @@ fn check(case: &Case) -> Result<(), TestCaseError> {
     }
     if let Some(b) = broken(&x, &c) {
         prop_assert!(false, "fixed: {b} in {}", case.describe());
+    }
+    for (engine, run) in [("f64", &r), ("fixed", &x)] {
+        if let Some(b) = events_off_the_feet(run, &c) {
+            prop_assert!(false, "{engine}: {b} in {}", case.describe());
+        }
     }
     Ok(())
 }

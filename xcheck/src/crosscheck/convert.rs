@@ -105,6 +105,7 @@ pub fn sample(s: x::Sample) -> r::Sample {
         zmp_point_mass: vec2(s.zmp_point_mass),
         left: foot(s.left),
         right: foot(s.right),
+        events: s.events,
     }
 }
 
