@@ -264,8 +264,8 @@ impl<'g> Walker<'g> {
             self.next = plan_cycle(self.gait, &from, self.target, self.activity.stopping());
             self.next
         });
-        let sample = self.sample(plan.is_some());
-        self.support = sample.support;
+        let events = self.step_events(plan.is_some());
+        let sample = self.sample(events);
         self.advance();
         Tick { sample, plan }
     }
@@ -312,26 +312,60 @@ impl<'g> Walker<'g> {
         }
     }
 
-    /// The sample at the clock, with its events: the support's change
-    /// since the tick before, and whether this tick `planned`.
-    fn sample(&self, planned: bool) -> Sample {
-        let mut s = match self.activity.mode() {
-            Mode::Standing => self.standing_sample(),
-            Mode::Starting => self.start_sample(),
-            Mode::Cycling => self.cycle_sample(),
-        };
-        s.events = Events::between(self.support, s.support, planned);
-        s
+    /// Which feet carry the robot at the clock: the one place the samples
+    /// take their support from (through `self.support`, set from it before
+    /// each sample is built). Standing, both; starting, both until the
+    /// left foot lifts; walking, the left stance for the first half and
+    /// the right for the second; a stop's backward start, the right until
+    /// the left foot lands (a quarter cycle), then both.
+    fn support_now(&self) -> Support {
+        let g = self.gait;
+        let n = g.ticks_per_step();
+        match self.activity.mode() {
+            Mode::Standing => Support::Double,
+            Mode::Starting => match g.start().swing_phase(self.step, n) {
+                Some(_) => Support::Right,
+                None => Support::Double,
+            },
+            Mode::Cycling => {
+                let stopping = self.current.final_left.is_some() && self.step >= n;
+                if stopping && g.start().stop_swing_phase(self.step - n, n).is_none() {
+                    Support::Double
+                } else if stopping || self.step >= n {
+                    Support::Right
+                } else {
+                    Support::Left
+                }
+            }
+        }
     }
 
-    fn standing_sample(&self) -> Sample {
+    /// This tick's events (the support's change since the tick before,
+    /// and whether it `planned`), keeping its support for the next.
+    fn step_events(&mut self, planned: bool) -> Events {
+        let now = self.support_now();
+        let events = Events::between(self.support, now, planned);
+        self.support = now;
+        events
+    }
+
+    /// The sample at the clock, with this tick's `events`.
+    fn sample(&self, events: Events) -> Sample {
+        match self.activity.mode() {
+            Mode::Standing => self.standing_sample(events),
+            Mode::Starting => self.start_sample(events),
+            Mode::Cycling => self.cycle_sample(events),
+        }
+    }
+
+    fn standing_sample(&self, events: Events) -> Sample {
         let s = &self.stance;
         let foot = Foot::ground;
         Sample {
             tick: self.tick,
-            events: Events::default(),
+            events,
             phase: self.phase(),
-            support: Support::Double,
+            support: self.support,
             com: ComState::new(s.com, Vec2::ZERO),
             yaw: s.right.yaw,
             zmp: s.com,
@@ -341,14 +375,14 @@ impl<'g> Walker<'g> {
         }
     }
 
-    fn start_sample(&self) -> Sample {
+    fn start_sample(&self, events: Events) -> Sample {
         let g = self.gait;
         let t = f64::from(self.step) * g.tick();
         let (y, v, acc) = g.start().lateral(t);
         let across = Vec2::left_of(self.stance.right.yaw);
         let com = ComState::new(self.stance.com + across * y, across * v);
         let accel = across * acc;
-        let mut sample = self.standing_sample();
+        let mut sample = self.standing_sample(events);
         sample.phase = self.phase();
         sample.com = com;
         sample.zmp = crate::zmp::zmp(com.position, accel, g.omega());
@@ -360,8 +394,8 @@ impl<'g> Walker<'g> {
                 s,
                 crate::start::swing_height(g.config().step_height),
             );
-            sample.support = Support::Right;
         }
+        sample.support = self.support;
         sample
     }
 
@@ -369,7 +403,7 @@ impl<'g> Walker<'g> {
     /// from its end, velocities negated, about the midpoint of the right
     /// stance and the final left foot; the left foot swings to the final
     /// foot over the first quarter cycle and then stands.
-    fn stop_sample(&self, i: u16, final_left: &Pose) -> Sample {
+    fn stop_sample(&self, i: u16, final_left: &Pose, events: Events) -> Sample {
         let g = self.gait;
         let p = &self.current;
         let t = g.config().cycle_time - f64::from(i) * g.tick();
@@ -378,21 +412,19 @@ impl<'g> Walker<'g> {
         let middle = p.end.position;
         let com = ComState::new(middle + across * y, across * -v);
         let accel = across * acc;
-        let (left, support) = match g.start().stop_swing_phase(i, g.ticks_per_step()) {
-            Some(s) => (
-                swing::foot(
-                    &p.left,
-                    final_left,
-                    s,
-                    crate::start::swing_height(g.config().step_height),
-                ),
-                Support::Right,
+        let left = match g.start().stop_swing_phase(i, g.ticks_per_step()) {
+            Some(s) => swing::foot(
+                &p.left,
+                final_left,
+                s,
+                crate::start::swing_height(g.config().step_height),
             ),
-            None => (Foot::ground(final_left), Support::Double),
+            None => Foot::ground(final_left),
         };
+        let support = self.support;
         Sample {
             tick: self.tick,
-            events: Events::default(),
+            events,
             phase: self.phase(),
             support,
             com,
@@ -404,36 +436,31 @@ impl<'g> Walker<'g> {
         }
     }
 
-    fn cycle_sample(&self) -> Sample {
+    fn cycle_sample(&self, events: Events) -> Sample {
         let g = self.gait;
         let n = g.ticks_per_step();
         let p = &self.current;
         if let (Some(last), true) = (&p.final_left, self.step >= n) {
-            return self.stop_sample(self.step - n, last);
+            return self.stop_sample(self.step - n, last, events);
         }
         let first_half = self.step < n;
         let i = if first_half { self.step } else { self.step - n };
         let s = f64::from(i) / f64::from(n);
         let t = f64::from(i) * g.tick();
         let h = g.config().step_height;
-        let (stance, base, left, right, support) = if first_half {
+        let (stance, base, left, right) = if first_half {
             let swing = swing::foot(&self.previous_right, &p.right, s, h);
-            (p.left, p.start, Foot::ground(&p.left), swing, Support::Left)
+            (p.left, p.start, Foot::ground(&p.left), swing)
         } else {
             let swing = swing::foot(&p.left, &self.next.left, s, h);
-            (
-                p.right,
-                p.mid,
-                swing,
-                Foot::ground(&p.right),
-                Support::Right,
-            )
+            (p.right, p.mid, swing, Foot::ground(&p.right))
         };
+        let support = self.support;
         let com = propagate(base, stance.position, g.omega(), t);
         let fraction = f64::from(self.step) / f64::from(g.ticks_per_cycle());
         Sample {
             tick: self.tick,
-            events: Events::default(),
+            events,
             phase: self.phase(),
             support,
             com,

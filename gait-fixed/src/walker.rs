@@ -329,20 +329,20 @@ impl<'g> Walker<'g> {
         match self.planning_input() {
             Some(from) => {
                 let plan = self.plan_next(&from);
+                let events = self.step_events(true);
                 let tick = Tick {
-                    sample: self.sample(true),
+                    sample: self.sample(events),
                     plan: Some(plan),
                 };
-                self.support = tick.sample.support;
                 self.advance();
                 tick
             }
             None => {
+                let events = self.step_events(false);
                 let tick = Tick {
-                    sample: self.sample(false),
+                    sample: self.sample(events),
                     plan: None,
                 };
-                self.support = tick.sample.support;
                 self.advance();
                 tick
             }
@@ -412,25 +412,58 @@ impl<'g> Walker<'g> {
         }
     }
 
-    /// The sample at the clock, with its events: the support's change
-    /// since the tick before, and whether this tick `planned`.
-    fn sample(&self, planned: bool) -> Sample {
-        let mut s = match self.activity.mode() {
-            Mode::Standing => self.standing_sample(),
-            Mode::Starting => self.start_sample(),
-            Mode::Cycling => self.cycle_sample(),
-        };
-        s.events = Events::between(self.support, s.support, planned);
-        s
+    /// Which feet carry the robot at the clock: the one place the samples
+    /// take their support from (through `self.support`, set from it before
+    /// each sample is built). Standing, both; starting, both until the
+    /// left foot lifts; walking, the left stance for the first half and
+    /// the right for the second; a stop's backward start, the right until
+    /// the left foot lands (a quarter cycle), then both.
+    fn support_now(&self) -> Support {
+        let n = self.gait.ticks_per_step;
+        match self.activity.mode() {
+            Mode::Standing => Support::Double,
+            Mode::Starting if self.step >= self.gait.start_lift => Support::Right,
+            Mode::Starting => Support::Double,
+            Mode::Cycling => {
+                let stopping = self.current().final_left.is_some() && self.step >= n;
+                if stopping && 2 * (self.step - n) >= n {
+                    Support::Double
+                } else if stopping || self.step >= n {
+                    Support::Right
+                } else {
+                    Support::Left
+                }
+            }
+        }
     }
 
-    fn standing_sample(&self) -> Sample {
+    /// This tick's events (the support's change since the tick before,
+    /// and whether it `planned`), keeping its support for the next. Made
+    /// before the sample, which is built in place with them: changing a
+    /// built sample costs a copy of it on every chip.
+    fn step_events(&mut self, planned: bool) -> Events {
+        let now = self.support_now();
+        let events = Events::between(self.support, now, planned);
+        self.support = now;
+        events
+    }
+
+    /// The sample at the clock, with this tick's `events`.
+    fn sample(&self, events: Events) -> Sample {
+        match self.activity.mode() {
+            Mode::Standing => self.standing_sample(events),
+            Mode::Starting => self.start_sample(events),
+            Mode::Cycling => self.cycle_sample(events),
+        }
+    }
+
+    fn standing_sample(&self, events: Events) -> Sample {
         let s = &self.stance;
         Sample {
             tick: self.tick,
-            events: Events::default(),
+            events,
             phase: self.phase(),
-            support: Support::Double,
+            support: self.support,
             com: ComState::new(s.com, Vec2::ZERO),
             yaw: s.right.yaw,
             zmp: s.com,
@@ -440,12 +473,12 @@ impl<'g> Walker<'g> {
         }
     }
 
-    fn start_sample(&self) -> Sample {
+    fn start_sample(&self, events: Events) -> Sample {
         let g = self.gait;
         let lat = start::lateral(g, self.step);
         let across = self.across;
         let com = self.stance.com;
-        let mut sample = self.standing_sample();
+        let mut sample = self.standing_sample(events);
         sample.com = ComState::new(
             com + Vec2::of_unit(across, lat.offset),
             Vec2::of_unit(across, lat.velocity),
@@ -454,8 +487,8 @@ impl<'g> Walker<'g> {
         sample.zmp_point_mass = com + Vec2::of_unit(across, lat.zmp_point_mass);
         if let Some((b, z)) = start::left_swing(g, self.step) {
             sample.left = swing::foot(&self.stance.left, &self.next().left, b, z);
-            sample.support = Support::Right;
         }
+        sample.support = self.support;
         sample
     }
 
@@ -464,7 +497,7 @@ impl<'g> Walker<'g> {
     /// about the COM's rest point (`Walker::end`), across the right
     /// stance; the left foot swings to `last` over the first quarter cycle
     /// (swing table index 2i) and then stands.
-    fn stop_sample(&self, i: u16, last: &Pose) -> Sample {
+    fn stop_sample(&self, i: u16, last: &Pose, events: Events) -> Sample {
         let g = self.gait;
         let n = g.ticks_per_step;
         let p = self.current();
@@ -472,19 +505,20 @@ impl<'g> Walker<'g> {
         let across = self.across;
         let middle = self.end.position;
         let k = 2 * i;
-        let (left, support) = if k < n {
+        let left = if k < n {
             let k = usize::from(k);
             let (b, z) = (
                 read(&g.tables.blend, k),
                 start::swing_height(read(&g.tables.height, k)),
             );
-            (swing::foot(&p.left, last, b, z), Support::Right)
+            swing::foot(&p.left, last, b, z)
         } else {
-            (Foot::ground(last), Support::Double)
+            Foot::ground(last)
         };
+        let support = self.support;
         Sample {
             tick: self.tick,
-            events: Events::default(),
+            events,
             phase: self.phase(),
             support,
             com: ComState::new(
@@ -499,12 +533,12 @@ impl<'g> Walker<'g> {
         }
     }
 
-    fn cycle_sample(&self) -> Sample {
+    fn cycle_sample(&self, events: Events) -> Sample {
         let g = self.gait;
         let n = g.ticks_per_step;
         let p = self.current();
         if let (Some(last), true) = (&p.final_left, self.step >= n) {
-            return self.stop_sample(self.step - n, last);
+            return self.stop_sample(self.step - n, last, events);
         }
         let first_half = self.step < n;
         let i = usize::from(if first_half { self.step } else { self.step - n });
@@ -513,15 +547,12 @@ impl<'g> Walker<'g> {
         let stance = if first_half { &p.left } else { &p.right };
         // Built in place, field by field: on AVR, moving whole feet and
         // poses through temporaries cost a memcpy call each.
+        let support = self.support;
         let mut s = Sample {
             tick: self.tick,
-            events: Events::default(),
+            events,
             phase: self.phase(),
-            support: if first_half {
-                Support::Left
-            } else {
-                Support::Right
-            },
+            support,
             com,
             yaw: yaw::com(p.yaw_start, p.turn, self.step, g.tick_fraction),
             zmp: stance.position,
