@@ -113,31 +113,30 @@ impl Rot {
         ])
     }
 
+    /// `v` turned: each component's exact sum of products (Q18.46),
+    /// shifted down by `shift` bits, rounded to nearest.
+    fn turned(&self, v: Vec3, shift: u32) -> [i64; 3] {
+        self.0.map(|r| {
+            let mut acc = 1i64 << (shift - 1);
+            acc = mac(acc, r[0], v.x.to_bits());
+            acc = mac(acc, r[1], v.y.to_bits());
+            acc = mac(acc, r[2], v.z.to_bits());
+            acc >> shift
+        })
+    }
+
     /// `v` turned, each component rounded once to Q8.24 (bits of
     /// 2^-24 m; |v| below 64 m keeps the exact sums below 2^52).
     fn apply_fine(&self, v: Vec3) -> [i64; 3] {
-        let a = &self.0;
-        let row = |r: &[i32; 3]| {
-            let mut acc = 1i64 << 21;
-            acc = mac(acc, r[0], v.x.to_bits());
-            acc = mac(acc, r[1], v.y.to_bits());
-            acc = mac(acc, r[2], v.z.to_bits());
-            acc >> 22
-        };
-        [row(&a[0]), row(&a[1]), row(&a[2])]
+        self.turned(v, 22)
     }
 
-    /// `v` turned, each component rounded once.
+    /// `v` turned, each component rounded once. For a `v` whose length
+    /// fits the Q16.16 range (below 32,768 m; a turned component can be
+    /// as long as the vector), so that the cast keeps every bit.
     pub fn apply(&self, v: Vec3) -> Vec3 {
-        let a = &self.0;
-        let row = |r: &[i32; 3]| {
-            let mut acc = 1i64 << 29;
-            acc = mac(acc, r[0], v.x.to_bits());
-            acc = mac(acc, r[1], v.y.to_bits());
-            acc = mac(acc, r[2], v.z.to_bits());
-            I16F16::from_bits(shr30(acc))
-        };
-        Vec3::new(row(&a[0]), row(&a[1]), row(&a[2]))
+        let [x, y, z] = self.turned(v, 30).map(|c| I16F16::from_bits(c as i32));
+        Vec3::new(x, y, z)
     }
 }
 
