@@ -285,7 +285,7 @@ mod tests {
     fn a_crouch_bends_the_knee_positive_and_the_signs_follow_the_right_hand() {
         // The ankle 2 cm below a hip 18 cm above it, the foot flat: the
         // knee bends forward (positive), hip and ankle pitch negative.
-        let hip = Vec3::ZERO_FOR_TESTS;
+        let hip = Vec3::default();
         let s = LEG.inverse(hip, Vec3::new(0.0, 0.0, -0.18), &Rot::z(0.0));
         let j = s.joints;
         assert!(
@@ -312,7 +312,7 @@ mod tests {
 
     #[test]
     fn beyond_reach_is_reported_and_the_leg_points_at_it() {
-        let hip = Vec3::ZERO_FOR_TESTS;
+        let hip = Vec3::default();
         let target = Vec3::new(0.02, 0.01, -0.3);
         let s = LEG.inverse(hip, target, &Rot::z(0.1));
         assert!(s.beyond_reach && s.joints.knee == 0.0);
@@ -362,9 +362,5 @@ mod tests {
             prop_assert!(back.sub(sole.add(Vec3::new(0.0, 0.0, LEG.ankle_height))).norm() < 1e-12);
             prop_assert!(close(&body.then(&turn), &Rot::z(fyaw)) < 1e-12);
         }
-    }
-
-    impl Vec3 {
-        const ZERO_FOR_TESTS: Vec3 = Vec3::new(0.0, 0.0, 0.0);
     }
 }

@@ -145,11 +145,12 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64, clamp: boo
 /// 2. for a stop, a walking cycle with the command at zero instead (the
 ///    stop waits a cycle);
 /// 3. the previous cycle's command with as much of the change to the
-///    wanted one as keeps every margin walkable, in 256ths: between two
-///    commands of the same turn the margins are linear in the command, so
-///    the fraction follows from the margins of the previous command's
-///    plans and the wanted one's; a change of turn bends them a
-///    little, so the plans it gives are checked;
+///    wanted one as keeps every margin walkable, the largest of the shares
+///    1, 1/2, 1/4, ... 1/65536: between two commands of the same turn the
+///    margins are linear in the command, so the share follows from the
+///    margins of the previous command's plans and the wanted one's
+///    ([`walkability::fraction`]); a change of turn bends them a little,
+///    so the plans it gives are checked;
 /// 4. the changes of the wanted command that slow a component down, the
 ///    other components held: a change that is not walkable in one
 ///    component (a side step while turning) does not hold up slowing down
@@ -161,8 +162,8 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64, clamp: boo
 /// from the state the plans predict, and validation keeps stepping in
 /// place walkable), the closer of 1 and 5 to walkable is walked, flagged
 /// `UNWALKABLE`, planned again with the foot-gap clamp. Each step plans
-/// three cycles: at most fifteen plans (five candidates; the fallback
-/// follows three, and plans once more) (the fixed engine's cycles:
+/// three cycles: at most fifteen plans, five candidates (the fallback
+/// follows three, and plans once more; the fixed engine's cycles:
 /// `cargo xcheck report --targets`). The
 /// limits that acted say which way was taken (`WALKABILITY` from 2 on). A
 /// stopping walker first brings the command to zero at the change limits;

@@ -202,9 +202,9 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
 }
 
 /// The steady walk of `command` (within the speed limits): its plan,
-/// starting at the origin at yaw 0, the cycle before it, and the plan's
-/// margins (see the module docs).
-pub fn steady(gait: &Gait, command: Command) -> (CycleStart, Plan, Margins) {
+/// starting at the origin at yaw 0, and the plan's margins (see the
+/// module docs).
+pub fn steady(gait: &Gait, command: Command) -> (Plan, Margins) {
     let state = ComState::new(Vec2::ZERO, end_velocity::world(gait, command, 0.0));
     // Stances far to the right first, which no clamp moves towards, to
     // find the steady stances; then the plan from the stances before it.
@@ -230,14 +230,13 @@ pub fn steady(gait: &Gait, command: Command) -> (CycleStart, Plan, Margins) {
     from.right = back(&first.right);
     let plan = crate::plan::plan_command(gait, &from, command, false, false, none);
     let m = margins(gait, &from, &plan);
-    (from, plan, m)
+    (plan, m)
 }
 
-/// The smallest margin of the change from the steady walk of `held` to
-/// `wanted`: of the cycle that takes it and of the two after ([`pair`]),
-/// as the planner checks a new command.
-pub fn change(gait: &Gait, held: Command, wanted: Command) -> f64 {
-    let (_, base, _) = steady(gait, held);
+/// The smallest margin of the change from the steady walk whose plan is
+/// `base` ([`steady`]) to `wanted`: of the cycle that takes it and of the
+/// two after ([`pair`]), as the planner checks a new command.
+pub fn change(gait: &Gait, base: &Plan, wanted: Command) -> f64 {
     let from = base.successor();
     let plan = crate::plan::plan_command(gait, &from, wanted, false, false, crate::Limits::NONE);
     pair(gait, &from, &plan).least()
@@ -276,15 +275,17 @@ pub fn unreachable_limit(gait: &Gait) -> Option<Field> {
         (Field::MaxTurn, Command::new(0.0, 0.0, 1.0), c.max_turn),
     ];
     let keep = reach_margin();
-    let in_place = steady(gait, Command::ZERO).2.least() < keep;
+    let (in_place, rest) = steady(gait, Command::ZERO);
+    let rest = rest.least() < keep;
     let grid = 1.0 / 65536.0;
     axes.into_iter().find_map(|(field, unit, limit)| {
         let at = |v: f64| Command::new(unit.forward * v, unit.side * v, unit.turn * v);
         let fails = |s: f64| {
-            change(gait, Command::ZERO, at(s * grid)) < keep
-                || change(gait, at(s * (limit - grid)), at(s * limit)) < keep
+            let below = steady(gait, at(s * (limit - grid))).0;
+            change(gait, &in_place, at(s * grid)) < keep
+                || change(gait, &below, at(s * limit)) < keep
         };
-        (limit != 0.0 && (in_place || fails(1.0) || fails(-1.0))).then_some(field)
+        (limit != 0.0 && (rest || fails(1.0) || fails(-1.0))).then_some(field)
     })
 }
 

@@ -1,21 +1,21 @@
-//! Square root, arctangent and arccosine in integers, for the leg's
-//! inverse kinematics.
+//! Square root, arctangent, arccosine and arcsine in integers, for the
+//! leg's inverse kinematics.
 //!
 //! - [`sqrt`]: the integer square root of the Q16.16 bits shifted up by
 //!   16, digit by digit (no division), rounded to nearest: exact to 1/2
 //!   LSB.
-//! - [`atan2`]: CORDIC vectoring. Both coordinates are shifted up until
-//!   the larger has its top bit at 2^60 (a shift does not change the
-//!   angle), turned into the right half plane by a half turn, then turned
-//!   towards the x axis by +/- atan(2^-i), i = 0..31, summing those angles
-//!   in binary units (a table of 32, computed at compile time from the
-//!   series in Q2.60), in units of 2^-64 turn, rounded to 2^-32 at the
-//!   end. Error: at most one unit of 2^-32 turn (1.5e-9 rad; 0.78 seen)
-//!   against the host's atan2 around the circle (`gait-fixed/tests/arc.rs`).
+//! - [`atan2`]: CORDIC vectoring. Both coordinates are shifted until the
+//!   larger has its top bit at 2^60 (a shift does not change the angle),
+//!   turned into the right half plane by a half turn, then turned towards
+//!   the x axis by +/- atan(2^-i), i = 0..31, summing those angles in
+//!   units of 2^-64 turn (a table of 32, computed at compile time from the
+//!   series in Q2.60) and rounding the sum to a binary angle at the end.
+//!   Error: at most one unit of 2^-32 turn (1.5e-9 rad) against the
+//!   host's atan2 around the circle (`gait-fixed/tests/arc.rs`).
 //! - [`acos`] and [`asin`]: atan2 of sqrt((1 - c)(1 + c)) and c, the root
 //!   taken in Q1.31 of the exact Q32.32 product, so the angle keeps its
 //!   precision near 0 and pi, where 1 - c^2 in Q16.16 would lose it
-//!   (within a unit too; 0.83 seen).
+//!   (within a unit too).
 //!
 //! Overflow: sqrt works in u64 on values below 2^62; atan2's coordinates
 //! stay below 2^61 in i64 (the CORDIC gain is 1.65 < 2).

@@ -48,12 +48,18 @@ const fn walk_row(omega: W, ch: W, sh: W) -> Option<(W, W)> {
 
 /// The foot-solve constants (2.3.5)-(2.3.14) in the local frame, see
 /// [`crate::foot_solve`].
-const fn foot_constants(omega: W, ch: W, sh: W, lateral_speed: W) -> Option<FootConstants> {
+/// `(m11, m12)` is [`walk_row`]'s.
+const fn foot_constants(
+    omega: W,
+    ch: W,
+    sh: W,
+    (m11, m12): (W, W),
+    lateral_speed: W,
+) -> Option<FootConstants> {
     let one = W::ONE;
     let two = W::int(2);
     let k1 = q!(q!(ch.mul(ch)).add(q!(sh.mul(sh))));
     let k2 = q!(q!(q!(two.mul(ch)).mul(sh)).div(omega));
-    let (m11, m12) = q!(walk_row(omega, ch, sh));
     let free_m = q!(q!(m11.mul(k2)).add(q!(m12.mul(k1)))).neg();
     let ws = q!(omega.mul(sh));
     let e = q!(ch.add(sh));
@@ -285,7 +291,8 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         CycleTime
     );
     let lateral_speed = t!(ls.div(t!(W::int(2).mul(sh), CycleTime)), CycleTime);
-    let feet = t!(foot_constants(omega, ch, sh, lateral_speed), CycleTime);
+    let row = t!(walk_row(omega, ch, sh), CycleTime);
+    let feet = t!(foot_constants(omega, ch, sh, row, lateral_speed), CycleTime);
 
     let mut tables = Tables {
         cosh: ZERO_TABLE,
@@ -349,7 +356,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         .half()),
         FootWidth
     );
-    let (m11, m12) = t!(walk_row(omega, ch, sh), CycleTime);
+    let (m11, m12) = row;
     let pendulum = steady::Pendulum {
         omega,
         ch,

@@ -43,8 +43,9 @@ pub fn lateral(g: &Gait, j: u16) -> Lateral {
 }
 
 /// The left foot's (blend, height) at start tick `j`, or `None` before it
-/// lifts at 3T/4; the height a quarter of a walking step's. Its phase (t - 3T/4)/(T/4) = (2j - 3n)/n is on the step
-/// grid of the swing tables.
+/// lifts at 3T/4; the height a quarter of a walking step's. Its phase
+/// (t - 3T/4)/(T/4) = (2j - 3n)/n is on the step grid of the swing
+/// tables.
 pub fn left_swing(g: &Gait, j: u16) -> Option<(I16F16, I16F16)> {
     let n = g.ticks_per_step;
     if j < g.start_lift {

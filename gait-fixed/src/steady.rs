@@ -353,18 +353,18 @@ const fn steady(p: &Pendulum, t: &Terms, c: &Config, speeds: Speeds) -> Option<C
     plan(p, t, c, &from, speeds)
 }
 
-/// The smallest margin of the change from the steady walk of `held` to
-/// `wanted`: of the cycle that takes it and of the two after, as the
-/// planner checks a new command ([`crate::walkability::pair`]).
+/// The smallest margin of the change from the steady walk whose cycle is
+/// `base` ([`steady`]) to `wanted`: of the cycle that takes it and of the
+/// two after, as the planner checks a new command
+/// ([`crate::walkability::pair`]).
 const fn change(
     p: &Pendulum,
     t: &Terms,
     c: &Config,
-    held: Speeds,
+    base: &Cycle,
     wanted: Speeds,
     hd: W,
 ) -> Option<W> {
-    let base = q!(steady(p, t, c, held));
     let now = q!(plan(p, t, c, &q!(base.successor()), wanted));
     let next = q!(plan(p, t, c, &q!(now.successor()), wanted));
     let after = q!(plan(p, t, c, &q!(next.successor()), wanted));
@@ -386,8 +386,8 @@ const fn along(i: usize, v: W) -> Speeds {
 /// by the rules of the reference engine's `unreachable_limit`: stepping
 /// in place, and for each sign the change from it to one grid step and
 /// the change from one step below the limit to the limit, keep every
-/// margin by [`gait_types::REACH_MARGIN`]. None for a limit of zero (stepping in place).
-/// `Err(())` past the Q67.60 range.
+/// margin by [`gait_types::REACH_MARGIN`]. None for a limit of zero
+/// (stepping in place). `Err(())` past the Q67.60 range.
 pub(crate) const fn unreachable_limit(
     p: &Pendulum,
     c: &Config,
@@ -400,11 +400,11 @@ pub(crate) const fn unreachable_limit(
         Some(t) => t,
         None => return Err(()),
     };
-    let in_place = match steady(p, &t, c, zero) {
-        Some(cycle) => match least(p, &t, c, &cycle, hd) {
-            Some(m) => m.lt(keep),
-            None => return Err(()),
-        },
+    let Some(in_place) = steady(p, &t, c, zero) else {
+        return Err(());
+    };
+    let rest = match least(p, &t, c, &in_place, hd) {
+        Some(m) => m.lt(keep),
         None => return Err(()),
     };
     let limits = [
@@ -418,7 +418,7 @@ pub(crate) const fn unreachable_limit(
         let (field, limit) = limits[i];
         let mut sign = 0;
         while sign < 2 && limit.to_bits() != 0 {
-            if in_place {
+            if rest {
                 return Ok(Some(field));
             }
             let (l, g) = if sign == 0 {
@@ -426,12 +426,15 @@ pub(crate) const fn unreachable_limit(
             } else {
                 (W::from_q16(limit).neg(), grid.neg())
             };
-            let below = match l.sub(g) {
+            let step_below = match l.sub(g) {
                 Some(b) => b,
                 None => return Err(()),
             };
-            let first = change(p, &t, c, zero, along(i, g), hd);
-            let last = change(p, &t, c, along(i, below), along(i, l), hd);
+            let Some(below) = steady(p, &t, c, along(i, step_below)) else {
+                return Err(());
+            };
+            let first = change(p, &t, c, &in_place, along(i, g), hd);
+            let last = change(p, &t, c, &below, along(i, l), hd);
             match (first, last) {
                 (Some(a), Some(b)) if a.lt(keep) || b.lt(keep) => return Ok(Some(field)),
                 (Some(_), Some(_)) => {}

@@ -93,13 +93,6 @@ impl Vec2 {
         dot30(self.x, u.cos, self.y, u.sin)
     }
 
-    /// `self . u` exactly, in Q18.46 bits (each product below 2^61, the
-    /// sum below 2^62).
-    pub fn along_exact(self, u: Unit) -> i64 {
-        let p = crate::mac::mac(0, self.x.to_bits(), u.cos.to_bits());
-        crate::mac::mac(p, self.y.to_bits(), u.sin.to_bits())
-    }
-
     /// `u` scaled by `k`.
     pub fn of_unit(u: Unit, k: I16F16) -> Vec2 {
         Vec2::new(crate::math::mul30(k, u.cos), crate::math::mul30(k, u.sin))

@@ -31,7 +31,7 @@ fn square_roots_are_within_half_an_lsb() {
     assert!(worst <= 0.5 + 1e-9, "{worst} LSB");
 }
 
-/// Within a unit of 2^-32 turn (1.5e-9 rad; 0.78 seen).
+/// Within a unit of 2^-32 turn (1.5e-9 rad).
 #[test]
 fn atan2_agrees_with_the_host_around_the_circle() {
     let mut worst: f64 = 0.0;
@@ -47,7 +47,7 @@ fn atan2_agrees_with_the_host_around_the_circle() {
     assert!(worst <= 1.0, "{worst} units");
 }
 
-/// Within a unit of 2^-32 turn (0.83 seen), near 0 and pi too.
+/// Within a unit of 2^-32 turn, near 0 and pi too.
 #[test]
 fn acos_and_asin_agree_with_the_host() {
     let mut worst: f64 = 0.0;

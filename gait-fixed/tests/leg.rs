@@ -67,10 +67,9 @@ proptest! {
     /// Over random reachable poses (the ankle up to 0.199 m from the hip
     /// of a 0.1 + 0.1 m leg, so the knee bends 0.2 rad or more), the
     /// fixed engine's joints are within 1e-5 rad of the reference
-    /// engine's for the same inputs (2.3e-6 seen), and the reference's
-    /// forward kinematics of them puts the ankle within 1 um of the target
-    /// and turns the foot within 1e-5. With r rounded to Q16.16 instead
-    /// of Q8.24, 1e-4 rad.
+    /// engine's for the same inputs, and the reference's forward
+    /// kinematics of them puts the ankle within 1 um of the target and
+    /// turns the foot within 1e-5.
     #[test]
     fn the_fixed_inverse_follows_the_reference(
         dx in -0.08..0.08f64, dy in -0.06..0.06f64, dz in -0.195..-0.12f64,
