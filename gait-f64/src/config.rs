@@ -2,10 +2,13 @@
 //! engines judge and use them on. [`Config::validate`] (in `derive`) turns
 //! it into a [`crate::Gait`].
 
-pub use gait_types::{ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE};
+pub use gait_types::{
+    ConfigError, Direction, Field, Joint, Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE,
+};
 
 /// Plain configuration values, in SI units: one per [`Field`] (see there
-/// for each value's meaning and range), and the yaw split.
+/// for each value's meaning and range; the body's are in [`Body`]), and
+/// the yaw split.
 /// [`Config::validate`] rounds each to the Q16.16 grid and checks it.
 ///
 /// ```
@@ -37,6 +40,65 @@ pub struct Config {
     pub max_side_change: f64,
     pub max_turn_change: f64,
     pub zmp_margin: f64,
+    pub body: Body,
+}
+
+/// The robot's legs and servos: what turns the feet of a
+/// [`crate::Sample`] into joint angles ([`crate::body`], whose docs give
+/// the frames and signs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// [`Field::HipWidth`] (m).
+    pub hip_width: f64,
+    /// [`Field::HipDrop`] (m).
+    pub hip_drop: f64,
+    /// [`Field::Thigh`] (m).
+    pub thigh: f64,
+    /// [`Field::Shank`] (m).
+    pub shank: f64,
+    /// [`Field::AnkleHeight`] (m).
+    pub ankle_height: f64,
+    /// [`Field::TorsoPitch`] (rad).
+    pub torso_pitch: f64,
+    /// The left leg's `[lowest, highest]` angle of each joint, in
+    /// [`Joint::ALL`] order (rad); the right leg's mirror it
+    /// ([`Joint::mirrors`]).
+    pub joint_range: [[f64; 2]; 6],
+    /// [`Field::ServoUnitsPerRad`].
+    pub servo_units_per_rad: f64,
+    /// Each servo's position at joint angle zero, in its units, in
+    /// [`gait_types::JOINT_COLUMNS`] order.
+    pub servo_zero: [i32; 12],
+    /// Which way each servo turns, in the same order.
+    pub servo_direction: [Direction; 12],
+}
+
+impl Body {
+    /// A Drake-sized body: hips 8 cm apart and 1 cm below the COM, thigh
+    /// and shank 10 cm, the ankle 3 cm above the sole, the torso upright;
+    /// joint ranges of a kid-size humanoid, and Dynamixel AX-12 servos
+    /// (1024 units over 300 degrees, 512 at zero).
+    pub const fn drake() -> Body {
+        Body {
+            hip_width: 0.08,
+            hip_drop: 0.01,
+            thigh: 0.1,
+            shank: 0.1,
+            ankle_height: 0.03,
+            torso_pitch: 0.0,
+            joint_range: [
+                [-1.0, 1.0],
+                [-0.6, 0.8],
+                [-1.8, 0.6],
+                [0.0, 2.4],
+                [-1.2, 1.0],
+                [-0.6, 0.6],
+            ],
+            servo_units_per_rad: 195.5696,
+            servo_zero: [512; 12],
+            servo_direction: [Direction::Forward; 12],
+        }
+    }
 }
 
 impl Default for Config {
@@ -110,54 +172,62 @@ impl Config {
             max_side_change: 0.05,
             max_turn_change: 0.25,
             zmp_margin: 0.004,
+            body: Body::drake(),
         }
     }
 
     /// The value of `field`.
     pub fn get(&self, field: Field) -> f64 {
-        match field {
-            Field::ComHeight => self.com_height,
-            Field::Gravity => self.gravity,
-            Field::OmegaFactor => self.omega_factor,
-            Field::CycleTime => self.cycle_time,
-            Field::Tick => self.tick,
-            Field::FootSeparation => self.foot_separation,
-            Field::StepHeight => self.step_height,
-            Field::FootLength => self.foot_length,
-            Field::FootWidth => self.foot_width,
-            Field::MinFootGap => self.min_foot_gap,
-            Field::MaxForward => self.max_forward,
-            Field::MaxSide => self.max_side,
-            Field::MaxTurn => self.max_turn,
-            Field::MaxForwardChange => self.max_forward_change,
-            Field::MaxSideChange => self.max_side_change,
-            Field::MaxTurnChange => self.max_turn_change,
-            Field::ZmpMargin => self.zmp_margin,
-        }
+        let mut copy = *self;
+        *copy.slot(field)
     }
 
     /// Sets the value of `field` (checked by [`Config::validate`]).
     pub fn set(&mut self, field: Field, value: f64) {
-        let slot = match field {
-            Field::ComHeight => &mut self.com_height,
-            Field::Gravity => &mut self.gravity,
-            Field::OmegaFactor => &mut self.omega_factor,
-            Field::CycleTime => &mut self.cycle_time,
-            Field::Tick => &mut self.tick,
-            Field::FootSeparation => &mut self.foot_separation,
-            Field::StepHeight => &mut self.step_height,
-            Field::FootLength => &mut self.foot_length,
-            Field::FootWidth => &mut self.foot_width,
-            Field::MinFootGap => &mut self.min_foot_gap,
-            Field::MaxForward => &mut self.max_forward,
-            Field::MaxSide => &mut self.max_side,
-            Field::MaxTurn => &mut self.max_turn,
-            Field::MaxForwardChange => &mut self.max_forward_change,
-            Field::MaxSideChange => &mut self.max_side_change,
-            Field::MaxTurnChange => &mut self.max_turn_change,
-            Field::ZmpMargin => &mut self.zmp_margin,
+        *self.slot(field) = value;
+    }
+
+    fn slot(&mut self, field: Field) -> &mut f64 {
+        let range = |joint: Joint, end: usize| (joint.index(), end);
+        let (joint, end) = match field {
+            Field::ComHeight => return &mut self.com_height,
+            Field::Gravity => return &mut self.gravity,
+            Field::OmegaFactor => return &mut self.omega_factor,
+            Field::CycleTime => return &mut self.cycle_time,
+            Field::Tick => return &mut self.tick,
+            Field::FootSeparation => return &mut self.foot_separation,
+            Field::StepHeight => return &mut self.step_height,
+            Field::FootLength => return &mut self.foot_length,
+            Field::FootWidth => return &mut self.foot_width,
+            Field::MinFootGap => return &mut self.min_foot_gap,
+            Field::MaxForward => return &mut self.max_forward,
+            Field::MaxSide => return &mut self.max_side,
+            Field::MaxTurn => return &mut self.max_turn,
+            Field::MaxForwardChange => return &mut self.max_forward_change,
+            Field::MaxSideChange => return &mut self.max_side_change,
+            Field::MaxTurnChange => return &mut self.max_turn_change,
+            Field::ZmpMargin => return &mut self.zmp_margin,
+            Field::HipWidth => return &mut self.body.hip_width,
+            Field::HipDrop => return &mut self.body.hip_drop,
+            Field::Thigh => return &mut self.body.thigh,
+            Field::Shank => return &mut self.body.shank,
+            Field::AnkleHeight => return &mut self.body.ankle_height,
+            Field::TorsoPitch => return &mut self.body.torso_pitch,
+            Field::ServoUnitsPerRad => return &mut self.body.servo_units_per_rad,
+            Field::HipYawMin => range(Joint::HipYaw, 0),
+            Field::HipYawMax => range(Joint::HipYaw, 1),
+            Field::HipRollMin => range(Joint::HipRoll, 0),
+            Field::HipRollMax => range(Joint::HipRoll, 1),
+            Field::HipPitchMin => range(Joint::HipPitch, 0),
+            Field::HipPitchMax => range(Joint::HipPitch, 1),
+            Field::KneeMin => range(Joint::Knee, 0),
+            Field::KneeMax => range(Joint::Knee, 1),
+            Field::AnklePitchMin => range(Joint::AnklePitch, 0),
+            Field::AnklePitchMax => range(Joint::AnklePitch, 1),
+            Field::AnkleRollMin => range(Joint::AnkleRoll, 0),
+            Field::AnkleRollMax => range(Joint::AnkleRoll, 1),
         };
-        *slot = value;
+        &mut self.body.joint_range[joint][end]
     }
 }
 

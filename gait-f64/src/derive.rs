@@ -73,6 +73,7 @@ impl Config {
         if start.max_zmp() > hull {
             return Err(ConfigError::new(FootWidth, Reason::StartZmpOutside));
         }
+        crate::body::check(&c)?;
         let gait = Gait {
             config: c,
             omega,

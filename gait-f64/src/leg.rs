@@ -29,10 +29,13 @@
 //! rotation Rz(q0) Rx(q1) Ry(q2) is then R_foot Rx(-q5) Ry(-(q3 + q4)),
 //! whose entries give its three angles (the standard solution for this
 //! joint order; Kajita et al., Introduction to Humanoid Robotics, 2.5).
-//! A pose beyond the leg's reach (|r| > thigh + shank) is met with the
-//! leg straight towards it and reported. Error: a few ulp of f64 times
+//! A pose beyond the leg's reach (|r| > thigh + shank, or below |thigh -
+//! shank|) is met with the leg straight (or folded) towards it and
+//! reported. Error: a few ulp of f64 times
 //! the leg's length where the knee is bent; the tests hold the forward
 //! kinematics of the inverse to 1e-9 m and 1e-9 rad.
+
+use core::ops::{Add as _, Sub as _};
 
 /// A vector in the body frame (m).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -51,17 +54,23 @@ impl Vec3 {
         Vec3 { x, y, z }
     }
 
-    fn sub(self, o: Vec3) -> Vec3 {
-        Vec3::new(self.x - o.x, self.y - o.y, self.z - o.z)
-    }
-
-    fn add(self, o: Vec3) -> Vec3 {
-        Vec3::new(self.x + o.x, self.y + o.y, self.z + o.z)
-    }
-
     /// The length.
     pub fn norm(self) -> f64 {
         libm::sqrt(self.x * self.x + self.y * self.y + self.z * self.z)
+    }
+}
+
+impl core::ops::Sub for Vec3 {
+    type Output = Vec3;
+    fn sub(self, o: Vec3) -> Vec3 {
+        Vec3::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl core::ops::Add for Vec3 {
+    type Output = Vec3;
+    fn add(self, o: Vec3) -> Vec3 {
+        Vec3::new(self.x + o.x, self.y + o.y, self.z + o.z)
     }
 }
 
@@ -149,13 +158,41 @@ pub struct Joints {
     pub ankle_roll: f64,
 }
 
+impl Joints {
+    /// The angles in [`gait_types::Joint::ALL`] order.
+    pub fn to_array(&self) -> [f64; 6] {
+        [
+            self.hip_yaw,
+            self.hip_roll,
+            self.hip_pitch,
+            self.knee,
+            self.ankle_pitch,
+            self.ankle_roll,
+        ]
+    }
+
+    /// The joints of angles in [`gait_types::Joint::ALL`] order.
+    pub fn from_array(a: [f64; 6]) -> Joints {
+        let [hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll] = a;
+        Joints {
+            hip_yaw,
+            hip_roll,
+            hip_pitch,
+            knee,
+            ankle_pitch,
+            ankle_roll,
+        }
+    }
+}
+
 /// A solved leg: the joints, and whether the pose was beyond reach (then
-/// the leg is straight, pointing at it).
+/// the leg is straight, or folded, pointing at it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Solution {
     /// The joint angles.
     pub joints: Joints,
-    /// Whether the ankle was farther from the hip than thigh + shank.
+    /// Whether the ankle was farther from the hip than thigh + shank, or
+    /// nearer than |thigh - shank|.
     pub beyond_reach: bool,
 }
 
@@ -183,7 +220,7 @@ impl Leg {
         let r = foot.inverse().apply(hip.sub(ankle));
         let c = r.norm();
         let cos_knee = (c * c - a * a - b * b) / (2.0 * a * b);
-        let beyond_reach = cos_knee > 1.0;
+        let beyond_reach = cos_knee.abs() > 1.0;
         let knee = libm::acos(cos_knee.clamp(-1.0, 1.0));
         // The angle at the ankle between the shank and r.
         let lean = if c > 0.0 {

@@ -46,6 +46,7 @@
 #[cfg(test)]
 extern crate std;
 
+pub mod body;
 pub mod command;
 pub mod config;
 mod derive;
@@ -65,8 +66,9 @@ pub mod waypoint;
 pub mod yaw;
 pub mod zmp;
 
+pub use body::{BodyPose, LegPose};
 pub use command::{Axis, Command};
-pub use config::{Config, ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP};
+pub use config::{Body, Config, ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP};
 pub use gait::Gait;
 pub use limits::Limits;
 pub use pendulum::ComState;

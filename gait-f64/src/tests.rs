@@ -542,7 +542,7 @@ proptest! {
 /// lands, because the hip keeps moving forward while the foot slows to rest;
 /// and the hip frame is the body frame (rotating the world by the yaw).
 #[test]
-fn swing_foot_seen_from_the_hip_moves_back_before_landing() {
+fn swing_foot_seen_from_the_body_moves_back_before_landing() {
     let gait = Config::drake().validate().unwrap();
     let per = u32::from(gait.ticks_per_cycle());
     let run = drive(
@@ -555,16 +555,22 @@ fn swing_foot_seen_from_the_hip_moves_back_before_landing() {
     let land = run.samples.len() - 1 - (run.samples.len() - 1) % (2 * n);
     let (a, b) = (&run.samples[land - 1], &run.samples[land]);
     assert!(a.left.z > 0.0 && b.left.z == 0.0);
-    let (ha, za) = a.from_hip(&a.left);
-    let (hb, _) = b.from_hip(&b.left);
-    assert!(hb.x < ha.x, "{} {}", ha.x, hb.x);
-    assert_eq!(za, a.left.z);
+    let (pa, pb) = (gait.pose(a), gait.pose(b));
+    assert!(
+        pb.left.ankle.x < pa.left.ankle.x,
+        "{:?} {:?}",
+        pa.left,
+        pb.left
+    );
+    let ankle_height = gait.config().body.ankle_height;
+    let above = a.left.z + ankle_height - gait.config().com_height;
+    assert!((pa.left.ankle.z - above).abs() < 1e-12);
     // Rotating the walker's frame: the same sample with the world turned.
     let turned = drive(&gait, &[(per * 6, Command::new(0.1, 0.0, 0.5), Some(true))]);
     let s = turned.samples.last().unwrap();
-    let (h, _) = s.from_hip(&s.right);
+    let h = gait.pose(s).right.ankle;
     let d = s.right.position - s.com.position;
-    assert!((h.norm() - d.norm()).abs() < 1e-12);
+    assert!((Vec2::new(h.x, h.y).norm() - d.norm()).abs() < 1e-12);
     assert!((h.x - d.dot(Vec2::heading(s.yaw))).abs() < 1e-12);
 }
 

@@ -40,17 +40,6 @@ pub struct Sample {
     pub events: Events,
 }
 
-impl Sample {
-    /// A foot seen from the hip (Fig. 10): its position minus the COM, in the
-    /// body frame (x forward, y left), and its height.
-    pub fn from_hip(&self, foot: &Foot) -> (Vec2, f64) {
-        (
-            (foot.position - self.com.position).rotated(-self.yaw),
-            foot.z,
-        )
-    }
-}
-
 /// The output of one tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tick {

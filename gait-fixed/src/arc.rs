@@ -24,7 +24,7 @@ use crate::trig::Angle;
 use fixed::types::I16F16;
 
 /// Integer square root of `n`, floored, digit by digit.
-pub(crate) fn isqrt(n: u64) -> u64 {
+pub(crate) const fn isqrt(n: u64) -> u64 {
     let mut rem = n;
     let mut root = 0u64;
     let mut bit = 1u64 << 62;
@@ -123,7 +123,7 @@ pub fn atan2(y: I16F16, x: I16F16) -> Angle {
 
 /// The angle of (x, y), both at any one scale, each of magnitude below
 /// 2^62.
-pub(crate) fn atan2_wide(y: i64, x: i64) -> Angle {
+pub(crate) const fn atan2_wide(y: i64, x: i64) -> Angle {
     let (mut x, mut y) = (x, y);
     if x == 0 && y == 0 {
         return Angle::ZERO;
@@ -136,22 +136,25 @@ pub(crate) fn atan2_wide(y: i64, x: i64) -> Angle {
     }
     // The larger coordinate's top bit to 2^60: the rotations grow it by
     // the CORDIC gain, 1.65, below 2^61.
-    let top = 63 - (x.max(y.abs())).leading_zeros() as i32;
+    let larger = if x > y.abs() { x } else { y.abs() };
+    let top = 63 - larger.leading_zeros() as i32;
     let shift = 60 - top;
     (x, y) = if shift >= 0 {
         (x << shift, y << shift)
     } else {
         (x >> -shift, y >> -shift)
     };
-    for (i, step) in ATAN.iter().enumerate() {
+    let mut i = 0;
+    while i < ATAN.len() {
         let (dx, dy) = (y >> i, x >> i);
         if y > 0 {
             (x, y) = (x + dx, y - dy);
-            z = z.wrapping_add(*step);
+            z = z.wrapping_add(ATAN[i]);
         } else {
             (x, y) = (x - dx, y + dy);
-            z = z.wrapping_sub(*step);
+            z = z.wrapping_sub(ATAN[i]);
         }
+        i += 1;
     }
     // To 2^-32 turn, rounded.
     Angle((z.wrapping_add(1 << 31) >> 32) as u32)

@@ -8,10 +8,13 @@
 //! need no division, no square root and no hyperbolic function.
 
 use fixed::types::I16F16;
-pub use gait_types::{ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE};
+pub use gait_types::{
+    ConfigError, Direction, Field, Joint, Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE,
+};
 
 /// Plain configuration values, Q16.16 in SI units: one per [`Field`] (see
-/// there for each value's meaning and range), and the yaw split.
+/// there for each value's meaning and range; the body's are in [`Body`]),
+/// and the yaw split.
 ///
 /// ```
 /// use gait_fixed::{Config, Field};
@@ -42,6 +45,61 @@ pub struct Config {
     pub max_side_change: I16F16,
     pub max_turn_change: I16F16,
     pub zmp_margin: I16F16,
+    pub body: Body,
+}
+
+/// The robot's legs and servos (the reference engine's `Body`, whose
+/// docs and those of `gait_f64::body` give the frames and signs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Body {
+    /// [`Field::HipWidth`] (m).
+    pub hip_width: I16F16,
+    /// [`Field::HipDrop`] (m).
+    pub hip_drop: I16F16,
+    /// [`Field::Thigh`] (m).
+    pub thigh: I16F16,
+    /// [`Field::Shank`] (m).
+    pub shank: I16F16,
+    /// [`Field::AnkleHeight`] (m).
+    pub ankle_height: I16F16,
+    /// [`Field::TorsoPitch`] (rad).
+    pub torso_pitch: I16F16,
+    /// The left leg's `[lowest, highest]` angle of each joint, in
+    /// [`Joint::ALL`] order (rad); the right leg's mirror it
+    /// ([`Joint::mirrors`]).
+    pub joint_range: [[I16F16; 2]; 6],
+    /// [`Field::ServoUnitsPerRad`].
+    pub servo_units_per_rad: I16F16,
+    /// Each servo's position at joint angle zero, in its units, in
+    /// [`gait_types::JOINT_COLUMNS`] order.
+    pub servo_zero: [i32; 12],
+    /// Which way each servo turns, in the same order.
+    pub servo_direction: [Direction; 12],
+}
+
+impl Body {
+    /// The reference engine's Drake-sized body.
+    pub const fn drake() -> Body {
+        Body {
+            hip_width: const { I16F16::lit("0.08") },
+            hip_drop: const { I16F16::lit("0.01") },
+            thigh: const { I16F16::lit("0.1") },
+            shank: const { I16F16::lit("0.1") },
+            ankle_height: const { I16F16::lit("0.03") },
+            torso_pitch: I16F16::ZERO,
+            joint_range: [
+                [const { I16F16::lit("-1") }, const { I16F16::lit("1") }],
+                [const { I16F16::lit("-0.6") }, const { I16F16::lit("0.8") }],
+                [const { I16F16::lit("-1.8") }, const { I16F16::lit("0.6") }],
+                [I16F16::ZERO, const { I16F16::lit("2.4") }],
+                [const { I16F16::lit("-1.2") }, const { I16F16::lit("1") }],
+                [const { I16F16::lit("-0.6") }, const { I16F16::lit("0.6") }],
+            ],
+            servo_units_per_rad: const { I16F16::lit("195.5696") },
+            servo_zero: [512; 12],
+            servo_direction: [Direction::Forward; 12],
+        }
+    }
 }
 
 impl Default for Config {
@@ -72,6 +130,7 @@ impl Config {
             max_side_change: const { I16F16::lit("0.05") },
             max_turn_change: const { I16F16::lit("0.25") },
             zmp_margin: const { I16F16::lit("0.004") },
+            body: Body::drake(),
         }
     }
 
@@ -86,46 +145,86 @@ impl Config {
     }
 
     const fn slot(&self, field: Field) -> &I16F16 {
-        match field {
-            Field::ComHeight => &self.com_height,
-            Field::Gravity => &self.gravity,
-            Field::OmegaFactor => &self.omega_factor,
-            Field::CycleTime => &self.cycle_time,
-            Field::Tick => &self.tick,
-            Field::FootSeparation => &self.foot_separation,
-            Field::StepHeight => &self.step_height,
-            Field::FootLength => &self.foot_length,
-            Field::FootWidth => &self.foot_width,
-            Field::MinFootGap => &self.min_foot_gap,
-            Field::MaxForward => &self.max_forward,
-            Field::MaxSide => &self.max_side,
-            Field::MaxTurn => &self.max_turn,
-            Field::MaxForwardChange => &self.max_forward_change,
-            Field::MaxSideChange => &self.max_side_change,
-            Field::MaxTurnChange => &self.max_turn_change,
-            Field::ZmpMargin => &self.zmp_margin,
-        }
+        let (joint, end) = match field {
+            Field::ComHeight => return &self.com_height,
+            Field::Gravity => return &self.gravity,
+            Field::OmegaFactor => return &self.omega_factor,
+            Field::CycleTime => return &self.cycle_time,
+            Field::Tick => return &self.tick,
+            Field::FootSeparation => return &self.foot_separation,
+            Field::StepHeight => return &self.step_height,
+            Field::FootLength => return &self.foot_length,
+            Field::FootWidth => return &self.foot_width,
+            Field::MinFootGap => return &self.min_foot_gap,
+            Field::MaxForward => return &self.max_forward,
+            Field::MaxSide => return &self.max_side,
+            Field::MaxTurn => return &self.max_turn,
+            Field::MaxForwardChange => return &self.max_forward_change,
+            Field::MaxSideChange => return &self.max_side_change,
+            Field::MaxTurnChange => return &self.max_turn_change,
+            Field::ZmpMargin => return &self.zmp_margin,
+            Field::HipWidth => return &self.body.hip_width,
+            Field::HipDrop => return &self.body.hip_drop,
+            Field::Thigh => return &self.body.thigh,
+            Field::Shank => return &self.body.shank,
+            Field::AnkleHeight => return &self.body.ankle_height,
+            Field::TorsoPitch => return &self.body.torso_pitch,
+            Field::ServoUnitsPerRad => return &self.body.servo_units_per_rad,
+            Field::HipYawMin => (Joint::HipYaw, 0),
+            Field::HipYawMax => (Joint::HipYaw, 1),
+            Field::HipRollMin => (Joint::HipRoll, 0),
+            Field::HipRollMax => (Joint::HipRoll, 1),
+            Field::HipPitchMin => (Joint::HipPitch, 0),
+            Field::HipPitchMax => (Joint::HipPitch, 1),
+            Field::KneeMin => (Joint::Knee, 0),
+            Field::KneeMax => (Joint::Knee, 1),
+            Field::AnklePitchMin => (Joint::AnklePitch, 0),
+            Field::AnklePitchMax => (Joint::AnklePitch, 1),
+            Field::AnkleRollMin => (Joint::AnkleRoll, 0),
+            Field::AnkleRollMax => (Joint::AnkleRoll, 1),
+        };
+        &self.body.joint_range[joint.index()][end]
     }
 
     fn slot_mut(&mut self, field: Field) -> &mut I16F16 {
-        match field {
-            Field::ComHeight => &mut self.com_height,
-            Field::Gravity => &mut self.gravity,
-            Field::OmegaFactor => &mut self.omega_factor,
-            Field::CycleTime => &mut self.cycle_time,
-            Field::Tick => &mut self.tick,
-            Field::FootSeparation => &mut self.foot_separation,
-            Field::StepHeight => &mut self.step_height,
-            Field::FootLength => &mut self.foot_length,
-            Field::FootWidth => &mut self.foot_width,
-            Field::MinFootGap => &mut self.min_foot_gap,
-            Field::MaxForward => &mut self.max_forward,
-            Field::MaxSide => &mut self.max_side,
-            Field::MaxTurn => &mut self.max_turn,
-            Field::MaxForwardChange => &mut self.max_forward_change,
-            Field::MaxSideChange => &mut self.max_side_change,
-            Field::MaxTurnChange => &mut self.max_turn_change,
-            Field::ZmpMargin => &mut self.zmp_margin,
-        }
+        let (joint, end) = match field {
+            Field::ComHeight => return &mut self.com_height,
+            Field::Gravity => return &mut self.gravity,
+            Field::OmegaFactor => return &mut self.omega_factor,
+            Field::CycleTime => return &mut self.cycle_time,
+            Field::Tick => return &mut self.tick,
+            Field::FootSeparation => return &mut self.foot_separation,
+            Field::StepHeight => return &mut self.step_height,
+            Field::FootLength => return &mut self.foot_length,
+            Field::FootWidth => return &mut self.foot_width,
+            Field::MinFootGap => return &mut self.min_foot_gap,
+            Field::MaxForward => return &mut self.max_forward,
+            Field::MaxSide => return &mut self.max_side,
+            Field::MaxTurn => return &mut self.max_turn,
+            Field::MaxForwardChange => return &mut self.max_forward_change,
+            Field::MaxSideChange => return &mut self.max_side_change,
+            Field::MaxTurnChange => return &mut self.max_turn_change,
+            Field::ZmpMargin => return &mut self.zmp_margin,
+            Field::HipWidth => return &mut self.body.hip_width,
+            Field::HipDrop => return &mut self.body.hip_drop,
+            Field::Thigh => return &mut self.body.thigh,
+            Field::Shank => return &mut self.body.shank,
+            Field::AnkleHeight => return &mut self.body.ankle_height,
+            Field::TorsoPitch => return &mut self.body.torso_pitch,
+            Field::ServoUnitsPerRad => return &mut self.body.servo_units_per_rad,
+            Field::HipYawMin => (Joint::HipYaw, 0),
+            Field::HipYawMax => (Joint::HipYaw, 1),
+            Field::HipRollMin => (Joint::HipRoll, 0),
+            Field::HipRollMax => (Joint::HipRoll, 1),
+            Field::HipPitchMin => (Joint::HipPitch, 0),
+            Field::HipPitchMax => (Joint::HipPitch, 1),
+            Field::KneeMin => (Joint::Knee, 0),
+            Field::KneeMax => (Joint::Knee, 1),
+            Field::AnklePitchMin => (Joint::AnklePitch, 0),
+            Field::AnklePitchMax => (Joint::AnklePitch, 1),
+            Field::AnkleRollMin => (Joint::AnkleRoll, 0),
+            Field::AnkleRollMax => (Joint::AnkleRoll, 1),
+        };
+        &mut self.body.joint_range[joint.index()][end]
     }
 }

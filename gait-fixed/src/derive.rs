@@ -356,6 +356,10 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         .half()),
         FootWidth
     );
+    let body = match crate::stance::body_constants(&c) {
+        Ok(b) => b,
+        Err(e) => return Err(e),
+    };
     let (m11, m12) = row;
     let pendulum = steady::Pendulum {
         omega,
@@ -404,5 +408,6 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         start_merge: t!(q16(start.merge), CycleTime),
         feet,
         tables,
+        body,
     })
 }

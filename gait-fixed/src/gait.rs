@@ -4,6 +4,7 @@
 
 use crate::config::{Config, MAX_TICKS_PER_STEP};
 use crate::math::q;
+use crate::stance::BodyConstants;
 use fixed::types::I16F16;
 
 /// Table length over a cycle: ticks in a cycle, plus one.
@@ -84,6 +85,7 @@ pub struct Gait {
     pub(crate) start_merge: I16F16,
     pub(crate) feet: FootConstants,
     pub(crate) tables: Tables,
+    pub(crate) body: BodyConstants,
 }
 
 impl Gait {
@@ -140,6 +142,10 @@ impl Gait {
     /// The foot-solve constants.
     pub fn feet(&self) -> &FootConstants {
         &self.feet
+    }
+    /// What the body's pose reads ([`Gait::pose`]).
+    pub fn body(&self) -> &BodyConstants {
+        &self.body
     }
     /// The per-tick tables.
     pub fn tables(&self) -> &Tables {

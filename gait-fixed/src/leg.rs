@@ -23,6 +23,7 @@
 use crate::arc::{atan2_wide, isqrt};
 use crate::mac::{mac, shr30};
 use crate::trig::Angle;
+use core::ops::{Add as _, Sub as _};
 use fixed::types::I16F16;
 
 /// A vector in the body frame (m).
@@ -41,7 +42,11 @@ impl Vec3 {
     pub const fn new(x: I16F16, y: I16F16, z: I16F16) -> Self {
         Vec3 { x, y, z }
     }
+}
 
+impl core::ops::Sub for Vec3 {
+    type Output = Vec3;
+    /// Each component saturating.
     fn sub(self, o: Vec3) -> Vec3 {
         Vec3::new(
             self.x.saturating_sub(o.x),
@@ -49,7 +54,11 @@ impl Vec3 {
             self.z.saturating_sub(o.z),
         )
     }
+}
 
+impl core::ops::Add for Vec3 {
+    type Output = Vec3;
+    /// Each component saturating.
     fn add(self, o: Vec3) -> Vec3 {
         Vec3::new(
             self.x.saturating_add(o.x),
@@ -168,13 +177,41 @@ pub struct Joints {
     pub ankle_roll: Angle,
 }
 
+impl Joints {
+    /// The angles in [`gait_types::Joint::ALL`] order.
+    pub fn to_array(&self) -> [Angle; 6] {
+        [
+            self.hip_yaw,
+            self.hip_roll,
+            self.hip_pitch,
+            self.knee,
+            self.ankle_pitch,
+            self.ankle_roll,
+        ]
+    }
+
+    /// The joints of angles in [`gait_types::Joint::ALL`] order.
+    pub fn from_array(a: [Angle; 6]) -> Joints {
+        let [hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll] = a;
+        Joints {
+            hip_yaw,
+            hip_roll,
+            hip_pitch,
+            knee,
+            ankle_pitch,
+            ankle_roll,
+        }
+    }
+}
+
 /// A solved leg: the joints, and whether the pose was beyond reach (then
-/// the leg is straight, pointing at it).
+/// the leg is straight, or folded, pointing at it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Solution {
     /// The joint angles.
     pub joints: Joints,
-    /// Whether the ankle was farther from the hip than thigh + shank.
+    /// Whether the ankle was farther from the hip than thigh + shank, or
+    /// nearer than |thigh - shank|.
     pub beyond_reach: bool,
 }
 
@@ -200,7 +237,7 @@ impl Leg {
         // cos k = num / den, Q16.48, exact.
         let num = c2 - a * a - b * b;
         let den = 2 * a * b;
-        let beyond_reach = num > den;
+        let beyond_reach = num > den || num < -den;
         let num = num.clamp(-den, den);
         // The same angle with both sides below 2^31 before squaring.
         let spare = (63 - den.leading_zeros() as i32 - 30).max(0);

@@ -81,6 +81,7 @@
 extern crate std;
 
 pub mod arc;
+pub mod body;
 #[doc(hidden)]
 pub mod command;
 #[doc(hidden)]
@@ -106,6 +107,8 @@ pub mod pendulum;
 #[doc(hidden)]
 pub mod plan;
 #[doc(hidden)]
+pub mod stance;
+#[doc(hidden)]
 pub mod start;
 mod steady;
 #[doc(hidden)]
@@ -127,8 +130,9 @@ pub mod yaw;
 #[doc(hidden)]
 pub mod zmp;
 
+pub use body::{BodyPose, LegPose};
 pub use command::{Axis, Command};
-pub use config::{Config, ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP};
+pub use config::{Body, Config, ConfigError, Field, Reason, YawSplit, MAX_TICKS_PER_STEP};
 pub use gait::Gait;
 pub use limits::Limits;
 pub use pendulum::ComState;

@@ -40,15 +40,6 @@ pub struct Sample {
     pub events: Events,
 }
 
-impl Sample {
-    /// A foot seen from the hip (Fig. 10): its position minus the COM, in the
-    /// body frame (x forward, y left), and its height.
-    pub fn from_hip(&self, foot: &Foot) -> (Vec2, I16F16) {
-        let back = Unit::of(Angle(self.yaw.0.wrapping_neg()));
-        ((foot.position - self.com.position).rotated(back), foot.z)
-    }
-}
-
 /// The output of one tick.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Tick {

@@ -35,6 +35,8 @@ fn values(fixed: &gait_fixed::Config, ticks_per_step: u16) -> Config {
     }
     c.tick = c.cycle_time / f64::from(2 * ticks_per_step);
     c.yaw_split = fixed.yaw_split;
+    c.body.servo_zero = fixed.body.servo_zero;
+    c.body.servo_direction = fixed.body.servo_direction;
     c
 }
 

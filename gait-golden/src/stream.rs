@@ -107,6 +107,11 @@ pub const CONFIGS: [(&str, Config); 4] = [
 const fn fast() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("0.1");
+    // The Drake body scaled to the COM height.
+    c.body.hip_drop = I16F16::lit("0.0044");
+    c.body.thigh = I16F16::lit("0.0444");
+    c.body.shank = I16F16::lit("0.0444");
+    c.body.ankle_height = I16F16::lit("0.0133");
     c.omega_factor = I16F16::lit("1");
     c.cycle_time = I16F16::lit("0.6");
     c.max_forward = I16F16::lit("2");
@@ -125,6 +130,11 @@ const fn fast() -> Config {
 const fn slow() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("1.5");
+    // The Drake body scaled to the COM height.
+    c.body.hip_drop = I16F16::lit("0.0667");
+    c.body.thigh = I16F16::lit("0.6667");
+    c.body.shank = I16F16::lit("0.6667");
+    c.body.ankle_height = I16F16::lit("0.2");
     c.omega_factor = I16F16::lit("0.6");
     c.cycle_time = I16F16::lit("0.15");
     c.tick = I16F16::lit("0.0375");
@@ -142,6 +152,11 @@ const fn slow() -> Config {
 const fn fine() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("0.6");
+    // The Drake body scaled to the COM height.
+    c.body.hip_drop = I16F16::lit("0.0267");
+    c.body.thigh = I16F16::lit("0.2667");
+    c.body.shank = I16F16::lit("0.2667");
+    c.body.ankle_height = I16F16::lit("0.08");
     c.omega_factor = I16F16::lit("1.25");
     c.cycle_time = I16F16::lit("0.8");
     c.tick = I16F16::lit("0.0125");

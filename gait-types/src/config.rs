@@ -81,10 +81,51 @@ pub enum Field {
     MaxTurnChange,
     /// How far inside the foot's edge the point-mass ZMP stays (m).
     ZmpMargin,
+    /// Lateral distance between the two hip joints (m).
+    HipWidth,
+    /// Vertical distance from the COM down to the hip joints, in the
+    /// torso's frame (m).
+    HipDrop,
+    /// Hip pitch axis to knee (m).
+    Thigh,
+    /// Knee to ankle (m).
+    Shank,
+    /// Ankle joint above the sole (m).
+    AnkleHeight,
+    /// Forward lean of the torso (rad, positive leans forward).
+    TorsoPitch,
+    /// Lowest hip yaw of the left leg (rad; the right leg's range is its
+    /// mirror image, see [`crate::Joint`]).
+    HipYawMin,
+    /// Highest hip yaw of the left leg (rad).
+    HipYawMax,
+    /// Lowest hip roll of the left leg (rad).
+    HipRollMin,
+    /// Highest hip roll of the left leg (rad).
+    HipRollMax,
+    /// Lowest hip pitch (rad).
+    HipPitchMin,
+    /// Highest hip pitch (rad).
+    HipPitchMax,
+    /// Lowest knee angle (rad; 0 is straight).
+    KneeMin,
+    /// Highest knee angle (rad).
+    KneeMax,
+    /// Lowest ankle pitch (rad).
+    AnklePitchMin,
+    /// Highest ankle pitch (rad).
+    AnklePitchMax,
+    /// Lowest ankle roll of the left leg (rad).
+    AnkleRollMin,
+    /// Highest ankle roll of the left leg (rad).
+    AnkleRollMax,
+    /// Servo units per radian of joint angle (195.4 for a Dynamixel AX-12:
+    /// 1024 units over 300 degrees).
+    ServoUnitsPerRad,
 }
 
 /// (name, lowest, highest) of each field, in [`Field::ALL`] order.
-const TABLE: [(&str, I16F16, I16F16); 17] = [
+const TABLE: [(&str, I16F16, I16F16); 36] = [
     ("com_height", I16F16::lit("0.05"), I16F16::lit("2")),
     ("gravity", I16F16::lit("1"), I16F16::lit("30")),
     ("omega_factor", I16F16::lit("0.1"), I16F16::lit("1.5")),
@@ -102,11 +143,35 @@ const TABLE: [(&str, I16F16, I16F16); 17] = [
     ("max_side_change", I16F16::lit("0.001"), I16F16::lit("1")),
     ("max_turn_change", I16F16::lit("0.001"), I16F16::lit("4")),
     ("zmp_margin", I16F16::lit("0"), I16F16::lit("0.1")),
+    ("hip_width", I16F16::lit("0"), I16F16::lit("0.5")),
+    ("hip_drop", I16F16::lit("0"), I16F16::lit("1")),
+    ("thigh", I16F16::lit("0.01"), I16F16::lit("1")),
+    ("shank", I16F16::lit("0.01"), I16F16::lit("1")),
+    ("ankle_height", I16F16::lit("0"), I16F16::lit("0.5")),
+    ("torso_pitch", I16F16::lit("-0.8"), I16F16::lit("0.8")),
+    ("hip_yaw_min", JOINT_LOWEST, JOINT_HIGHEST),
+    ("hip_yaw_max", JOINT_LOWEST, JOINT_HIGHEST),
+    ("hip_roll_min", JOINT_LOWEST, JOINT_HIGHEST),
+    ("hip_roll_max", JOINT_LOWEST, JOINT_HIGHEST),
+    ("hip_pitch_min", JOINT_LOWEST, JOINT_HIGHEST),
+    ("hip_pitch_max", JOINT_LOWEST, JOINT_HIGHEST),
+    ("knee_min", JOINT_LOWEST, JOINT_HIGHEST),
+    ("knee_max", JOINT_LOWEST, JOINT_HIGHEST),
+    ("ankle_pitch_min", JOINT_LOWEST, JOINT_HIGHEST),
+    ("ankle_pitch_max", JOINT_LOWEST, JOINT_HIGHEST),
+    ("ankle_roll_min", JOINT_LOWEST, JOINT_HIGHEST),
+    ("ankle_roll_max", JOINT_LOWEST, JOINT_HIGHEST),
+    ("servo_units_per_rad", I16F16::lit("1"), I16F16::lit("5000")),
 ];
+
+/// The lowest and highest end of a joint range (rad): just inside half a
+/// turn, so that every angle in range is a signed binary angle.
+const JOINT_LOWEST: I16F16 = I16F16::lit("-3.14");
+const JOINT_HIGHEST: I16F16 = I16F16::lit("3.14");
 
 impl Field {
     /// Every field, in the order validation checks them.
-    pub const ALL: [Field; 17] = [
+    pub const ALL: [Field; 36] = [
         Field::ComHeight,
         Field::Gravity,
         Field::OmegaFactor,
@@ -124,6 +189,25 @@ impl Field {
         Field::MaxSideChange,
         Field::MaxTurnChange,
         Field::ZmpMargin,
+        Field::HipWidth,
+        Field::HipDrop,
+        Field::Thigh,
+        Field::Shank,
+        Field::AnkleHeight,
+        Field::TorsoPitch,
+        Field::HipYawMin,
+        Field::HipYawMax,
+        Field::HipRollMin,
+        Field::HipRollMax,
+        Field::HipPitchMin,
+        Field::HipPitchMax,
+        Field::KneeMin,
+        Field::KneeMax,
+        Field::AnklePitchMin,
+        Field::AnklePitchMax,
+        Field::AnkleRollMin,
+        Field::AnkleRollMax,
+        Field::ServoUnitsPerRad,
     ];
 
     /// The field's place in [`Field::ALL`].
@@ -193,6 +277,15 @@ pub enum Reason {
     /// (which ends in its steady walk) keeps a walkability rule by less
     /// than [`crate::REACH_MARGIN`].
     SpeedNotWalkable,
+    /// A joint's lowest angle is above its highest.
+    JointRangeEmpty,
+    /// At the nominal stance (the feet flat, foot_separation apart, the
+    /// COM midway at com_height, the torso pitched by torso_pitch) the
+    /// ankle is farther from its hip than thigh + shank, or nearer than
+    /// |thigh - shank|: the leg cannot stand as the gait plans.
+    StanceBeyondReach,
+    /// The nominal stance needs a joint angle outside the joint's range.
+    StanceOutOfJointRange,
     /// With the other values, gives a derived constant past the fixed
     /// engine's range. The field ranges are chosen so that no accepted
     /// configuration does; the reference engine never gives it.
@@ -218,6 +311,9 @@ impl Reason {
             Reason::SpeedNotWalkable => {
                 "cannot be reached within the walkability rules from stepping in place"
             }
+            Reason::JointRangeEmpty => "is above the joint's highest angle",
+            Reason::StanceBeyondReach => "does not let the leg reach the nominal stance",
+            Reason::StanceOutOfJointRange => "leaves out the joint's angle at the nominal stance",
             Reason::Unrepresentable => "gives a constant beyond the fixed engine's range",
         }
     }

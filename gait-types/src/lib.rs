@@ -19,11 +19,13 @@
 #![no_std]
 #![forbid(unsafe_code)]
 
+mod body;
 mod config;
 mod lcg;
 mod limits;
 mod walk;
 
+pub use body::{servo_position, Direction, Joint, JointSet, JOINT_COLUMNS};
 pub use config::{
     nominal_zmp_fits, spacing_fits, tick_divides, tick_micros, ticks_per_step, ConfigError, Field,
     Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE,

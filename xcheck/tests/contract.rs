@@ -8,6 +8,7 @@
 use gait_f64 as r;
 use proptest::prelude::*;
 use r::Field;
+use xcheck::crosscheck::cases;
 
 mod common;
 
@@ -39,8 +40,10 @@ fn value(field: Field) -> impl Strategy<Value = f64> {
 /// A configuration whose values are drawn by [`value`], with the cycle
 /// time often set from omega T/2 drawn around its accepted range, the tick
 /// often a divisor of T/2 (exact, or off by a few half-units) and the gap
-/// often what the feet leave (D - width, or off by a few half-units), so
-/// that the checks between fields are reached and decided both ways.
+/// often what the feet leave (D - width, or off by a few half-units), and
+/// the body often one that stands as the gait plans (`cases::body_for`,
+/// so that the checks after the body's are reached), so that the checks
+/// between fields are reached and decided both ways.
 fn config() -> impl Strategy<Value = r::Config> {
     let values: Vec<_> = Field::ALL.iter().map(|&f| value(f)).collect();
     (
@@ -51,30 +54,38 @@ fn config() -> impl Strategy<Value = r::Config> {
         0u8..3,
         -4i32..=4,
         any::<bool>(),
+        any::<bool>(),
     )
-        .prop_map(|(v, (by_phase, phase), n, dt, gap_kind, dg, split)| {
-            let mut c = r::Config::drake();
-            for (f, v) in Field::ALL.iter().zip(v) {
-                c.set(*f, v);
-            }
-            let half = by_phase;
-            if by_phase {
-                let omega = (c.gravity / c.com_height).sqrt() * c.omega_factor;
-                c.cycle_time = 2.0 * phase / omega;
-            }
-            if n > 0 {
-                c.tick = c.cycle_time / f64::from(2 * n) + f64::from(dt) * LSB / 2.0;
-            }
-            if gap_kind == 0 {
-                c.min_foot_gap = c.foot_separation - c.foot_width + f64::from(dg) * LSB / 2.0;
-            }
-            c.yaw_split = if split ^ half {
-                r::YawSplit::Half
-            } else {
-                r::YawSplit::Quarter
-            };
-            c
-        })
+        .prop_map(
+            |(v, (by_phase, phase), n, dt, gap_kind, dg, split, standing)| {
+                let mut c = r::Config::drake();
+                for (f, v) in Field::ALL.iter().zip(v) {
+                    c.set(*f, v);
+                }
+                let half = by_phase;
+                if by_phase {
+                    let omega = (c.gravity / c.com_height).sqrt() * c.omega_factor;
+                    c.cycle_time = 2.0 * phase / omega;
+                }
+                if n > 0 {
+                    c.tick = c.cycle_time / f64::from(2 * n) + f64::from(dt) * LSB / 2.0;
+                }
+                if gap_kind == 0 {
+                    c.min_foot_gap = c.foot_separation - c.foot_width + f64::from(dg) * LSB / 2.0;
+                }
+                if standing {
+                    for (f, v) in cases::body_for(c.com_height, c.foot_separation) {
+                        c.set(f, v);
+                    }
+                }
+                c.yaw_split = if split ^ half {
+                    r::YawSplit::Half
+                } else {
+                    r::YawSplit::Quarter
+                };
+                c
+            },
+        )
 }
 
 proptest! {

@@ -452,6 +452,33 @@ pub fn reachable(mut c: x::Config, grid: i32) -> x::Config {
     c
 }
 
+/// The Drake body scaled to a COM height, its hips as far apart as the
+/// feet: the values of the body fields for a body that stands as the
+/// configuration plans (the knee bent 0.78 rad at the nominal stance,
+/// the legs upright across). The generators set it after drawing the
+/// other values and draw nothing for it, so the seeds of the regressions
+/// still name the same configurations.
+pub fn body_for(com_height: f64, foot_separation: f64) -> [(x::Field, f64); 5] {
+    use x::Field::*;
+    let scale = com_height / 0.225;
+    [
+        (HipWidth, foot_separation),
+        (HipDrop, 0.01 * scale),
+        (Thigh, 0.1 * scale),
+        (Shank, 0.1 * scale),
+        (AnkleHeight, 0.03 * scale),
+    ]
+}
+
+/// `c` with the body of [`body_for`] its COM height and feet.
+fn with_body(mut c: x::Config) -> x::Config {
+    let (h, d) = (c.com_height.to_num(), c.foot_separation.to_num());
+    for (field, value) in body_for(h, d) {
+        c.set(field, convert::q(value));
+    }
+    c
+}
+
 /// A random valid configuration across the documented envelope: COM
 /// height 0.12-0.6 m, omega factor 0.5-1.0, T 0.3-1.2 s, 4-20 ticks a
 /// step, feet 0.05-0.2 m apart, both yaw splits, limits from gentle to
@@ -492,7 +519,7 @@ pub fn config(rng: &mut Rng) -> x::Config {
         ] {
             c.set(field, q(value));
         }
-        let c = reachable(c, 1);
+        let c = reachable(with_body(c), 1);
         if Pair::new(c).is_ok() {
             return c;
         }
@@ -546,7 +573,7 @@ pub fn config_validated(rng: &mut Rng) -> x::Config {
         ] {
             c.set(field, q(value));
         }
-        let c = reachable(c, 1);
+        let c = reachable(with_body(c), 1);
         if Pair::new(c).is_ok() {
             return c;
         }
@@ -628,6 +655,9 @@ pub fn config_decimal(rng: &mut Rng) -> Result<r::Config, Error> {
         }
         c.yaw_split = split(rng);
         c.zmp_margin = decimals(rng.range(0.0, 0.01), 3);
+        for (field, value) in body_for(c.com_height, c.foot_separation) {
+            c.set(field, decimals(value, 3));
+        }
         // A speed limit the robot cannot reach is halved, in hundredths,
         // until it can: as a user would lower it after the error.
         loop {

@@ -148,6 +148,8 @@ pub fn config_q(c: &r::Config) -> x::Config {
         out.set(f, q(c.get(f)));
     }
     out.yaw_split = c.yaw_split;
+    out.body.servo_zero = c.body.servo_zero;
+    out.body.servo_direction = c.body.servo_direction;
     out
 }
 

@@ -1,0 +1,138 @@
+//! The body: from a [`Sample`]'s feet to both legs' joint angles and servo
+//! positions, in integers (the reference engine's `body`, whose docs give
+//! the frames and signs: they are the contract).
+//!
+//! Method: the rotation into the body frame, Ry(-torso_pitch) Rz(-yaw),
+//! is made once per call (one sine and cosine; Ry(-torso_pitch) was made
+//! by validation); each foot's ankle and turn in the body frame go to
+//! [`crate::leg::Leg::inverse`]. An angle beyond its joint's range is set
+//! to the range's nearest end (the ends in units of 2^-32 turn, rounded
+//! by validation) and reported; so is a foot beyond the leg's reach. A
+//! servo's units are the angle's units times the servo scale, rounded
+//! once, halves up: the reference engine's rounding of angle x units per
+//! radian. Error: that of the leg's inverse (`gait-fixed/tests/leg.rs`);
+//! the body's against the reference engine is in `xcheck/budget.toml`.
+
+use crate::config::Joint;
+use crate::gait::Gait;
+use crate::leg::{Joints, Rot, Vec3};
+use crate::mac::mac;
+use crate::swing::Foot;
+use crate::trig::Angle;
+use crate::walker::Sample;
+use gait_types::JointSet;
+
+/// One leg at one tick.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LegPose {
+    /// The ankle joint in the body frame (m): where the foot is.
+    pub ankle: Vec3,
+    /// The joint angles, each within its range.
+    pub joints: Joints,
+    /// Whether the ankle was beyond the leg's reach; the leg then points
+    /// at it, as straight as the knee's range lets it.
+    pub beyond_reach: bool,
+    /// The joints whose angle was beyond its range, set to its nearest end.
+    pub clamped: JointSet,
+}
+
+impl LegPose {
+    /// Whether the leg is where the sample put its foot: within reach and
+    /// every joint within its range.
+    pub fn is_exact(&self) -> bool {
+        !self.beyond_reach && self.clamped.is_empty()
+    }
+}
+
+/// Both legs at one tick, and the servo positions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BodyPose {
+    /// The left leg.
+    pub left: LegPose,
+    /// The right leg.
+    pub right: LegPose,
+    /// The twelve servo positions, in [`gait_types::JOINT_COLUMNS`] order.
+    pub servo: [i32; 12],
+}
+
+impl BodyPose {
+    /// The twelve joint angles, in [`gait_types::JOINT_COLUMNS`] order.
+    pub fn angles(&self) -> [Angle; 12] {
+        let (l, r) = (self.left.joints.to_array(), self.right.joints.to_array());
+        core::array::from_fn(|k| if k < 6 { l[k] } else { r[k - 6] })
+    }
+}
+
+impl Gait {
+    /// Both legs' joint angles and servo positions for `sample` (the
+    /// reference engine's `Gait::pose`).
+    ///
+    /// ```
+    /// use gait_fixed::{Config, Gait, Walker};
+    /// const GAIT: Gait = match Config::drake().validate() {
+    ///     Ok(g) => g,
+    ///     Err(_) => panic!(),
+    /// };
+    /// let pose = GAIT.pose(&Walker::new(&GAIT).tick().sample);
+    /// // Standing: each hip 4 cm out and 1 cm below the COM, its ankle 4.5
+    /// // cm out and 22.5 cm below it; thigh and shank 10 cm, so the law of
+    /// // cosines gives the knee (to the rounding of the lengths to Q16.16).
+    /// let c2: f64 = 0.005 * 0.005 + 0.185 * 0.185;
+    /// let knee = ((c2 - 0.02) / 0.02).acos();
+    /// let got = f64::from(pose.left.joints.knee.0 as i32) * core::f64::consts::TAU / 2f64.powi(32);
+    /// assert!((got - knee).abs() < 1e-3);
+    /// assert_eq!(pose.right.joints.knee, pose.left.joints.knee);
+    /// // Its servo stands at 512 plus the angle in AX-12 units.
+    /// assert_eq!(pose.servo[3], 512 + (knee * 195.5696).round() as i32);
+    /// ```
+    pub fn pose(&self, sample: &Sample) -> BodyPose {
+        let b = &self.body;
+        let to_body = b.unpitch.then(&Rot::z(Angle(sample.yaw.0.wrapping_neg())));
+        let drop = b.leg.ankle_height.saturating_sub(self.config.com_height);
+        let com = sample.com.position;
+        let solve = |k: usize, foot: &Foot| {
+            let offset = Vec3::new(
+                foot.position.x.saturating_sub(com.x),
+                foot.position.y.saturating_sub(com.y),
+                foot.z.saturating_add(drop),
+            );
+            let at = to_body.apply(offset);
+            let turn = b
+                .unpitch
+                .then(&Rot::z(Angle(foot.yaw.0.wrapping_sub(sample.yaw.0))));
+            let s = b.leg.inverse(b.hips[k], at, &turn);
+            let mut angles = s.joints.to_array();
+            let mut clamped = JointSet::EMPTY;
+            for joint in Joint::ALL {
+                let [mut lo, mut hi] = b.range_units[joint.index()];
+                if k == 1 && joint.mirrors() {
+                    // Within +-2^31 x 3.14/pi: negation cannot overflow.
+                    (lo, hi) = (-hi, -lo);
+                }
+                let a = angles[joint.index()].0 as i32;
+                if a < lo || a > hi {
+                    angles[joint.index()] = Angle(a.clamp(lo, hi) as u32);
+                    clamped = clamped.with(joint);
+                }
+            }
+            LegPose {
+                ankle: at,
+                joints: Joints::from_array(angles),
+                beyond_reach: s.beyond_reach,
+                clamped,
+            }
+        };
+        let left = solve(0, &sample.left);
+        let right = solve(1, &sample.right);
+        let angles = [left.joints.to_array(), right.joints.to_array()];
+        let c = &self.config.body;
+        let servo = core::array::from_fn(|k| {
+            // |units| < 2^31 and the scale < 2^31: the product is below
+            // 2^62, and a 48-bit shift leaves it below 2^14.
+            let a = angles[k / 6][k % 6].0 as i32;
+            let units = (mac(1 << 47, a, b.servo_scale) >> 48) as i32;
+            gait_types::servo_position(c.servo_zero[k], c.servo_direction[k], units)
+        });
+        BodyPose { left, right, servo }
+    }
+}
