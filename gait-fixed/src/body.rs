@@ -20,6 +20,7 @@ use crate::mac::mac;
 use crate::swing::Foot;
 use crate::trig::Angle;
 use crate::walker::Sample;
+use fixed::types::I16F16;
 use gait_types::JointSet;
 
 /// One leg at one tick.
@@ -96,11 +97,15 @@ impl Gait {
                 foot.position.y.saturating_sub(com.y),
                 foot.z.saturating_add(drop),
             );
-            let at = to_body.apply(offset);
+            // The ankle in the body frame in Q8.24, and the hip seen from
+            // it: rounded once, 256 times finer than Q16.16, so that the
+            // angles near a straight knee do not see a Q16.16 rounding.
+            let at = to_body.apply_fine(offset);
+            let hip_from_ankle = core::array::from_fn(|i| b.hips[k][i] - at[i]);
             let turn = b
                 .unpitch
                 .then(&Rot::z(Angle(foot.yaw.0.wrapping_sub(sample.yaw.0))));
-            let s = b.leg.inverse(b.hips[k], at, &turn);
+            let s = b.leg.inverse_fine(hip_from_ankle, &turn);
             let mut angles = s.joints.to_array();
             let mut clamped = JointSet::EMPTY;
             for joint in Joint::ALL {
@@ -115,8 +120,14 @@ impl Gait {
                     clamped = clamped.with(joint);
                 }
             }
+            // Q8.24 to Q16.16, rounded and saturating (a turned offset can
+            // be longer than any one of its components).
+            let [x, y, z] = at.map(|c| {
+                let bits = (c + 128) >> 8;
+                I16F16::from_bits(bits.clamp(i32::MIN.into(), i32::MAX.into()) as i32)
+            });
             LegPose {
-                ankle: at,
+                ankle: Vec3::new(x, y, z),
                 joints: Joints::from_array(angles),
                 beyond_reach: s.beyond_reach,
                 clamped,

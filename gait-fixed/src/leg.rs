@@ -15,9 +15,9 @@
 //! against the reference engine in `gait-fixed/tests/leg.rs` (bounds
 //! there).
 //!
-//! Overflow: segments up to 1 m and hip-to-ankle offsets up to 4 m keep
-//! the Q16.48 squares below 2^54 and the knee's sides below 2^31 after
-//! their common shift (the atan2 sides below 2^57); rotation sums stay
+//! Overflow: segments up to 1 m and hip-to-ankle offsets up to 4 m a
+//! component (farther ones are taken at 4 m) keep the Q16.48 squares
+//! below 2^54 and the knee's sides below 2^31 after their common shift (the atan2 sides below 2^57); rotation sums stay
 //! below 2^62.
 
 use crate::arc::{atan2_wide, isqrt};
@@ -122,29 +122,34 @@ impl Rot {
         ])
     }
 
-    /// `v` turned: each component's exact sum of products (Q18.46),
-    /// shifted down by `shift` bits, rounded to nearest.
-    fn turned(&self, v: Vec3, shift: u32) -> [i64; 3] {
+    /// `v` (bits of any one scale) turned: each component's exact sum of
+    /// products with the Q2.30 entries, shifted down by `shift` bits,
+    /// rounded to nearest. Entries of magnitude at most 2^30 and
+    /// components below 2^31 keep the sums below 2^62.6.
+    fn turned_bits(&self, v: [i32; 3], shift: u32) -> [i64; 3] {
         self.0.map(|r| {
             let mut acc = 1i64 << (shift - 1);
-            acc = mac(acc, r[0], v.x.to_bits());
-            acc = mac(acc, r[1], v.y.to_bits());
-            acc = mac(acc, r[2], v.z.to_bits());
+            acc = mac(acc, r[0], v[0]);
+            acc = mac(acc, r[1], v[1]);
+            acc = mac(acc, r[2], v[2]);
             acc >> shift
         })
     }
 
-    /// `v` turned, each component rounded once to Q8.24 (bits of
-    /// 2^-24 m; |v| below 64 m keeps the exact sums below 2^52).
-    fn apply_fine(&self, v: Vec3) -> [i64; 3] {
-        self.turned(v, 22)
+    /// `v` turned, each component rounded once to Q8.24 (bits of 2^-24
+    /// m; the sums are Q18.46).
+    pub(crate) fn apply_fine(&self, v: Vec3) -> [i64; 3] {
+        self.turned_bits([v.x, v.y, v.z].map(I16F16::to_bits), 22)
     }
 
     /// `v` turned, each component rounded once. For a `v` whose length
     /// fits the Q16.16 range (below 32,768 m; a turned component can be
     /// as long as the vector), so that the cast keeps every bit.
     pub fn apply(&self, v: Vec3) -> Vec3 {
-        let [x, y, z] = self.turned(v, 30).map(|c| I16F16::from_bits(c as i32));
+        let bits = [v.x, v.y, v.z].map(I16F16::to_bits);
+        let [x, y, z] = self
+            .turned_bits(bits, 30)
+            .map(|c| I16F16::from_bits(c as i32));
         Vec3::new(x, y, z)
     }
 }
@@ -225,14 +230,25 @@ impl Leg {
     /// `foot`, both in the body frame, for a hip at `hip` (the reference
     /// engine's `Leg::inverse`).
     pub fn inverse(&self, hip: Vec3, ankle: Vec3, foot: &Rot) -> Solution {
+        let d = hip - ankle;
+        self.inverse_fine([d.x, d.y, d.z].map(|c| i64::from(c.to_bits()) << 8), foot)
+    }
+
+    /// [`Leg::inverse`] of the hip seen from the ankle in the body frame,
+    /// `hip_from_ankle`, in Q8.24 (bits of 2^-24 m). A component beyond
+    /// +-4 m is taken at 4 m: a leg of at most 2 m is then beyond reach
+    /// whichever way it points, and the bound keeps the squares below.
+    pub fn inverse_fine(&self, hip_from_ankle: [i64; 3], foot: &Rot) -> Solution {
+        const FOUR_METRES: i64 = 4 << 24;
         // Lengths in Q8.24 from here: the rounding of r to 2^-24 m, not
         // to Q16.16's 2^-16, is what the angles see.
         let (a, b) = (
             i64::from(self.thigh.to_bits()) << 8,
             i64::from(self.shank.to_bits()) << 8,
         );
+        let d = hip_from_ankle.map(|c| c.clamp(-FOUR_METRES, FOUR_METRES) as i32);
         // The hip seen from the ankle, in the foot's frame.
-        let [rx, ry, rz] = foot.inverse().apply_fine(hip.sub(ankle));
+        let [rx, ry, rz] = foot.inverse().turned_bits(d, 30);
         let c2 = rx * rx + ry * ry + rz * rz;
         // cos k = num / den, Q16.48, exact.
         let num = c2 - a * a - b * b;

@@ -18,7 +18,7 @@
 
 use crate::arc::atan2_wide;
 use crate::config::{Config, ConfigError, Field, Joint, Reason};
-use crate::leg::{Leg, Rot, Vec3};
+use crate::leg::{Leg, Rot};
 use crate::trig::{Angle, UNITS_PER_RAD_Q32};
 use crate::wide::{q, PI, W};
 use fixed::types::I16F16;
@@ -28,8 +28,9 @@ use fixed::types::I16F16;
 pub struct BodyConstants {
     /// The leg's segments.
     pub leg: Leg,
-    /// The hip joints in the body frame, left then right.
-    pub hips: [Vec3; 2],
+    /// The hip joints in the body frame, left then right, in Q8.24 (bits
+    /// of 2^-24 m: half the hip width exactly).
+    pub hips: [[i64; 3]; 2],
     /// Ry(-torso_pitch): from the level, yawed frame to the body's.
     pub unpitch: Rot,
     /// Each joint's `[lowest, highest]` angle of the left leg in signed
@@ -157,8 +158,8 @@ pub(crate) const fn body_constants(c: &Config) -> Result<BodyConstants, ConfigEr
         None => return Err(ConfigError::new(Field::TorsoPitch, Reason::Unrepresentable)),
     };
     let (s, c_) = (q30(sp), q30(cp));
-    let half_width = I16F16::from_bits(b.hip_width.to_bits() / 2);
-    let drop = I16F16::from_bits(-b.hip_drop.to_bits());
+    let half_width = (b.hip_width.to_bits() as i64) << 7;
+    let drop = -((b.hip_drop.to_bits() as i64) << 8);
     // units per rad x 2 pi x 2^16, from Q16.16 bits: bits x 2 pi, rounded.
     let scale = (b.servo_units_per_rad.to_bits() as i128 * 2 * PI.0 + (1 << 59)) >> 60;
     Ok(BodyConstants {
@@ -167,10 +168,7 @@ pub(crate) const fn body_constants(c: &Config) -> Result<BodyConstants, ConfigEr
             shank: b.shank,
             ankle_height: b.ankle_height,
         },
-        hips: [
-            Vec3::new(I16F16::ZERO, half_width, drop),
-            Vec3::new(I16F16::ZERO, I16F16::from_bits(-half_width.to_bits()), drop),
-        ],
+        hips: [[0, half_width, drop], [0, -half_width, drop]],
         unpitch: Rot([[c_, 0, -s], [0, 1 << 30, 0], [s, 0, c_]]),
         range_units,
         servo_scale: scale as i32,

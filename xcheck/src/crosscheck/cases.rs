@@ -128,7 +128,9 @@ pub fn amplification(pair: &Pair, q: Quantity) -> f64 {
     let right = (1.0 + 1.0 / w) / (1.0 - e).abs() + e * left;
     let gain = (e * e).max(right);
     match q {
-        Quantity::FootYaw | Quantity::ComYaw => 1.0,
+        // The joint angles' error is the inverse kinematics' own, and a
+        // position error over the leg's length: unscaled, in LSB of rad.
+        Quantity::FootYaw | Quantity::ComYaw | Quantity::JointAngle => 1.0,
         Quantity::ComVelocity | Quantity::EndVelocity => gain * w,
         _ => gain,
     }
@@ -213,6 +215,7 @@ fn run_pair(
     let (mut sx, mut sr, mut px, mut pr) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let desc = case.describe();
     let mut cut_plans = 0;
+    let mut joint_errors = Vec::new();
     for (k, st) in case.steps.iter().enumerate() {
         let cx = command(st);
         let cr = match &case.decimal {
@@ -264,6 +267,12 @@ fn run_pair(
                     a.tick, a.phase, a.support, b.phase, b.support
                 ));
             }
+            let pose = pair.fixed.pose(&tx.sample);
+            let at = || format!("tick {} of: {desc}", a.tick);
+            if let Some(e) = compare::joints(&pose, &pair.reference.pose(&a)) {
+                per_cycle.add(Quantity::JointAngle, e, at);
+            }
+            joint_errors.push(compare::joints(&pose, &pair.reference.pose(&b)));
             sx.push(a);
             sr.push(b);
             if let (Some(p), Some(q)) = (tx.plan, tr.plan) {
@@ -323,6 +332,11 @@ fn run_pair(
             free,
             &|k| format!("at {k} of: {desc}"),
         );
+        for (k, e) in joint_errors[..ticks].iter().enumerate() {
+            if let Some(e) = e {
+                free.add(Quantity::JointAngle, *e, || format!("at {k} of: {desc}"));
+            }
+        }
     }
     Ok(out)
 }

@@ -41,11 +41,15 @@ pub enum Quantity {
     /// quantity was from its limit (m), computed in f64 ([`limit_edge`]).
     /// Flags that differ away from an edge count as 1 m.
     LimitEdge,
+    /// The twelve joint angles of [`x::Gait::pose`] (rad): per cycle, both
+    /// engines' inverse kinematics of the same sample (the fixed
+    /// engine's); free-running, each engine's of its own sample.
+    JointAngle,
 }
 
 impl Quantity {
     /// Every quantity.
-    pub const ALL: [Quantity; 10] = [
+    pub const ALL: [Quantity; 11] = [
         Quantity::FootPosition,
         Quantity::FootYaw,
         Quantity::ComPosition,
@@ -56,6 +60,7 @@ impl Quantity {
         Quantity::EndVelocity,
         Quantity::ComYaw,
         Quantity::LimitEdge,
+        Quantity::JointAngle,
     ];
 
     /// The key in `report.json` and `budget.toml`.
@@ -71,13 +76,14 @@ impl Quantity {
             Quantity::EndVelocity => "end_velocity",
             Quantity::ComYaw => "com_yaw",
             Quantity::LimitEdge => "limit_edge",
+            Quantity::JointAngle => "joint_angle",
         }
     }
 
     /// The SI unit suffix of the report keys.
     pub const fn unit(self) -> &'static str {
         match self {
-            Quantity::FootYaw | Quantity::ComYaw => "rad",
+            Quantity::FootYaw | Quantity::ComYaw | Quantity::JointAngle => "rad",
             Quantity::ComVelocity | Quantity::EndVelocity => "mps",
             _ => "m",
         }
@@ -454,6 +460,25 @@ pub fn limit_edge(g: &r::Gait, from: &x::CycleStart, px: &x::Plan, pr: &r::Plan)
         worst((m - g.config().zmp_margin).abs());
     }
     edge
+}
+
+/// The largest difference between two sets of twelve joint angles (rad,
+/// the fixed engine's first), each the short way round; `None` unless
+/// both poses are exact (every foot within reach, every angle within
+/// range): a clamped pose is the nearest the leg can do, not a solution
+/// to compare, and near the edge of reach the angles' sensitivity to
+/// the foot grows without bound.
+pub fn joints(fixed: &x::BodyPose, reference: &r::BodyPose) -> Option<f64> {
+    let exact = fixed.left.is_exact()
+        && fixed.right.is_exact()
+        && reference.left.is_exact()
+        && reference.right.is_exact();
+    let a = fixed.angles().map(convert::angle);
+    exact.then(|| {
+        a.iter()
+            .zip(reference.angles())
+            .fold(0.0f64, |m, (a, b)| m.max(dyaw(*a, b)))
+    })
 }
 
 /// Compares two runs tick by tick and plan by plan (free-running).
