@@ -264,7 +264,7 @@ fn fira_sprint_reaches_three_metres_and_comes_back() {
 }
 
 #[test]
-fn walk_writes_the_five_files_with_their_headers() {
+fn walk_writes_its_files_with_their_headers() {
     let out = std::env::temp_dir().join(format!("xcheck-walk-{}", std::process::id()));
     let (summary, _) = walk(None, EngineKind::F64, &out).unwrap();
     let read = |n: &str| std::fs::read_to_string(out.join(n)).unwrap();
@@ -284,7 +284,27 @@ fn walk_writes_the_five_files_with_their_headers() {
     );
     let ticks = samples.lines().count() - 1;
     assert!((ticks as f64 * 0.025 - summary.duration).abs() < 1e-9);
-    for n in ["walk.svg", "timeline.svg"] {
+    // joints.csv: the header the issue gives, one row per sample, at the
+    // same times, each of the twelve angles a number within half a turn.
+    let joints = read("joints.csv");
+    assert_eq!(
+        joints.lines().next(),
+        Some(
+            "t,left_hip_yaw,left_hip_roll,left_hip_pitch,left_knee,left_ankle_pitch,left_ankle_roll,\
+             right_hip_yaw,right_hip_roll,right_hip_pitch,right_knee,right_ankle_pitch,right_ankle_roll"
+        )
+    );
+    assert_eq!(joints.lines().count(), samples.lines().count());
+    for (j, s) in joints.lines().zip(samples.lines()).skip(1) {
+        let cells: Vec<&str> = j.split(',').collect();
+        assert_eq!(cells.len(), 13);
+        assert_eq!(Some(cells[0]), s.split(',').next());
+        for c in &cells[1..] {
+            let a: f64 = c.parse().unwrap();
+            assert!(a.abs() <= std::f64::consts::PI, "{j}");
+        }
+    }
+    for n in ["walk.svg", "timeline.svg", "joints.svg"] {
         let svg = read(n);
         assert!(svg.starts_with("<svg") && svg.contains("polyline"), "{n}");
     }
@@ -351,4 +371,82 @@ fn example_scenarios_walk_alike_on_both_engines() {
             );
         }
     }
+}
+
+/// With the default body, every example scenario's legs reach every foot
+/// the walk plans, within every joint's range, on both engines: the
+/// forward kinematics of each tick's angles (f64 engine) puts the ankle
+/// ankle_height above the sample's foot.
+#[test]
+fn example_scenarios_keep_every_leg_within_reach_and_range() {
+    use gait_f64::leg::{Rot, Vec3};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let s = load(Some(&path)).unwrap();
+        let gait = s.config.validate().unwrap();
+        let body = gait.config().body;
+        let leg = body.leg();
+        let x = xcheck::walk::record(&s, EngineKind::Fixed).unwrap();
+        let clamped = x
+            .poses
+            .iter()
+            .filter(|p| !(p.left.is_exact() && p.right.is_exact()));
+        assert_eq!(clamped.count(), 0, "{}", path.display());
+        let r = xcheck::walk::record(&s, EngineKind::F64).unwrap();
+        for (sample, pose) in r.samples.iter().zip(&r.poses) {
+            let com = Vec3::new(
+                sample.com.position.x,
+                sample.com.position.y,
+                gait.config().com_height,
+            );
+            let to_world = Rot::z(sample.yaw).then(&Rot::y(body.torso_pitch));
+            for (side, foot, leg_pose) in [
+                (gait_f64::Side::Left, &sample.left, &pose.left),
+                (gait_f64::Side::Right, &sample.right, &pose.right),
+            ] {
+                assert!(leg_pose.is_exact(), "{}: {leg_pose:?}", path.display());
+                let (ankle, _) = leg.forward(body.hip(side), &leg_pose.joints);
+                let world = to_world.apply(ankle);
+                let want = [
+                    foot.position.x - com.x,
+                    foot.position.y - com.y,
+                    foot.z + leg.ankle_height - com.z,
+                ];
+                let miss = (world.x - want[0])
+                    .hypot(world.y - want[1])
+                    .hypot(world.z - want[2]);
+                assert!(
+                    miss < 1e-9,
+                    "{}: {miss} m at tick {}",
+                    path.display(),
+                    sample.tick
+                );
+            }
+        }
+    }
+}
+
+/// The scenario's `[config]` takes the body's values under their names,
+/// and a body that cannot stand is refused at the line of the value named.
+#[test]
+fn scenario_configs_take_the_body() {
+    use xcheck::walk::scenario::Scenario;
+    let s = Scenario::parse("[config]\nthigh = 0.11\nknee_max = 2.0\ntorso_pitch = 0.1\n[[segment]]\naction = \"start\"\n").unwrap();
+    assert_eq!(s.config.body.thigh, 0.11);
+    assert_eq!(
+        s.config.body.joint_range[gait_f64::config::Joint::Knee.index()][1],
+        2.0
+    );
+    assert_eq!(s.config.body.torso_pitch, 0.1);
+    let e = Scenario::parse(
+        "[config]\ncycle_time = 0.5\nknee_max = 0.5\n[[segment]]\naction = \"start\"\n",
+    )
+    .unwrap_err();
+    assert_eq!(e.line, Some(3), "{e}");
+    assert!(
+        e.message
+            .contains("knee_max leaves out the joint's angle at the nominal stance"),
+        "{e}"
+    );
 }

@@ -141,6 +141,21 @@ pub fn cycle_start(c: &x::CycleStart) -> r::CycleStart {
     }
 }
 
+/// A fixed body pose in f64: the ankles exactly, the angles by [`angle`].
+pub fn body_pose(p: &x::BodyPose) -> r::BodyPose {
+    let leg = |l: &x::LegPose| r::LegPose {
+        ankle: gait_f64::leg::Vec3::new(f(l.ankle.x), f(l.ankle.y), f(l.ankle.z)),
+        joints: gait_f64::leg::Joints::from_array(l.joints.to_array().map(angle)),
+        beyond_reach: l.beyond_reach,
+        clamped: l.clamped,
+    };
+    r::BodyPose {
+        left: leg(&p.left),
+        right: leg(&p.right),
+        servo: p.servo,
+    }
+}
+
 /// An f64 configuration rounded to Q16.16 ([`q`]: saturating, NaN to 0).
 pub fn config_q(c: &r::Config) -> x::Config {
     let mut out = x::Config::drake();

@@ -1,7 +1,7 @@
 //! One interface to both gait engines, in the reference's units and types,
 //! so that every tool and check drives them alike.
 
-use gait_f64::{Command, Phase, Plan, Sample, WalkError};
+use gait_f64::{BodyPose, Command, Phase, Plan, Sample, WalkError};
 
 /// A walker of either engine, seen in f64.
 pub trait Engine {
@@ -13,8 +13,9 @@ pub trait Engine {
     fn start(&mut self) -> Result<(), WalkError>;
     /// Asks for a stop.
     fn stop(&mut self) -> Result<(), WalkError>;
-    /// One tick: the sample, and the plan made at it if any.
-    fn tick(&mut self) -> (Sample, Option<Plan>);
+    /// One tick: the sample, the plan made at it if any, and the body's
+    /// pose for the sample (the engine's own `Gait::pose`).
+    fn tick(&mut self) -> (Sample, Option<Plan>, BodyPose);
     /// What the walker is doing.
     fn phase(&self) -> Phase;
 }
@@ -32,9 +33,9 @@ impl Engine for gait_f64::Walker<'_> {
     fn stop(&mut self) -> Result<(), WalkError> {
         gait_f64::Walker::stop(self)
     }
-    fn tick(&mut self) -> (Sample, Option<Plan>) {
+    fn tick(&mut self) -> (Sample, Option<Plan>, BodyPose) {
         let t = gait_f64::Walker::tick(self);
-        (t.sample, t.plan)
+        (t.sample, t.plan, self.gait().pose(&t.sample))
     }
     fn phase(&self) -> Phase {
         gait_f64::Walker::phase(self)
@@ -55,11 +56,13 @@ impl Engine for gait_fixed::Walker<'_> {
     fn stop(&mut self) -> Result<(), WalkError> {
         gait_fixed::Walker::stop(self)
     }
-    fn tick(&mut self) -> (Sample, Option<Plan>) {
+    fn tick(&mut self) -> (Sample, Option<Plan>, BodyPose) {
         let t = gait_fixed::Walker::tick(self);
+        let pose = self.gait().pose(&t.sample);
         (
             crate::crosscheck::convert::sample(t.sample),
             t.plan.map(crate::crosscheck::convert::plan),
+            crate::crosscheck::convert::body_pose(&pose),
         )
     }
     fn phase(&self) -> Phase {

@@ -169,12 +169,14 @@ impl std::error::Error for ScenarioRunError {}
 
 #[cfg(feature = "tools")]
 /// The output files of `walk`, in the order they are written.
-pub const OUTPUTS: [&str; 5] = [
+pub const OUTPUTS: [&str; 7] = [
     "samples.csv",
+    "joints.csv",
     "footsteps.csv",
     "cycles.csv",
     "walk.svg",
     "timeline.svg",
+    "joints.svg",
 ];
 
 #[cfg(feature = "tools")]
@@ -205,6 +207,8 @@ pub fn walk(
     files.push(("walk.svg", svg.into_bytes()));
     let svg = crate::walk::plot::timeline(&rec, &title).map_err(|e| render("timeline.svg", &*e))?;
     files.push(("timeline.svg", svg.into_bytes()));
+    let svg = crate::walk::plot::joints(&rec, &title).map_err(|e| render("joints.svg", &*e))?;
+    files.push(("joints.svg", svg.into_bytes()));
     write_all(out, &files)?;
     let summary = Summary::of(&rec);
     let text = format!(

@@ -10,6 +10,12 @@ pub const FOOTSTEPS_HEADER: &str = "cycle,foot,t_land,x,y,yaw";
 /// Header of `cycles.csv`.
 pub const CYCLES_HEADER: &str = "cycle,kind,t_start,forward,side,turn,start_x,start_y,start_vx,start_vy,yaw_start,yaw_end,end_x,end_y,end_vx,end_vy,left_x,left_y,left_yaw,right_x,right_y,right_yaw,limited";
 
+/// Header of `joints.csv`: the time, then the twelve joint angles (rad)
+/// in `gait_types::JOINT_COLUMNS` order.
+pub fn joints_header() -> String {
+    format!("t,{}", gait_types::JOINT_COLUMNS.join(","))
+}
+
 fn writer(header: &str) -> io::Result<csv::Writer<Vec<u8>>> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(header.split(','))?;
@@ -24,8 +30,8 @@ fn num(v: f64) -> String {
     format!("{v:.9}")
 }
 
-/// The contents of `samples.csv`, `footsteps.csv` and `cycles.csv`, with
-/// their names.
+/// The contents of `samples.csv`, `joints.csv`, `footsteps.csv` and
+/// `cycles.csv`, with their names.
 pub fn csv_files(rec: &Record) -> io::Result<Vec<(&'static str, Vec<u8>)>> {
     let mut files = Vec::new();
     let mut w = writer(SAMPLES_HEADER)?;
@@ -61,6 +67,14 @@ pub fn csv_files(rec: &Record) -> io::Result<Vec<(&'static str, Vec<u8>)>> {
         w.write_record(&row)?;
     }
     files.push(("samples.csv", finish(w)?));
+
+    let mut w = writer(&joints_header())?;
+    for s in &rec.samples {
+        let mut row = vec![num(rec.time(s.tick))];
+        row.extend(rec.pose(s).angles().map(num));
+        w.write_record(&row)?;
+    }
+    files.push(("joints.csv", finish(w)?));
 
     let mut w = writer(FOOTSTEPS_HEADER)?;
     if let Some(first) = rec.samples.first() {

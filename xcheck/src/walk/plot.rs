@@ -1,4 +1,5 @@
-//! `walk.svg` (top view, like Fig. 11) and `timeline.svg` (Figs. 7-9).
+//! `walk.svg` (top view, like Fig. 11), `timeline.svg` (Figs. 7-9) and
+//! `joints.svg` (the legs' joint angles).
 
 use crate::walk::record::Record;
 use gait_f64::{zmp::foot_corners, Config, Limits, Vec2};
@@ -286,6 +287,49 @@ fn timeline_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err>
             ("right foot", RIGHT, &|s| s.right.z),
         ],
     )?;
+    root.present()?;
+    Ok(())
+}
+
+/// The six joints' colours, from the hip down.
+const JOINT_COLOURS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
+
+/// The twelve joint angles of `Gait::pose` against time, one panel a leg,
+/// as SVG text.
+pub fn joints(rec: &Record, title: &str) -> Result<String, Err> {
+    let mut svg = String::new();
+    joints_into(rec, title, &mut svg)?;
+    Ok(svg)
+}
+
+fn joints_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err> {
+    let root = SVGBackend::with_string(svg, (1400, 900)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (head, body) = root.split_vertically(40);
+    head.titled(title, ("sans-serif", 22))?;
+    let areas = body.split_evenly((2, 1));
+    for (leg, (area, side)) in areas.iter().zip(["left", "right"]).enumerate() {
+        let angle = |k: usize| move |s: &gait_f64::Sample| rec.pose(s).angles()[6 * leg + k];
+        let curves: Vec<_> = (0..6).map(angle).collect();
+        let names = gait_types::Joint::ALL.map(|j| j.name());
+        let series: Vec<Curve> = (0..6)
+            .map(|k| {
+                (
+                    names[k],
+                    JOINT_COLOURS[k],
+                    &curves[k] as &dyn Fn(&gait_f64::Sample) -> f64,
+                )
+            })
+            .collect();
+        panel(area, rec, &format!("{side} leg"), "rad", &series)?;
+    }
     root.present()?;
     Ok(())
 }

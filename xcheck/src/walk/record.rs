@@ -2,13 +2,15 @@
 
 use crate::walk::engine::Engine;
 use crate::walk::scenario::{Action, Scenario, ScenarioError, MAX_CYCLES};
-use gait_f64::{Gait, Phase, Plan, Sample};
+use gait_f64::{BodyPose, Gait, Phase, Plan, Sample};
 
 /// The outputs of one run.
 #[derive(Clone, Debug, Default)]
 pub struct Record {
     /// One sample per tick.
     pub samples: Vec<Sample>,
+    /// The body's pose at each sample.
+    pub poses: Vec<BodyPose>,
     /// Each plan with the tick it was made at.
     pub plans: Vec<(u32, Plan)>,
     /// Tick length (s).
@@ -25,6 +27,12 @@ impl Record {
     /// What sample `s` says about walkability.
     pub fn walkability(&self, s: &gait_f64::Sample) -> crate::crosscheck::walkable::Measures {
         crate::crosscheck::walkable::measure(s, self.foot.0, self.foot.1)
+    }
+
+    /// The body's pose at sample `s` (one of [`Record::samples`]).
+    pub fn pose(&self, s: &Sample) -> &BodyPose {
+        let first = self.samples.first().map_or(0, |f| f.tick);
+        &self.poses[(s.tick - first) as usize]
     }
 
     /// Time of a tick index (s).
@@ -51,11 +59,12 @@ pub fn run(
         ..Record::default()
     };
     let tick = |engine: &mut dyn Engine, rec: &mut Record| {
-        let (s, p) = engine.tick();
+        let (s, p, pose) = engine.tick();
         if let Some(p) = p {
             rec.plans.push((s.tick, p));
         }
         rec.samples.push(s);
+        rec.poses.push(pose);
     };
     for (i, seg) in scenario.segments.iter().enumerate() {
         let err = |m: String| ScenarioError {

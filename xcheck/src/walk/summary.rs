@@ -39,6 +39,11 @@ pub struct Summary {
     /// The longest stop: the time and the COM's distance from the stop
     /// request to standing (s, m), and how many stops there were.
     pub longest_stop: Option<(f64, f64, usize)>,
+    /// The ticks at which a leg's pose was not exact (a foot beyond
+    /// reach or an angle beyond its range, clamped), and the first (s).
+    pub clamped_poses: (usize, Option<f64>),
+    /// The largest knee angle (rad) and when (s).
+    pub deepest_knee: (f64, f64),
 }
 
 impl Summary {
@@ -117,6 +122,19 @@ impl Summary {
                 _ => Some(s),
             })
             .map(|(t, d)| (t, d, stops.len()));
+        let mut clamped_poses = (0, None);
+        let mut deepest_knee = (f64::MIN, 0.0);
+        for (s, pose) in rec.samples.iter().zip(&rec.poses) {
+            let t = rec.time(s.tick);
+            if !(pose.left.is_exact() && pose.right.is_exact()) {
+                clamped_poses.0 += 1;
+                clamped_poses.1 = clamped_poses.1.or(Some(t));
+            }
+            let knee = pose.left.joints.knee.max(pose.right.joints.knee);
+            if knee > deepest_knee.0 {
+                deepest_knee = (knee, t);
+            }
+        }
         Summary {
             cycles: rec.plans.len(),
             duration: rec.samples.len() as f64 * rec.tick,
@@ -131,6 +149,8 @@ impl Summary {
             smallest_foot_gap: gap,
             smallest_swing_gap: swing,
             longest_stop,
+            clamped_poses,
+            deepest_knee,
         }
     }
 }
@@ -191,6 +211,18 @@ impl fmt::Display for Summary {
             "foot gap      {} with both feet down, {} while one swings (smallest)",
             mm(self.smallest_foot_gap),
             mm(self.smallest_swing_gap)
+        )?;
+        let (knee, at) = self.deepest_knee;
+        let clamped = match self.clamped_poses {
+            (0, _) => "every pose within reach and range".to_string(),
+            (n, first) => format!(
+                "{n} ticks clamped to reach or range, the first at {:.3} s",
+                first.unwrap_or_default()
+            ),
+        };
+        write!(
+            f,
+            "\njoints        {clamped}; deepest knee {knee:.3} rad at {at:.3} s"
         )?;
         if let Some((t, d, n)) = self.longest_stop {
             write!(
