@@ -7,15 +7,18 @@
 //! - [`atan2`]: CORDIC vectoring. Both coordinates are shifted until the
 //!   larger has its top bit at 2^60 (a shift does not change the angle),
 //!   turned into the right half plane by a half turn, then turned towards
-//!   the x axis by +/- atan(2^-i), i = 0..31, summing those angles in
-//!   units of 2^-64 turn (a table of 32, computed at compile time from the
-//!   series in Q2.60) and rounding the sum to a binary angle at the end.
-//!   Error: at most one unit of 2^-32 turn (1.5e-9 rad) against the
-//!   host's atan2 around the circle (`gait-fixed/tests/arc.rs`).
+//!   the x axis by +/- atan(2^-i), i = 0..29, in 32-bit coordinates whose
+//!   larger starts in [2^29, 2^30) (unrolled, constant shifts: fast on an 8-bit
+//!   chip), summing those angles in units of 2^-64 turn (a table computed
+//!   at compile time from the series in Q2.60) and rounding the sum to a
+//!   binary angle at the end.
+//!   Error: 6 units of 2^-32 turn (9e-9 rad) at most against the host's
+//!   atan2 around the circle (`gait-fixed/tests/arc.rs`, which holds it
+//!   to 8): the rounding of the 32-bit coordinates.
 //! - [`acos`] and [`asin`]: atan2 of sqrt((1 - c)(1 + c)) and c, the root
 //!   taken in Q1.31 of the exact Q32.32 product, so the angle keeps its
 //!   precision near 0 and pi, where 1 - c^2 in Q16.16 would lose it
-//!   (within a unit too).
+//!   (4.3 units at most).
 //!
 //! Overflow: sqrt works in u64 on values below 2^62; atan2's coordinates
 //! stay below 2^61 in i64 (the CORDIC gain is 1.65 < 2).
@@ -134,28 +137,47 @@ pub(crate) const fn atan2_wide(y: i64, x: i64) -> Angle {
         (x, y) = (-x, -y);
         z = 1 << 63;
     }
-    // The larger coordinate's top bit to 2^60: the rotations grow it by
-    // the CORDIC gain, 1.65, below 2^61.
-    let larger = if x > y.abs() { x } else { y.abs() };
-    let top = 63 - larger.leading_zeros() as i32;
-    let shift = 60 - top;
-    (x, y) = if shift >= 0 {
-        (x << shift, y << shift)
-    } else {
-        (x >> -shift, y >> -shift)
-    };
-    let mut i = 0;
-    while i < ATAN.len() {
-        let (dx, dy) = (y >> i, x >> i);
-        if y > 0 {
-            (x, y) = (x + dx, y - dy);
-            z = z.wrapping_add(ATAN[i]);
-        } else {
-            (x, y) = (x - dx, y + dy);
-            z = z.wrapping_sub(ATAN[i]);
-        }
-        i += 1;
+    // Within 45 degrees of the x axis, by a quarter turn if need be:
+    // (x, y) turned by -90 degrees is (y, -x).
+    if y > x {
+        (x, y) = (y, -x);
+        z = z.wrapping_add(1 << 62);
+    } else if -y > x {
+        (x, y) = (-y, x);
+        z = z.wrapping_sub(1 << 62);
     }
+    // On an axis: exact (the rotations would end a few units off).
+    if y == 0 {
+        return Angle((z >> 32) as u32);
+    }
+    // x to [2^29, 2^30), y after it (|y| <= x), in 32 bits: the vector,
+    // below 2^30.5 long, grows by the CORDIC gain, 1.65, to below 2^31.3:
+    // x is unsigned, and y, which only shrinks, signed. One shift of each
+    // i64, then every rotation in 32 bits with constant shifts (the loop
+    // unrolled): on an 8-bit AVR a 64-bit shift by a variable count is a
+    // loop.
+    let top = 63 - x.leading_zeros() as i32;
+    let shift = 29 - top;
+    let (mut x, mut y) = if shift >= 0 {
+        ((x << shift) as u32, (y << shift) as i32)
+    } else {
+        ((x >> -shift) as u32, (y >> -shift) as i32)
+    };
+    macro_rules! rotate {
+        ($($i:literal)*) => {$(
+            // x >> i is below 2^31 for i >= 1, and x < 2^30 at i = 0.
+            let (dx, dy) = (y >> $i, (x >> $i) as i32);
+            if y > 0 {
+                (x, y) = (x.wrapping_add_signed(dx), y - dy);
+                z = z.wrapping_add(ATAN[$i]);
+            } else {
+                (x, y) = (x.wrapping_add_signed(-dx), y + dy);
+                z = z.wrapping_sub(ATAN[$i]);
+            }
+        )*};
+    }
+    rotate!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29);
+    let _ = (x, y);
     // To 2^-32 turn, rounded.
     Angle((z.wrapping_add(1 << 31) >> 32) as u32)
 }

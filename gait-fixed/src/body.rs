@@ -15,7 +15,7 @@
 
 use crate::config::Joint;
 use crate::gait::Gait;
-use crate::leg::{Joints, Rot, Vec3};
+use crate::leg::{Joints, Vec3};
 use crate::mac::mac;
 use crate::swing::Foot;
 use crate::trig::Angle;
@@ -88,7 +88,7 @@ impl Gait {
     /// ```
     pub fn pose(&self, sample: &Sample) -> BodyPose {
         let b = &self.body;
-        let to_body = b.unpitch.then(&Rot::z(Angle(sample.yaw.0.wrapping_neg())));
+        let to_body = b.unpitch.then_z(Angle(sample.yaw.0.wrapping_neg()));
         let drop = b.leg.ankle_height.saturating_sub(self.config.com_height);
         let com = sample.com.position;
         let solve = |k: usize, foot: &Foot| {
@@ -104,7 +104,7 @@ impl Gait {
             let hip_from_ankle = core::array::from_fn(|i| b.hips[k][i] - at[i]);
             let turn = b
                 .unpitch
-                .then(&Rot::z(Angle(foot.yaw.0.wrapping_sub(sample.yaw.0))));
+                .then_z(Angle(foot.yaw.0.wrapping_sub(sample.yaw.0)));
             let s = b.leg.inverse_fine(hip_from_ankle, &turn);
             let mut angles = s.joints.to_array();
             let mut clamped = JointSet::EMPTY;

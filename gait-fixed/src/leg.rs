@@ -112,6 +112,37 @@ impl Rot {
         Rot(m)
     }
 
+    /// `self Rz(a)`: only the first two columns change, each entry a sum
+    /// of two exact products rounded once (12 products, not 27).
+    pub fn then_z(&self, a: Angle) -> Rot {
+        self.then_turn(a, 0, 1)
+    }
+
+    /// `self Rx(a)`, as [`Rot::then_z`]: the last two columns change.
+    pub fn then_x(&self, a: Angle) -> Rot {
+        self.then_turn(a, 1, 2)
+    }
+
+    /// `self Ry(a)`, as [`Rot::then_z`]: the first and last columns change.
+    pub fn then_y(&self, a: Angle) -> Rot {
+        self.then_turn(a, 2, 0)
+    }
+
+    /// `self` times the turn by `a` in the plane of columns `i` and `j`,
+    /// which takes column i to cos a col i + sin a col j and column j to
+    /// -sin a col i + cos a col j (Rz: i, j = 0, 1; Rx: 1, 2; Ry: 2, 0).
+    fn then_turn(&self, a: Angle, i: usize, j: usize) -> Rot {
+        let (s, c) = a.sin_cos();
+        let (s, c) = (s.to_bits(), c.to_bits());
+        let mut m = self.0;
+        for row in m.iter_mut() {
+            let (u, v) = (row[i], row[j]);
+            row[i] = shr30(mac(mac(1 << 29, u, c), v, s));
+            row[j] = shr30(mac(mac(1 << 29, v, c), -u, s));
+        }
+        Rot(m)
+    }
+
     /// The inverse (the transpose).
     pub fn inverse(&self) -> Rot {
         let a = &self.0;
@@ -268,8 +299,8 @@ impl Leg {
         let lean_of_r = atan2_wide(rx, up);
         let ankle_pitch = negated(lean_of_r.add(lean));
         let hip_turn = foot
-            .then(&Rot::x(negated(ankle_roll)))
-            .then(&Rot::y(negated(knee.add(ankle_pitch))));
+            .then_x(negated(ankle_roll))
+            .then_y(negated(knee.add(ankle_pitch)));
         let m = &hip_turn.0;
         let hip_yaw = atan2_wide(-i64::from(m[0][1]), i64::from(m[1][1]));
         let (s0, c0) = hip_yaw.sin_cos();

@@ -11,10 +11,10 @@
 //! hip width w, pitch p and ankle height a; the knee, the ankle's angles
 //! and the hip's rotation Ry(-p) Rx(-q5) Ry(-(q3 + q4)) follow as in
 //! `gait_f64::leg`, each angle the CORDIC atan2 of [`crate::arc`] (within
-//! one unit of 2^-32 turn). The angles are compared with the ranges in
+//! 8 units of 2^-32 turn). The angles are compared with the ranges in
 //! those units, each range end rounded to the nearest unit: the engines'
-//! verdicts can differ only for an angle within 2 units (3e-9 rad) of an
-//! end. A `const fn`, like the rest of validation.
+//! verdicts can differ only for an angle within 9 units (1.4e-8 rad) of
+//! an end. A `const fn`, like the rest of validation.
 
 use crate::arc::atan2_wide;
 use crate::config::{Config, ConfigError, Field, Joint, Reason};
