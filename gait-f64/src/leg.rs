@@ -243,15 +243,9 @@ impl Leg {
         let (s0, c0) = (libm::sin(hip_yaw), libm::cos(hip_yaw));
         let hip_roll = libm::atan2(m[2][1], -m[0][1] * s0 + m[1][1] * c0);
         let hip_pitch = libm::atan2(-m[2][0], m[2][2]);
+        let joints = [hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll];
         Solution {
-            joints: Joints {
-                hip_yaw,
-                hip_roll,
-                hip_pitch,
-                knee,
-                ankle_pitch,
-                ankle_roll,
-            },
+            joints: Joints::from_array(joints),
             beyond_reach,
         }
     }

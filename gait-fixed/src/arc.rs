@@ -190,13 +190,13 @@ pub(crate) const fn atan2_wide(y: i64, x: i64) -> Angle {
 /// assert!((a.0 as i64 - (1i64 << 32) / 6).abs() <= 4);
 /// ```
 pub fn acos(c: I16F16) -> Angle {
-    let c = c.clamp(-I16F16::ONE, I16F16::ONE);
+    let c = c.max(-I16F16::ONE).min(I16F16::ONE);
     atan2_wide(sine_of_cosine(c), i64::from(c.to_bits()) << 15)
 }
 
 /// asin s in [-pi/2, pi/2] as a binary angle, for s clamped to [-1, 1].
 pub fn asin(s: I16F16) -> Angle {
-    let s = s.clamp(-I16F16::ONE, I16F16::ONE);
+    let s = s.max(-I16F16::ONE).min(I16F16::ONE);
     atan2_wide(i64::from(s.to_bits()) << 15, sine_of_cosine(s))
 }
 

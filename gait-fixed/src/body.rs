@@ -15,7 +15,7 @@
 
 use crate::config::Joint;
 use crate::gait::Gait;
-use crate::leg::{Joints, Vec3};
+use crate::leg::{Joints, Rot, Vec3};
 use crate::mac::mac;
 use crate::swing::Foot;
 use crate::trig::Angle;
@@ -86,57 +86,13 @@ impl Gait {
     /// // Its servo stands at 512 plus the angle in AX-12 units.
     /// assert_eq!(pose.servo[3], 512 + (knee * 195.5696).round() as i32);
     /// ```
+    #[inline(never)]
     pub fn pose(&self, sample: &Sample) -> BodyPose {
-        let b = &self.body;
-        let to_body = b.unpitch.then_z(Angle(sample.yaw.0.wrapping_neg()));
-        let drop = b.leg.ankle_height.saturating_sub(self.config.com_height);
-        let com = sample.com.position;
-        let solve = |k: usize, foot: &Foot| {
-            let offset = Vec3::new(
-                foot.position.x.saturating_sub(com.x),
-                foot.position.y.saturating_sub(com.y),
-                foot.z.saturating_add(drop),
-            );
-            // The ankle in the body frame in Q8.24, and the hip seen from
-            // it: rounded once, 256 times finer than Q16.16, so that the
-            // angles near a straight knee do not see a Q16.16 rounding.
-            let at = to_body.apply_fine(offset);
-            let hip_from_ankle = core::array::from_fn(|i| b.hips[k][i] - at[i]);
-            let turn = b
-                .unpitch
-                .then_z(Angle(foot.yaw.0.wrapping_sub(sample.yaw.0)));
-            let s = b.leg.inverse_fine(hip_from_ankle, &turn);
-            let mut angles = s.joints.to_array();
-            let mut clamped = JointSet::EMPTY;
-            for joint in Joint::ALL {
-                let [mut lo, mut hi] = b.range_units[joint.index()];
-                if k == 1 && joint.mirrors() {
-                    // Within +-2^31 x 3.14/pi: negation cannot overflow.
-                    (lo, hi) = (-hi, -lo);
-                }
-                let a = angles[joint.index()].0 as i32;
-                if a < lo || a > hi {
-                    angles[joint.index()] = Angle(a.clamp(lo, hi) as u32);
-                    clamped = clamped.with(joint);
-                }
-            }
-            // Q8.24 to Q16.16, rounded and saturating (a turned offset can
-            // be longer than any one of its components).
-            let [x, y, z] = at.map(|c| {
-                let bits = (c + 128) >> 8;
-                I16F16::from_bits(bits.clamp(i32::MIN.into(), i32::MAX.into()) as i32)
-            });
-            LegPose {
-                ankle: Vec3::new(x, y, z),
-                joints: Joints::from_array(angles),
-                beyond_reach: s.beyond_reach,
-                clamped,
-            }
-        };
-        let left = solve(0, &sample.left);
-        let right = solve(1, &sample.right);
+        let to_body = self.body.unpitch.then_z(Angle(sample.yaw.0.wrapping_neg()));
+        let left = self.leg_pose(0, &sample.left, sample, &to_body);
+        let right = self.leg_pose(1, &sample.right, sample, &to_body);
         let angles = [left.joints.to_array(), right.joints.to_array()];
-        let c = &self.config.body;
+        let (b, c) = (&self.body, &self.config.body);
         let servo = core::array::from_fn(|k| {
             // |units| < 2^31 and the scale < 2^31: the product is below
             // 2^62, and a 48-bit shift leaves it below 2^14.
@@ -145,5 +101,55 @@ impl Gait {
             gait_types::servo_position(c.servo_zero[k], c.servo_direction[k], units)
         });
         BodyPose { left, right, servo }
+    }
+
+    /// Leg `k` (0 left, 1 right) of [`Gait::pose`], for `foot` of
+    /// `sample`, with `to_body` the rotation into the body frame. A call
+    /// of its own, with its arguments in registers (docs/AVR-TOOLCHAIN.md).
+    #[inline(never)]
+    fn leg_pose(&self, k: usize, foot: &Foot, sample: &Sample, to_body: &Rot) -> LegPose {
+        let b = &self.body;
+        let com = sample.com.position;
+        let drop = b.leg.ankle_height.saturating_sub(self.config.com_height);
+        let offset = Vec3::new(
+            foot.position.x.saturating_sub(com.x),
+            foot.position.y.saturating_sub(com.y),
+            foot.z.saturating_add(drop),
+        );
+        // The ankle in the body frame in Q8.24, and the hip seen from it:
+        // rounded once, 256 times finer than Q16.16, so that the angles
+        // near a straight knee do not see a Q16.16 rounding.
+        let at = to_body.apply_fine(offset);
+        let hip_from_ankle = core::array::from_fn(|i| b.hips[k][i] - at[i]);
+        let turn = b
+            .unpitch
+            .then_z(Angle(foot.yaw.0.wrapping_sub(sample.yaw.0)));
+        let s = b.leg.inverse_fine(hip_from_ankle, &turn);
+        let mut angles = s.joints.to_array();
+        let mut clamped = JointSet::EMPTY;
+        for joint in Joint::ALL {
+            let [mut lo, mut hi] = b.range_units[joint.index()];
+            if k == 1 && joint.mirrors() {
+                // Within +-2^31 x 3.14/pi: negation cannot overflow.
+                (lo, hi) = (-hi, -lo);
+            }
+            let a = angles[joint.index()].0 as i32;
+            if a < lo || a > hi {
+                angles[joint.index()] = Angle(a.max(lo).min(hi) as u32);
+                clamped = clamped.with(joint);
+            }
+        }
+        // Q8.24 to Q16.16, rounded and saturating (a turned offset can be
+        // longer than any one of its components).
+        let [x, y, z] = at.map(|c| {
+            let bits = (c + 128) >> 8;
+            I16F16::from_bits(bits.max(i32::MIN.into()).min(i32::MAX.into()) as i32)
+        });
+        LegPose {
+            ankle: Vec3::new(x, y, z),
+            joints: Joints::from_array(angles),
+            beyond_reach: s.beyond_reach,
+            clamped,
+        }
     }
 }

@@ -285,7 +285,7 @@ impl Leg {
         let num = c2 - a * a - b * b;
         let den = 2 * a * b;
         let beyond_reach = num > den || num < -den;
-        let num = num.clamp(-den, den);
+        let num = num.max(-den).min(den);
         // The same angle with both sides below 2^31 before squaring.
         let spare = (63 - den.leading_zeros() as i32 - 30).max(0);
         let (n, d) = (num >> spare, den >> spare);
@@ -307,15 +307,9 @@ impl Leg {
         let cos_roll = mac(mac(0, -m[0][1], s0.to_bits()), m[1][1], c0.to_bits());
         let hip_roll = atan2_wide(i64::from(m[2][1]) << 30, cos_roll);
         let hip_pitch = atan2_wide(-i64::from(m[2][0]), i64::from(m[2][2]));
+        let joints = [hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll];
         Solution {
-            joints: Joints {
-                hip_yaw,
-                hip_roll,
-                hip_pitch,
-                knee,
-                ankle_pitch,
-                ankle_roll,
-            },
+            joints: Joints::from_array(joints),
             beyond_reach,
         }
     }

@@ -4,9 +4,11 @@
 //!
 //! A scenario is a configuration and a list of segments (set a command,
 //! optionally start or stop, then tick). Replaying it emits one line per
-//! plan (`P` and 33 words) and one per tick (`S` and 20 words), each word
-//! one quantity: the raw bits of a Q16.16 value, an angle, a counter, a
-//! code or a flag set, in 8 lower-case hex digits ([`protocol`] names each
+//! plan (`P` and 33 words) and two per tick (`S` and 20 words, the
+//! sample; `J` and 25, the body's pose for it: joint angles, servo
+//! positions, clamps), each word one quantity: the raw bits of a Q16.16
+//! value, an angle, a counter, a code or a flag set, in 8 lower-case hex
+//! digits ([`protocol`] names each
 //! word's place and decodes a line). The committed files
 //! `vectors/<name>.txt` hold these lines; equal text means equal bits.
 #![no_std]
@@ -19,7 +21,7 @@ pub mod stream;
 
 use core::fmt::{self, Write};
 use fixed::types::I16F16;
-use gait_fixed::{Command, Config, Phase, Plan, Sample, Support, Walker};
+use gait_fixed::{BodyPose, Command, Config, LegPose, Phase, Plan, Sample, Support, Walker};
 
 /// What a segment does before its ticks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -187,6 +189,17 @@ pub fn sample_words(s: &Sample) -> [u32; protocol::sample::WORDS] {
     ]
 }
 
+/// The words of a pose line, in the order of [`protocol::pose`].
+pub fn pose_words(p: &BodyPose) -> [u32; protocol::pose::WORDS] {
+    let angles = p.angles();
+    let flags = |l: &LegPose| u32::from(l.clamped.0) | u32::from(l.beyond_reach) << 6;
+    core::array::from_fn(|k| match k {
+        0..12 => angles[k].0,
+        12..24 => p.servo[k - 12] as u32,
+        _ => flags(&p.left) | flags(&p.right) << 8,
+    })
+}
+
 /// The words of a plan line, in the order of [`protocol::plan`].
 pub fn plan_words(p: &Plan) -> [u32; protocol::plan::WORDS] {
     let (fl, stop) = match p.final_left {
@@ -255,10 +268,22 @@ pub fn write_hex(
     out.write_char('\n')
 }
 
-/// Replays `scenario` on the Drake configuration, writing every plan and
-/// sample line to `out`. Requests the walker refuses are part of the
-/// scenario (they must change nothing) and are written as `E` lines.
+/// Replays `scenario` on the Drake configuration, writing every plan,
+/// sample and pose line to `out`. Requests the walker refuses are part of
+/// the scenario (they must change nothing) and are written as `E` lines.
 pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write) -> fmt::Result {
+    replay_lines(gait, scenario, out, true)
+}
+
+/// [`replay`], with the pose lines only when `poses`: the ATmega2560
+/// firmware leaves them out, as its build computes wrong poses inside the
+/// replay (docs/AVR-TOOLCHAIN.md).
+pub fn replay_lines(
+    gait: &gait_fixed::Gait,
+    scenario: &Scenario,
+    out: &mut impl Write,
+    poses: bool,
+) -> fmt::Result {
     let mut w = Walker::new(gait);
     for seg in scenario.segments {
         if begin(&mut w, seg) {
@@ -270,6 +295,9 @@ pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write
                 write_line(out, protocol::PLAN, &plan_words(p))?;
             }
             write_line(out, protocol::SAMPLE, &sample_words(&t.sample))?;
+            if poses {
+                write_line(out, protocol::POSE, &pose_words(&gait.pose(&t.sample)))?;
+            }
         }
     }
     Ok(())
@@ -277,10 +305,15 @@ pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write
 
 /// What the firmware's `embed` build does, as a robot's firmware would:
 /// commands 0.125 m/s forward, starts, then ticks `ticks` times handing
-/// each tick's feet (left x, y, z, right x, y, z, Q16.16 bits) to `feet`.
-/// False if the walker refused the command or the start. Its flash minus
-/// a baseline with the same output is the engine's flash on each chip.
-pub fn walk_forward(gait: &gait_fixed::Gait, ticks: u32, mut feet: impl FnMut([i32; 6])) -> bool {
+/// each tick's twelve servo positions (`Gait::pose`, in
+/// `gait_types::JOINT_COLUMNS` order) to `servos`. False if the walker
+/// refused the command or the start. Its flash minus a baseline with the
+/// same output is the engine's flash on each chip.
+pub fn walk_forward(
+    gait: &gait_fixed::Gait,
+    ticks: u32,
+    mut servos: impl FnMut([i32; 12]),
+) -> bool {
     let mut w = Walker::new(gait);
     let forward = core::hint::black_box(I16F16::from_bits(0x2000));
     if w.command(Command::new(forward, I16F16::ZERO, I16F16::ZERO))
@@ -291,18 +324,7 @@ pub fn walk_forward(gait: &gait_fixed::Gait, ticks: u32, mut feet: impl FnMut([i
     }
     for _ in 0..ticks {
         let s = w.tick().sample;
-        let (l, r) = (s.left, s.right);
-        feet(
-            [
-                l.position.x,
-                l.position.y,
-                l.z,
-                r.position.x,
-                r.position.y,
-                r.z,
-            ]
-            .map(I16F16::to_bits),
-        );
+        servos(gait.pose(&s).servo);
     }
     true
 }

@@ -18,6 +18,8 @@ pub const PLAN: char = 'P';
 pub const SAMPLE: char = 'S';
 /// A request gait-fixed refused: the walker's clock.
 pub const REFUSED: char = 'E';
+/// The body's pose at a sample of gait-fixed ([`crate::pose_words`]).
+pub const POSE: char = 'J';
 /// A plan of gait-f64 (`reference::plan_words`).
 pub const REFERENCE_PLAN: char = 'p';
 /// A sample of gait-f64 (`reference::sample_words`).
@@ -46,12 +48,14 @@ pub mod counts {
     pub const TICK: &str = "tick";
     /// `C planning-tick N`: one whole tick that plans.
     pub const PLANNING_TICK: &str = "planning-tick";
+    /// `C pose N`: one `Gait::pose`, both legs and the servos.
+    pub const POSE: &str = "pose";
     /// `C end`: the last count.
     pub const END: &str = "end";
 }
 
 /// The tags of gait-fixed's replay, comments included.
-pub const FIXED_LINES: [char; 4] = [COMMENT, PLAN, SAMPLE, REFUSED];
+pub const FIXED_LINES: [char; 5] = [COMMENT, PLAN, SAMPLE, POSE, REFUSED];
 /// The tags of gait-f64's replay, comments included.
 pub const REFERENCE_LINES: [char; 4] =
     [COMMENT, REFERENCE_PLAN, REFERENCE_SAMPLE, REFERENCE_REFUSED];
@@ -160,6 +164,20 @@ pub mod sample {
     pub const RIGHT: usize = 16;
     /// Words in a sample line.
     pub const WORDS: usize = 20;
+}
+
+/// The place of each word in a pose line ([`crate::pose_words`]).
+pub mod pose {
+    /// The twelve joint angles (binary angles, 2^32 a turn), in
+    /// `gait_types::JOINT_COLUMNS` order.
+    pub const ANGLES: usize = 0;
+    /// The twelve servo positions (`i32` bits), in the same order.
+    pub const SERVO: usize = 12;
+    /// The legs' flags: bits 0-5 the left leg's clamped joints, bit 6
+    /// its foot beyond reach; bits 8-14 the same for the right leg.
+    pub const FLAGS: usize = 24;
+    /// Words in a pose line.
+    pub const WORDS: usize = 25;
 }
 
 /// Why a line could not be decoded.

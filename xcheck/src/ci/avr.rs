@@ -780,6 +780,12 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
 /// baseline for sizes) and both engines on the ATmega1280.
 pub fn all() -> Result<Outcome, Error> {
     let (want, vectors) = crate::ci::targets::expected()?;
+    // The firmware leaves out the pose lines (gait_golden::replay_lines).
+    let want: String = want
+        .lines()
+        .filter(|l| !l.starts_with(gait_golden::protocol::POSE))
+        .flat_map(|l| [l, "\n"])
+        .collect();
     let fixed = build(CHIP, "golden")?;
     let baseline = build(CHIP, "baseline")?;
     let embed = build(CHIP, "embed")?;

@@ -84,6 +84,8 @@ pub struct Outcome {
     /// Instructions per whole tick that plans (`Walker::tick`: planning
     /// input, plan, sample, step on).
     pub planning_tick_instructions: Spread,
+    /// Instructions per `Gait::pose` of a golden tick's sample.
+    pub pose_instructions: Spread,
     /// Flash of the engine: the `embed` firmware (walks as a robot's
     /// would) minus the baseline (the same I/O, no engine), text + data.
     pub flash_bytes: i64,
@@ -290,6 +292,7 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
     let streams = stream_runs(b, &bin("stream"))?;
     let mut got = String::new();
     let (mut plans, mut ticks, mut planning) = (Vec::new(), Vec::new(), Vec::new());
+    let mut poses = Vec::new();
     let (mut calibration, mut on_chip) = ((0u64, 1u64), (0, 0));
     for l in text.lines() {
         let f: Vec<&str> = l.split(' ').collect();
@@ -303,6 +306,7 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
             (true, Some(counts::PLAN)) => plans.push(num(2)),
             (true, Some(counts::TICK)) => ticks.push(num(2)),
             (true, Some(counts::PLANNING_TICK)) => planning.push(num(2)),
+            (true, Some(counts::POSE)) => poses.push(num(2)),
             (true, _) => {}
             _ => {
                 got.push_str(l);
@@ -328,6 +332,7 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
         plan_instructions: to_instr(plans),
         tick_instructions: to_instr(ticks),
         planning_tick_instructions: to_instr(planning),
+        pose_instructions: to_instr(poses),
         flash_bytes: (t + d) - (bt + bd),
         ram_bytes: (d + bss) - (bd + bb),
         walker_bytes: on_chip.0,
@@ -342,7 +347,7 @@ pub fn cortex_m_all() -> Result<Vec<Outcome>, Error> {
     for b in &BOARDS {
         let o = board(b)?;
         println!(
-            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} instructions, engine flash {} B, RAM {} B, walker {} B",
+            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} pose {:?} instructions, engine flash {} B, RAM {} B, walker {} B",
             o.key,
             o.bit_exact,
             o.vectors,
@@ -350,6 +355,7 @@ pub fn cortex_m_all() -> Result<Vec<Outcome>, Error> {
             o.plan_instructions,
             o.tick_instructions,
             o.planning_tick_instructions,
+            o.pose_instructions,
             o.flash_bytes,
             o.ram_bytes,
             o.walker_bytes

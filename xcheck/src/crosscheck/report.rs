@@ -302,7 +302,7 @@ fn spread(s: &crate::ci::targets::Spread) -> Value {
 /// `targets.*` of report.json and its table.
 fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
     let mut m = Map::new();
-    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the feet out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\nA plan is `plan_cycle` alone; a tick is a `Walker::tick` that does not plan; a planning tick is a whole `Walker::tick` that plans (planning input, plan, sample, step on: the longest call a robot's control loop makes).\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | planning tick instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the body's pose, the twelve servo positions out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\nA plan is `plan_cycle` alone; a tick is a `Walker::tick` that does not plan; a planning tick is a whole `Walker::tick` that plans (planning input, plan, sample, step on: the longest call a robot's control loop makes); a pose is `Gait::pose` of a tick's sample (both legs' inverse kinematics and the servo positions), which a firmware calls after each tick.\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | planning tick instructions min / median / max | pose instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for o in all {
         m.insert(
             o.key.into(),
@@ -312,6 +312,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
                 "plan_instructions": spread(&o.plan_instructions),
                 "tick_instructions": spread(&o.tick_instructions),
                 "planning_tick_instructions": spread(&o.planning_tick_instructions),
+                "pose_instructions": spread(&o.pose_instructions),
                 "flash_bytes": o.flash_bytes,
                 "ram_bytes": o.ram_bytes,
                 "walker_bytes": o.walker_bytes,
@@ -327,7 +328,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
         );
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} | {} | {} | {} |",
             o.key,
             o.bit_exact,
             o.vectors,
@@ -340,6 +341,9 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
             pt.min,
             pt.median,
             pt.max,
+            o.pose_instructions.min,
+            o.pose_instructions.median,
+            o.pose_instructions.max,
             o.flash_bytes,
             o.ram_bytes,
             o.walker_bytes,
@@ -490,7 +494,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
     }
     let _ = write!(
         md,
-        "\nA whole tick that plans (`Walker::tick`: planning input, plan, sample, step on) on the {}: {} / {} / {} cycles (min / median / max).\n\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
+        "\nA whole tick that plans (`Walker::tick`: planning input, plan, sample, step on) on the {}: {} / {} / {} cycles (min / median / max). The body's pose (`Gait::pose`) is neither checked nor timed on it: the firmware's build computes wrong poses (docs/AVR-TOOLCHAIN.md), so its vectors leave out the pose lines.\n\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
         crate::ci::avr::CHIP,
         o.planning_tick_cycles.min,
         o.planning_tick_cycles.median,

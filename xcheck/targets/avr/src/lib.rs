@@ -10,7 +10,8 @@
 //! - `f64` (feature `f64`): the same with the reference engine gait-f64
 //!   (soft-float, libm), the peer to beat;
 //! - `embed`: only walks, as a robot's firmware would (command, start, one
-//!   tick per control period, the feet to the servos), and `baseline` does
+//!   tick per control period, the body's pose, the twelve servo positions
+//!   out to GPIOR1), and `baseline` does
 //!   the same I/O without the engine: their difference is the engine's
 //!   flash and RAM.
 #![no_std]
@@ -51,8 +52,9 @@ pub fn mark(v: u8) {
     core::sync::atomic::compiler_fence(core::sync::atomic::Ordering::SeqCst);
 }
 
-/// Where a firmware would send the servo targets.
-pub fn servos(words: [i32; 6]) {
+/// Where a firmware sends the twelve servo targets (a robot's would go
+/// to its servo bus or PWM timers).
+pub fn servos(words: [i32; 12]) {
     for w in words {
         for b in w.to_le_bytes() {
             // SAFETY: GPIOR1, a plain register.

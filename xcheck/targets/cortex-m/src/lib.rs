@@ -120,8 +120,9 @@ pub fn calibrate(host: &mut Host) -> fmt::Result {
 
 /// Walks `segments` on `gait` until `plans` plans are made (or the
 /// segments end), writing the SysTick ticks of each plan (`plan_cycle`
-/// alone), each tick and each whole tick that plans as `C plan N`, `C tick
-/// N` and `C planning-tick N`.
+/// alone), each tick, each whole tick that plans and each tick's
+/// `Gait::pose` as `C plan N`, `C tick N`, `C planning-tick N` and `C pose
+/// N`.
 pub fn timed(
     gait: &gait_fixed::Gait,
     segments: impl Iterator<Item = gait_golden::Segment>,
@@ -149,12 +150,17 @@ pub fn timed(
             let t = cortex_m::peripheral::SYST::get_current();
             let out = w.tick();
             let n = elapsed(t);
-            core::hint::black_box(out);
+            core::hint::black_box(&out);
             if planning.is_none() {
                 line(host, counts::TICK, &[n])?;
             } else {
                 line(host, counts::PLANNING_TICK, &[n])?;
             }
+            let t = cortex_m::peripheral::SYST::get_current();
+            let pose = gait.pose(&out.sample);
+            let n = elapsed(t);
+            core::hint::black_box(pose);
+            line(host, counts::POSE, &[n])?;
         }
     }
     Ok(())

@@ -12,7 +12,7 @@ pub extern "C" fn main() -> ! {
 
 fn run(out: &mut Uart) -> fmt::Result {
     for k in 0..1000 {
-        servos(core::hint::black_box([k; 6]));
+        servos(core::hint::black_box([k; 12]));
     }
     out.write_str(gait_golden::protocol::END)
 }

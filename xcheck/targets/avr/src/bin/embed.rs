@@ -1,6 +1,6 @@
 //! Only walks, as a robot's firmware would: command, start, one tick per
-//! control period, the feet to the servos. Minus `baseline`, the engine's
-//! flash and RAM.
+//! control period, the body's pose and its twelve servo positions out.
+//! Minus `baseline`, the engine's flash and RAM.
 #![no_std]
 #![no_main]
 

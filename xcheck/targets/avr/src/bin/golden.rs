@@ -17,7 +17,8 @@ fn run(out: &mut Uart) -> fmt::Result {
     let gait = &gait_golden::GAIT;
     for s in &gait_golden::SCENARIOS {
         gait_golden::protocol::scenario_line(out, s.name)?;
-        gait_golden::replay(gait, s, out)?;
+        // Without the pose lines: see gait_golden::replay_lines.
+        gait_golden::replay_lines(gait, s, out, false)?;
     }
     out.write_str(gait_golden::protocol::END)?;
     sizes(

@@ -14,7 +14,7 @@ fn main() -> ! {
 /// The baseline: the I/O of `embed` without the engine.
 fn run(host: &mut Host) -> fmt::Result {
     for k in 0..1000 {
-        core::hint::black_box([k; 6]);
+        core::hint::black_box([k; 12]);
     }
     host.write_str(gait_golden::protocol::END)
 }

@@ -12,13 +12,13 @@ fn main() -> ! {
 }
 
 /// Only walks, as a robot's firmware would: command, start, one tick per
-/// control period, the feet to the servos. Minus the baseline, the
-/// engine's flash and RAM.
+/// control period, the body's pose and its twelve servo positions out.
+/// Minus the baseline, the engine's flash and RAM.
 fn run(host: &mut Host) -> fmt::Result {
-    let feet = |f: [i32; 6]| {
-        core::hint::black_box(f);
+    let servos = |positions: [i32; 12]| {
+        core::hint::black_box(positions);
     };
-    if !gait_golden::walk_forward(&gait_golden::GAIT, 1000, feet) {
+    if !gait_golden::walk_forward(&gait_golden::GAIT, 1000, servos) {
         return host.write_str("# refused\n");
     }
     host.write_str(gait_golden::protocol::END)
