@@ -621,3 +621,153 @@ fn bad_standing_positions_are_refused() {
     let gap = (s.left.position - s.right.position).norm();
     assert!((gap - gait.config().foot_separation).abs() < 1e-12, "{gap}");
 }
+
+/// The pendulum x'' = w^2 (x - p) integrated by fourth-order Runge-Kutta
+/// in `steps` steps over `t`: the physics the measured state must follow.
+fn integrate(start: ComState, pivot: Vec2, w: f64, t: f64, steps: u32) -> ComState {
+    let f = |s: ComState| (s.velocity, (s.position - pivot) * (w * w));
+    let h = t / f64::from(steps);
+    let mut s = start;
+    let at = |s: ComState, d: (Vec2, Vec2), k: f64| {
+        ComState::new(s.position + d.0 * k, s.velocity + d.1 * k)
+    };
+    for _ in 0..steps {
+        let k1 = f(s);
+        let k2 = f(at(s, k1, h / 2.0));
+        let k3 = f(at(s, k2, h / 2.0));
+        let k4 = f(at(s, k3, h));
+        s = ComState::new(
+            s.position + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0),
+            s.velocity + (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0),
+        );
+    }
+    s
+}
+
+/// A push, measured at a cycle boundary: the cycle's COM follows the
+/// pendulum from the measured state over the stances already down (RK4
+/// against the samples), the next plan starts where that ends, every
+/// plan after it keeps the walkability rules or says it cannot, and the
+/// walk settles back to its command.
+#[test]
+fn a_measured_push_is_walked_from_and_recovered() {
+    let gait = Config::drake().validate().unwrap();
+    let n = u32::from(gait.ticks_per_step());
+    let mut w = Walker::new(&gait);
+    w.command(Command::new(0.1, 0.0, 0.0)).unwrap();
+    w.start().unwrap();
+    while !(w.phase() == Phase::Walking && w.planning_input().is_some() && w.clock() > 200) {
+        w.tick();
+    }
+    let predicted = w.planning_input().unwrap().state;
+    // A shove forward and to the left at the boundary.
+    let push = Vec2::new(0.12, 0.08);
+    let start_now = {
+        // The state the model has for this tick: the sample's.
+        let mut probe = w.clone();
+        probe.tick().sample.com
+    };
+    let measured = ComState::new(start_now.position, start_now.velocity + push);
+    w.measured(measured).unwrap();
+    let first = w.tick();
+    assert_eq!(
+        first.sample.com,
+        ComState::new(
+            Vec2::new(
+                config::on_grid(measured.position.x),
+                config::on_grid(measured.position.y)
+            ),
+            Vec2::new(
+                config::on_grid(measured.velocity.x),
+                config::on_grid(measured.velocity.y)
+            ),
+        )
+    );
+    let plan = first.plan.unwrap();
+    let left = first.sample.left.position;
+    let mut samples = std::vec![first.sample];
+    for _ in 1..2 * n {
+        samples.push(w.tick().sample);
+    }
+    let w0 = gait.omega();
+    for (i, s) in samples.iter().enumerate().take(n as usize + 1) {
+        let t = i as f64 * gait.tick();
+        let want = integrate(first.sample.com, left, w0, t, 400);
+        assert!((s.com.position - want.position).norm() < 1e-9, "tick {i}");
+        assert!((s.com.velocity - want.velocity).norm() < 1e-9, "tick {i}");
+    }
+    // The plan made at that tick (the next cycle's) starts from where the
+    // measured cycle ends, not where the model predicted it would.
+    let half = f64::from(n) * gait.tick();
+    let mid = integrate(first.sample.com, left, w0, half, 400);
+    let end = integrate(mid, samples[n as usize].right.position, w0, half, 400);
+    assert!((plan.start.position - end.position).norm() < 1e-9);
+    assert!((plan.start.velocity - end.velocity).norm() < 1e-9);
+    assert!((end.velocity - predicted.velocity).norm() > 0.05);
+    // Walked on: each plan walkable or flagged, and back to 0.1 m/s.
+    let mut last = plan;
+    for _ in 0..20 * 2 * n {
+        if let Some(p) = w.tick().plan {
+            let from = last.successor();
+            let least = crate::walkability::pair(&gait, &from, &p).least();
+            assert!(
+                least >= -1e-9 || p.limits.contains(Limits::UNWALKABLE),
+                "cycle {}: {least}",
+                p.cycle
+            );
+            last = p;
+        }
+    }
+    assert!((last.command.forward - 0.1).abs() < 1e-4 && last.command.side == 0.0);
+    // Each cycle starts again at the steady speed it had before the push.
+    assert!((last.start.velocity - predicted.velocity).norm() < 1e-9);
+}
+
+/// A measured state is taken only at the first tick of a walking cycle,
+/// and only finite and in range; a refusal changes nothing.
+#[test]
+fn measured_states_are_refused_off_the_boundary_and_out_of_range() {
+    let gait = Config::drake().validate().unwrap();
+    let s = ComState::new(Vec2::ZERO, Vec2::ZERO);
+    let mut w = Walker::new(&gait);
+    assert_eq!(w.measured(s), Err(WalkError::NotAtCycleBoundary));
+    w.command(Command::new(0.1, 0.0, 0.0)).unwrap();
+    w.start().unwrap();
+    assert_eq!(
+        w.measured(s),
+        Err(WalkError::NotAtCycleBoundary),
+        "the start step"
+    );
+    while !(w.phase() == Phase::Walking && w.planning_input().is_some()) {
+        w.tick();
+    }
+    let before = w.clone();
+    let bad = [
+        (
+            ComState::new(Vec2::new(f64::NAN, 0.0), Vec2::ZERO),
+            WalkError::MeasurementNotFinite,
+        ),
+        (
+            ComState::new(Vec2::ZERO, Vec2::new(0.0, f64::INFINITY)),
+            WalkError::MeasurementNotFinite,
+        ),
+        (
+            ComState::new(Vec2::new(4e4, 0.0), Vec2::ZERO),
+            WalkError::MeasurementOutOfRange,
+        ),
+        (
+            ComState::new(Vec2::ZERO, Vec2::new(-17.0, 0.0)),
+            WalkError::MeasurementOutOfRange,
+        ),
+    ];
+    for (state, e) in bad {
+        assert_eq!(w.measured(state), Err(e));
+        assert_eq!(std::format!("{w:?}"), std::format!("{before:?}"));
+    }
+    w.tick();
+    assert_eq!(
+        w.measured(s),
+        Err(WalkError::NotAtCycleBoundary),
+        "mid-cycle"
+    );
+}

@@ -241,6 +241,48 @@ impl<'g> Walker<'g> {
         }
     }
 
+    /// Hands the walker a measured COM state (world frame, from an IMU or
+    /// the joint encoders) at a cycle boundary: when the next tick starts a
+    /// walking cycle (it plans, and is not the start step's or a stop's).
+    /// That cycle's COM then follows the pendulum from the measured state
+    /// (rounded to the Q16.16 grid, as the fixed engine holds it) over the
+    /// stances already down, and the next plan starts from where that
+    /// ends instead of from the model's prediction: the planner's rules
+    /// still hold, or its plan says it is unwalkable (`Limits::UNWALKABLE`).
+    /// Refused, changing nothing, anywhere else, with a value that is not
+    /// finite, or with a position farther than
+    /// [`WalkError::STANDING_LIMIT`] from the origin or a velocity faster
+    /// than [`WalkError::MEASURED_SPEED_LIMIT`].
+    pub fn measured(&mut self, state: ComState) -> Result<(), WalkError> {
+        let at_boundary = self.activity.mode() == Mode::Cycling
+            && self.step == 0
+            && self.current.final_left.is_none();
+        if !at_boundary {
+            return Err(WalkError::NotAtCycleBoundary);
+        }
+        let (p, v) = (state.position, state.velocity);
+        let values = [p.x, p.y, v.x, v.y];
+        if !values.iter().all(|x| x.is_finite()) {
+            return Err(WalkError::MeasurementNotFinite);
+        }
+        let (place, speed) = (
+            f64::from(WalkError::STANDING_LIMIT),
+            f64::from(WalkError::MEASURED_SPEED_LIMIT),
+        );
+        if p.x.abs() > place || p.y.abs() > place || v.x.abs() > speed || v.y.abs() > speed {
+            return Err(WalkError::MeasurementOutOfRange);
+        }
+        let grid = |u: Vec2| Vec2::new(on_grid(u.x), on_grid(u.y));
+        let start = ComState::new(grid(p), grid(v));
+        let g = self.gait;
+        let (w, ch, sh) = (g.omega(), g.cosh(), g.sinh());
+        let c = &mut self.current;
+        c.start = start;
+        c.mid = crate::pendulum::propagate_with(start, c.left.position, w, ch, sh);
+        c.end = crate::pendulum::propagate_with(c.mid, c.right.position, w, ch, sh);
+        Ok(())
+    }
+
     /// Whether a stop was asked for and is under way.
     pub fn is_stopping(&self) -> bool {
         self.activity.is_stopping()

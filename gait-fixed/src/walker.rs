@@ -307,6 +307,45 @@ impl<'g> Walker<'g> {
         }
     }
 
+    /// Hands the walker a measured COM state (world frame, from an IMU or
+    /// the joint encoders) at a cycle boundary: when the next tick starts a
+    /// walking cycle (it plans, and is not the start step's or a stop's).
+    /// That cycle's COM then follows the pendulum from the measured state
+    /// over the stances already down, and the next plan starts from where
+    /// that ends instead of from the model's prediction: the planner's
+    /// rules still hold, or its plan says it is unwalkable
+    /// (`Limits::UNWALKABLE`). Refused, changing nothing, anywhere else,
+    /// or with a position farther than [`WalkError::STANDING_LIMIT`] from
+    /// the origin or a velocity faster than
+    /// [`WalkError::MEASURED_SPEED_LIMIT`].
+    pub fn measured(&mut self, state: ComState) -> Result<(), WalkError> {
+        let at_boundary = self.activity.mode() == Mode::Cycling
+            && self.step == 0
+            && self.current().final_left.is_none();
+        if !at_boundary {
+            return Err(WalkError::NotAtCycleBoundary);
+        }
+        let (place, speed) = (
+            (WalkError::STANDING_LIMIT as u32) << 16,
+            (WalkError::MEASURED_SPEED_LIMIT as u32) << 16,
+        );
+        let beyond = |v: I16F16, limit: u32| v.unsigned_abs().to_bits() > limit;
+        let (p, v) = (state.position, state.velocity);
+        if beyond(p.x, place) || beyond(p.y, place) || beyond(v.x, speed) || beyond(v.y, speed) {
+            return Err(WalkError::MeasurementOutOfRange);
+        }
+        let n = 2 * self.gait.ticks_per_step;
+        let cycle = self.current();
+        let (left, right) = (cycle.left.position, cycle.right.position);
+        self.end = pendulum::at(self.gait, n, &state, &left, &right);
+        if self.now {
+            self.cycles[1].start = state;
+        } else {
+            self.cycles[0].start = state;
+        }
+        Ok(())
+    }
+
     /// Whether a stop was asked for and is under way.
     pub fn is_stopping(&self) -> bool {
         self.activity.is_stopping()

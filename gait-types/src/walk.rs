@@ -177,6 +177,16 @@ pub enum WalkError {
     /// A standing position farther than [`WalkError::STANDING_LIMIT`] metres
     /// from the origin along x or y.
     PositionOutOfRange,
+    /// A measured state handed in when the next tick does not start a
+    /// walking cycle: standing, in the start step, in the stop cycle, or
+    /// between a cycle's first and last tick.
+    NotAtCycleBoundary,
+    /// A measured state with a NaN or infinite value.
+    MeasurementNotFinite,
+    /// A measured position farther than [`WalkError::STANDING_LIMIT`] from
+    /// the origin, or a velocity faster than
+    /// [`WalkError::MEASURED_SPEED_LIMIT`] along x or y.
+    MeasurementOutOfRange,
 }
 
 impl WalkError {
@@ -185,6 +195,11 @@ impl WalkError {
     /// inside the Q16.16 range (32,768 m). A walk that goes on past the
     /// range saturates there, and its plans say so (`Limits::RANGE`).
     pub const STANDING_LIMIT: i32 = 32_000;
+
+    /// The fastest measured COM velocity (m/s, along x and along y) the
+    /// walker takes: eight times the fastest speed validation accepts
+    /// (2 m/s) leaves room for any push a robot survives.
+    pub const MEASURED_SPEED_LIMIT: i32 = 16;
 }
 
 impl core::fmt::Display for WalkError {
@@ -202,6 +217,18 @@ impl core::fmt::Display for WalkError {
                 f,
                 "standing position refused: farther than {} m from the origin",
                 WalkError::STANDING_LIMIT
+            ),
+            WalkError::NotAtCycleBoundary => {
+                f.write_str("measured state refused: the next tick does not start a walking cycle")
+            }
+            WalkError::MeasurementNotFinite => {
+                f.write_str("measured state refused: it is not finite")
+            }
+            WalkError::MeasurementOutOfRange => write!(
+                f,
+                "measured state refused: farther than {} m from the origin or faster than {} m/s",
+                WalkError::STANDING_LIMIT,
+                WalkError::MEASURED_SPEED_LIMIT
             ),
         }
     }

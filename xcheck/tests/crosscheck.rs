@@ -190,3 +190,87 @@ fn the_tick_in_microseconds_is_the_nearest_and_the_same() {
         );
     }
 }
+
+proptest! {
+    #![proptest_config(proptest_config())]
+
+    /// A push measured at a cycle boundary, the same on both engines (the
+    /// fixed one its Q16.16 value): both walk on alike, the next plans
+    /// taking the same commands and limits with their states within the
+    /// free-running budget plus what they differed by at the push, grown by
+    /// a cycle's amplification, until the walks part at an edge decision or the
+    /// foot-gap limit moves a foot.
+    #[test]
+    fn a_measured_state_is_walked_alike_by_both_engines(
+        forward in -0.3..0.3f64, side in -0.03..0.03f64, turn in -0.5..0.5f64,
+        cycles in 2u32..8, push in (-0.2..0.2f64, -0.2..0.2f64), shift in (-0.02..0.02f64, -0.02..0.02f64),
+    ) {
+        use xcheck::crosscheck::convert;
+        let pair = xcheck::crosscheck::compare::Pair::new(gait_fixed::Config::drake()).unwrap();
+        let mut wr = gait_f64::Walker::new(&pair.reference);
+        let mut wx = gait_fixed::Walker::new(&pair.fixed);
+        let command = gait_f64::Command::new(forward, side, turn);
+        wr.command(command).unwrap();
+        wx.command(convert::command_q(command).unwrap()).unwrap();
+        wr.start().unwrap();
+        wx.start().unwrap();
+        let per = u32::from(pair.fixed.ticks_per_cycle());
+        let boundary = |w: &gait_fixed::Walker| {
+            w.phase() == gait_fixed::Phase::Walking && w.planning_input().is_some()
+        };
+        while !(wx.clock() >= per * cycles && boundary(&wx)) {
+            wr.tick();
+            wx.tick();
+        }
+        prop_assert!(wr.planning_input().is_some());
+        // Each engine is pushed from the state it has: the same push and
+        // shift on each engine's own COM (the walks already differ by
+        // their drift, which the budget allows).
+        let offset = (gait_f64::Vec2::new(shift.0, shift.1), gait_f64::Vec2::new(push.0, push.1));
+        let now = wr.clone().tick().sample.com;
+        let theirs = convert::sample(wx.clone().tick().sample).com;
+        let budget = Budget::load().unwrap();
+        let lsb = xcheck::crosscheck::compare::LSB;
+        let drift = budget.drake.free_running[Quantity::FootPosition.key()] * lsb;
+        // Walks that parted before the push (an edge decision, or a foot
+        // moved by the gap limit) say nothing about it.
+        let before = (now.position - theirs.position).norm();
+        prop_assume!(before <= drift);
+        wr.measured(gait_f64::ComState::new(now.position + offset.0, now.velocity + offset.1))
+            .unwrap();
+        let q = |v: gait_f64::Vec2| gait_fixed::Vec2::new(convert::q(v.x), convert::q(v.y));
+        let now = wx.clone().tick().sample.com;
+        wx.measured(gait_fixed::ComState::new(
+            now.position + q(offset.0),
+            now.velocity + q(offset.1),
+        ))
+        .unwrap();
+        // The free-running budget, and what the walks differed by at the
+        // push (and the push's own rounding, an LSB) grown by a cycle's
+        // amplification e^(wT/2)^2 (`cases::amplification`).
+        let e = pair.reference.cosh() + pair.reference.sinh();
+        let allowed = drift + e * e * (before + lsb);
+        for _ in 0..per * 6 {
+            let (tr, tx) = (wr.tick(), wx.tick());
+            let (a, b) = (tr.sample.com.position, convert::sample(tx.sample).com.position);
+            prop_assert!((a - b).norm() <= allowed, "{a:?} {b:?}");
+            if let (Some(p), Some(x)) = (tr.plan, tx.plan) {
+                let x = convert::plan(x);
+                if p.command != x.command {
+                    break;
+                }
+                prop_assert_eq!(p.limits, x.limits);
+                let cut = gait_f64::Limits::FOOT_GAP.union(gait_f64::Limits::UNWALKABLE);
+                if p.limits.intersection(cut) != gait_f64::Limits::NONE {
+                    // Where the gap limit moves a foot the engines may move
+                    // different ones, and a push past recovery is planned
+                    // by a fallback: the cross-check cuts its free-running
+                    // walks at both too.
+                    break;
+                }
+                prop_assert!((p.left.position - x.left.position).norm() <= allowed);
+                prop_assert!((p.right.position - x.right.position).norm() <= allowed);
+            }
+        }
+    }
+}
