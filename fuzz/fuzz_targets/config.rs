@@ -9,10 +9,10 @@ use libfuzzer_sys::fuzz_target;
 
 #[derive(Arbitrary, Debug)]
 struct Input {
-    values: [f64; 17],
+    values: [f64; Field::ALL.len()],
     /// Per field, whether its value is taken as drawn or scaled into the
     /// field's range (most raw f64 bits are far outside every range).
-    raw: u32,
+    raw: u64,
     half_split: bool,
     events: Vec<gait_fuzz::Event>,
 }
