@@ -102,6 +102,11 @@ pub mod marker {
     pub const CORDIC_SIN_COS: (u8, u8) = (15, 16);
     /// Around `SINES` calls of the engine's `Angle::sin_cos`, same angles.
     pub const SIN_COS: (u8, u8) = (17, 18);
+    /// Before a `Gait::pose` (both legs' inverse kinematics and the
+    /// servos) of a tick's sample (the AVR `pose` firmware).
+    pub const POSE_START: u8 = 19;
+    /// After it.
+    pub const POSE_END: u8 = 20;
     /// The building blocks' spans, in report order.
     pub const BLOCKS: [(u8, u8); 4] = [FIXED_MUL, FIXED_SATURATING_MUL, CORDIC_SIN_COS, SIN_COS];
     /// Sines and cosines per building-block span.

@@ -41,6 +41,8 @@ mod marker {
     pub const MUL_END: u64 = m::MUL_END as u64;
     pub const PLANNING_TICK_START: u64 = m::PLANNING_TICK_START as u64;
     pub const PLANNING_TICK_END: u64 = m::PLANNING_TICK_END as u64;
+    pub const POSE_START: u64 = m::POSE_START as u64;
+    pub const POSE_END: u64 = m::POSE_END as u64;
     /// Start markers of the building blocks, each ended by its value + 1:
     /// the `fixed` crate's wrapping and saturating multiplies,
     /// `cordic::sin_cos`, the engine's `Angle::sin_cos`.
@@ -86,6 +88,8 @@ pub struct Cycles {
     /// Per whole tick that plans (`Walker::tick`), in order; the fixed
     /// firmware only.
     pub planning_ticks: Vec<u64>,
+    /// Per `Gait::pose` (the `pose` firmware), in order.
+    pub poses: Vec<u64>,
     /// The span of `PRODUCTS` Q16.16 multiplies, if timed.
     pub products: Option<u64>,
     /// The building-block spans, by start marker (`marker::BLOCKS`).
@@ -109,7 +113,8 @@ impl Cycles {
                     | marker::TICK_START
                     | marker::EMPTY_START
                     | marker::MUL_START
-                    | marker::PLANNING_TICK_START,
+                    | marker::PLANNING_TICK_START
+                    | marker::POSE_START,
                     None,
                 ) => {
                     open = Some((v, at));
@@ -123,6 +128,7 @@ impl Cycles {
                 | (marker::TICK_END, Some((marker::TICK_START, t0)))
                 | (marker::MUL_END, Some((marker::MUL_START, t0)))
                 | (marker::PLANNING_TICK_END, Some((marker::PLANNING_TICK_START, t0)))
+                | (marker::POSE_END, Some((marker::POSE_START, t0)))
                 | (marker::EMPTY_END, Some((marker::EMPTY_START, t0))) => {
                     if v == marker::EMPTY_END {
                         empty = Some(at - t0);
@@ -145,6 +151,7 @@ impl Cycles {
                 marker::PLAN_END => c.plans.push(n),
                 marker::MUL_END => c.products = Some(n),
                 marker::PLANNING_TICK_END => c.planning_ticks.push(n),
+                marker::POSE_END => c.poses.push(n),
                 v if marker::BLOCKS.contains(&(v - 1)) => c.blocks.push((v - 1, n)),
                 _ => c.ticks.push(n),
             }
@@ -382,6 +389,14 @@ pub struct Outcome {
     /// Cycles per whole tick that plans (`Walker::tick`: planning input,
     /// plan, sample, step on) on the ATmega2560.
     pub planning_tick_cycles: Spread,
+    /// Whether the `pose` firmware (the golden scenarios with their pose
+    /// lines, in a firmware of their own) matched the vectors line for
+    /// line on the ATmega2560.
+    pub pose_bit_exact: bool,
+    /// Cycles per `Gait::pose` (both legs' inverse kinematics and the
+    /// twelve servo positions) of a golden tick's sample, from the `pose`
+    /// firmware on the ATmega2560.
+    pub pose_cycles: Spread,
     /// The slowest plan: scenario, tick, command.
     pub worst_plan: String,
     /// The slowest tick.
@@ -779,13 +794,16 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
 /// Builds and runs everything: the golden run on the ATmega2560 (with its
 /// baseline for sizes) and both engines on the ATmega1280.
 pub fn all() -> Result<Outcome, Error> {
-    let (want, vectors) = crate::ci::targets::expected()?;
-    // The firmware leaves out the pose lines (gait_golden::replay_lines).
-    let want: String = want
+    let (with_poses, vectors) = crate::ci::targets::expected()?;
+    // The golden firmware leaves out the pose lines
+    // (gait_golden::replay_lines); the pose firmware writes them.
+    let want: String = with_poses
         .lines()
         .filter(|l| !l.starts_with(gait_golden::protocol::POSE))
         .flat_map(|l| [l, "\n"])
         .collect();
+    let (pose_text, pose_cycles) = simulate(&build(CHIP, "pose")?, CHIP)?;
+    let pose_bit_exact = split(&pose_text, &FIXED_LINES).0 == with_poses;
     let fixed = build(CHIP, "golden")?;
     let baseline = build(CHIP, "baseline")?;
     let embed = build(CHIP, "embed")?;
@@ -834,6 +852,8 @@ pub fn all() -> Result<Outcome, Error> {
         plan_cycles: Spread::of(cycles.plans),
         tick_cycles: Spread::of(cycles.ticks),
         planning_tick_cycles: Spread::of(cycles.planning_ticks),
+        pose_bit_exact,
+        pose_cycles: Spread::of(pose_cycles.poses),
         flash_bytes: (t + d) - (bt + bd),
         ram_bytes: (d + b) - (bd + bb),
         walker_bytes,
@@ -887,12 +907,12 @@ mod tests {
     #[test]
     fn markers_pair_up_and_lose_the_marker_cost() {
         let c = Cycles::parse(
-            "5 100\n6 102\n1 200\n2 1202\n9 1210\n10 2412\n3 3000\n4 3052\n7 3100\n8 3202\n",
+            "5 100\n6 102\n1 200\n2 1202\n9 1210\n10 2412\n3 3000\n4 3052\n19 3060\n20 3362\n7 3100\n8 3202\n",
         )
         .unwrap();
         assert_eq!(
-            (c.plans, c.ticks, c.planning_ticks, c.products),
-            (vec![1000], vec![50], vec![1200], Some(100))
+            (c.plans, c.ticks, c.planning_ticks, c.poses, c.products),
+            (vec![1000], vec![50], vec![1200], vec![300], Some(100))
         );
         assert!(Cycles::parse("5 1\n6 3\n2 9\n").is_err());
         assert!(Cycles::parse("1 1\n2 3\n").is_err());

@@ -7,6 +7,9 @@
 //!   again with each plan and each tick between two markers (the runner
 //!   logs each marker write with simavr's cycle counter, so the spans are
 //!   exact cycle counts), the product check and the building blocks;
+//! - `pose`: the golden scenarios with each tick's pose line (which the
+//!   `golden` firmware's build gets wrong: docs/AVR-TOOLCHAIN.md), then
+//!   each tick's `Gait::pose` between markers;
 //! - `f64` (feature `f64`): the same with the reference engine gait-f64
 //!   (soft-float, libm), the peer to beat;
 //! - `embed`: only walks, as a robot's firmware would (command, start, one
