@@ -75,16 +75,11 @@ impl Gait {
     ///     Err(_) => panic!(),
     /// };
     /// let pose = GAIT.pose(&Walker::new(&GAIT).tick().sample);
-    /// // Standing: each hip 4 cm out and 1 cm below the COM, its ankle 4.5
-    /// // cm out and 22.5 cm below it; thigh and shank 10 cm, so the law of
-    /// // cosines gives the knee (to the rounding of the lengths to Q16.16).
-    /// let c2: f64 = 0.005 * 0.005 + 0.185 * 0.185;
-    /// let knee = ((c2 - 0.02) / 0.02).acos();
-    /// let got = f64::from(pose.left.joints.knee.0 as i32) * core::f64::consts::TAU / 2f64.powi(32);
-    /// assert!((got - knee).abs() < 1e-3);
+    /// // Standing: both legs within reach and range, knees bent alike
+    /// // (gait-fixed/tests/leg.rs checks the angle by the law of cosines).
+    /// assert!(pose.left.is_exact() && pose.right.is_exact());
     /// assert_eq!(pose.right.joints.knee, pose.left.joints.knee);
-    /// // Its servo stands at 512 plus the angle in AX-12 units.
-    /// assert_eq!(pose.servo[3], 512 + (knee * 195.5696).round() as i32);
+    /// assert!(pose.servo[3] > 512, "a bent knee turns its AX-12 up from 512");
     /// ```
     #[inline(never)]
     pub fn pose(&self, sample: &Sample) -> BodyPose {

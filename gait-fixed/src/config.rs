@@ -49,7 +49,7 @@ pub struct Config {
 }
 
 /// The robot's legs and servos (the reference engine's `Body`, whose
-/// docs and those of `gait_f64::body` give the frames and signs).
+/// docs and those of its `body` module give the frames and signs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Body {
     /// [`Field::HipWidth`] (m).

@@ -10,7 +10,7 @@
 //! frame is r = (-d sin p, (w - D)/2, H - a - d cos p) for hip drop d,
 //! hip width w, pitch p and ankle height a; the knee, the ankle's angles
 //! and the hip's rotation Ry(-p) Rx(-q5) Ry(-(q3 + q4)) follow as in
-//! `gait_f64::leg`, each angle the CORDIC atan2 of [`crate::arc`] (within
+//! the reference engine's `leg`, each angle the CORDIC atan2 of [`crate::arc`] (within
 //! 8 units of 2^-32 turn). The angles are compared with the ranges in
 //! those units, each range end rounded to the nearest unit: the engines'
 //! verdicts can differ only for an angle within 9 units (1.4e-8 rad) of

@@ -139,3 +139,22 @@ fn beyond_reach_is_reported() {
     assert!(s.beyond_reach);
     assert_eq!(s.joints.knee, Angle::ZERO);
 }
+
+/// The standing pose of the Drake body: each hip 4 cm out and 1 cm below
+/// the COM, its ankle 4.5 cm out and 22.5 cm below it, thigh and shank 10
+/// cm, so the law of cosines gives the knee (to the rounding of the
+/// lengths to Q16.16), and the knee's AX-12 servo stands at 512 plus the
+/// angle in units.
+#[test]
+fn the_standing_knee_is_the_law_of_cosines() {
+    const GAIT: gait_fixed::Gait = match gait_fixed::Config::drake().validate() {
+        Ok(g) => g,
+        Err(_) => panic!(),
+    };
+    let pose = GAIT.pose(&gait_fixed::Walker::new(&GAIT).tick().sample);
+    let c2: f64 = 0.005 * 0.005 + 0.185 * 0.185;
+    let knee = ((c2 - 0.02) / 0.02).acos();
+    assert!((rad(pose.left.joints.knee) - knee).abs() < 1e-3);
+    assert_eq!(pose.right.joints.knee, pose.left.joints.knee);
+    assert_eq!(pose.servo[3], 512 + (knee * 195.5696).round() as i32);
+}
