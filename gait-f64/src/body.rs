@@ -154,13 +154,15 @@ impl Gait {
     /// assert_eq!(pose.servo[3], 512 + (knee * 195.5696).round() as i32);
     /// ```
     pub fn pose(&self, sample: &Sample) -> BodyPose {
+        self.pose_of(sample.com.position, sample.yaw, &sample.left, &sample.right)
+    }
+
+    /// Both legs with the COM at `com` (over the ground, at com_height)
+    /// and yawed by `yaw`, the feet at `left` and `right`.
+    fn pose_of(&self, com: crate::Vec2, yaw: f64, left: &Foot, right: &Foot) -> BodyPose {
         let body = &self.config.body;
-        let to_body = Rot::z(sample.yaw).then(&Rot::y(body.torso_pitch)).inverse();
-        let com = Vec3::new(
-            sample.com.position.x,
-            sample.com.position.y,
-            self.config.com_height,
-        );
+        let to_body = Rot::z(yaw).then(&Rot::y(body.torso_pitch)).inverse();
+        let com = Vec3::new(com.x, com.y, self.config.com_height);
         let leg = body.leg();
         let solve = |side: Side, foot: &Foot| {
             let ankle = Vec3::new(foot.position.x, foot.position.y, foot.z + leg.ankle_height);
@@ -168,8 +170,8 @@ impl Gait {
             let turn = to_body.then(&Rot::z(foot.yaw));
             body.clamped(side, at, leg.inverse(body.hip(side), at, &turn))
         };
-        let left = solve(Side::Left, &sample.left);
-        let right = solve(Side::Right, &sample.right);
+        let left = solve(Side::Left, left);
+        let right = solve(Side::Right, right);
         let mut pose = BodyPose {
             left,
             right,
@@ -219,6 +221,63 @@ pub fn check(c: &Config) -> Result<(), ConfigError> {
         }
         if a > hi {
             return Err(ConfigError::new(hi_field, Reason::StanceOutOfJointRange));
+        }
+    }
+    Ok(())
+}
+
+/// The legs at stepping in place's swing peak, a quarter cycle in: the
+/// left leg on its stance with the COM swayed towards it on the
+/// pendulum, the right foot raised by step_height over its place. Below
+/// the hip and within reach (else step_height is named) and every joint
+/// within range (else
+/// the range end it passes, as the left leg's ranges name it: the right
+/// leg is their mirror image).
+pub fn check_swing_peak(gait: &Gait) -> Result<(), ConfigError> {
+    let c = gait.config();
+    // A foot raised to the hip's height or above is past what a leg
+    // hanging from it does (its angles would turn over).
+    let below_hip =
+        c.com_height - c.body.hip_drop * libm::cos(c.body.torso_pitch) - c.body.ankle_height;
+    if c.step_height >= below_hip {
+        return Err(ConfigError::new(
+            Field::StepHeight,
+            Reason::SwingBeyondReach,
+        ));
+    }
+    let plan = crate::walkability::steady(gait, crate::Command::ZERO).0;
+    let com = crate::pendulum::propagate(
+        plan.start,
+        plan.left.position,
+        gait.omega(),
+        c.cycle_time / 4.0,
+    );
+    let mut raised = Foot::ground(&plan.right);
+    raised.z = c.step_height;
+    let pose = gait.pose_of(
+        com.position,
+        plan.yaw_start,
+        &Foot::ground(&plan.left),
+        &raised,
+    );
+    for (side, leg) in [(Side::Left, &pose.left), (Side::Right, &pose.right)] {
+        if leg.beyond_reach {
+            return Err(ConfigError::new(
+                Field::StepHeight,
+                Reason::SwingBeyondReach,
+            ));
+        }
+        let angles = leg.joints.to_array();
+        for joint in Joint::ALL {
+            if !leg.clamped.contains(joint) {
+                continue;
+            }
+            let [lo, _] = c.body.range(side, joint);
+            let (lo_field, hi_field) = joint.range_fields();
+            let low = angles[joint.index()] <= lo;
+            let mirrored = side == Side::Right && joint.mirrors();
+            let field = if low != mirrored { lo_field } else { hi_field };
+            return Err(ConfigError::new(field, Reason::SwingOutOfJointRange));
         }
     }
     Ok(())

@@ -83,6 +83,10 @@ impl Config {
             feet,
             start,
         };
+        if let Some(field) = crate::walkability::unwalkable_in_place(&gait) {
+            return Err(ConfigError::new(field, Reason::InPlaceNotWalkable));
+        }
+        crate::body::check_swing_peak(&gait)?;
         match crate::walkability::unreachable_limit(&gait) {
             Some(field) => Err(ConfigError::new(field, Reason::SpeedNotWalkable)),
             None => Ok(gait),

@@ -57,6 +57,7 @@ pub mod leg;
 pub mod limits;
 pub mod pendulum;
 pub mod plan;
+pub mod reach;
 pub mod start;
 pub mod swing;
 pub mod vec2;

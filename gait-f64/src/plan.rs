@@ -221,6 +221,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         (held, held_margins)
     };
     acted.flag(Limits::ZMP, !m.now.zmp_keeps());
+    acted.flag(Limits::REACH, !m.now.reach_keeps());
     // The candidates were planned without the foot-gap clamp.
     let stop = closest.final_left.is_some();
     plan_command(

@@ -60,8 +60,9 @@ fn demo(gait: &Gait) -> Run {
     )
 }
 
-/// RK4 of x'' = w^2 (x - p) for a fixed pivot p over `h`.
-fn rk4(s: ComState, pivot: Vec2, omega: f64, h: f64, steps: u32) -> ComState {
+/// RK4 of x'' = w^2 (x - p) for a fixed pivot p over `h`, in `steps`
+/// steps: the physics the engine's closed forms must follow.
+pub(crate) fn rk4(s: ComState, pivot: Vec2, omega: f64, h: f64, steps: u32) -> ComState {
     let (mut x, mut v) = (s.position, s.velocity);
     let dt = h / f64::from(steps);
     let a = |x: Vec2| (x - pivot) * (omega * omega);
@@ -622,28 +623,6 @@ fn bad_standing_positions_are_refused() {
     assert!((gap - gait.config().foot_separation).abs() < 1e-12, "{gap}");
 }
 
-/// The pendulum x'' = w^2 (x - p) integrated by fourth-order Runge-Kutta
-/// in `steps` steps over `t`: the physics the measured state must follow.
-fn integrate(start: ComState, pivot: Vec2, w: f64, t: f64, steps: u32) -> ComState {
-    let f = |s: ComState| (s.velocity, (s.position - pivot) * (w * w));
-    let h = t / f64::from(steps);
-    let mut s = start;
-    let at = |s: ComState, d: (Vec2, Vec2), k: f64| {
-        ComState::new(s.position + d.0 * k, s.velocity + d.1 * k)
-    };
-    for _ in 0..steps {
-        let k1 = f(s);
-        let k2 = f(at(s, k1, h / 2.0));
-        let k3 = f(at(s, k2, h / 2.0));
-        let k4 = f(at(s, k3, h));
-        s = ComState::new(
-            s.position + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0),
-            s.velocity + (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0),
-        );
-    }
-    s
-}
-
 /// A push, measured at a cycle boundary: the cycle's COM follows the
 /// pendulum from the measured state over the stances already down (RK4
 /// against the samples), the next plan starts where that ends, every
@@ -692,15 +671,15 @@ fn a_measured_push_is_walked_from_and_recovered() {
     let w0 = gait.omega();
     for (i, s) in samples.iter().enumerate().take(n as usize + 1) {
         let t = i as f64 * gait.tick();
-        let want = integrate(first.sample.com, left, w0, t, 400);
+        let want = rk4(first.sample.com, left, w0, t, 400);
         assert!((s.com.position - want.position).norm() < 1e-9, "tick {i}");
         assert!((s.com.velocity - want.velocity).norm() < 1e-9, "tick {i}");
     }
     // The plan made at that tick (the next cycle's) starts from where the
     // measured cycle ends, not where the model predicted it would.
     let half = f64::from(n) * gait.tick();
-    let mid = integrate(first.sample.com, left, w0, half, 400);
-    let end = integrate(mid, samples[n as usize].right.position, w0, half, 400);
+    let mid = rk4(first.sample.com, left, w0, half, 400);
+    let end = rk4(mid, samples[n as usize].right.position, w0, half, 400);
     assert!((plan.start.position - end.position).norm() < 1e-9);
     assert!((plan.start.velocity - end.velocity).norm() < 1e-9);
     assert!((end.velocity - predicted.velocity).norm() > 0.05);

@@ -55,10 +55,11 @@
 //! smallest is concave along the way and least at one of its ends: the
 //! change from stepping in place to one step, or the change from one step
 //! below the limit to the limit (whose last plan is the limit's steady
-//! walk). Validation refuses a speed limit, that speed alone and either
-//! sign, for which one of these two, or stepping in place, keeps a rule
-//! by less than [`gait_types::REACH_MARGIN`], twice the reserve a scaled
-//! change keeps ([`unreachable_limit`]). The commands then
+//! walk). Validation refuses a configuration whose stepping in place
+//! breaks a rule ([`unwalkable_in_place`]), and a speed limit, that speed
+//! alone and either sign, for which one of these two keeps a rule by less
+//! than [`gait_types::REACH_MARGIN`], twice the reserve a scaled change
+//! keeps ([`unreachable_limit`]). The commands then
 //! approach the limit by at least a step a cycle, in larger shares where
 //! the margins leave room; a turn bends the margins a little, which the
 //! property tests measure.
@@ -71,8 +72,10 @@ use crate::end_velocity;
 use crate::gait::Gait;
 use crate::pendulum::ComState;
 use crate::plan::{CycleStart, Plan, Pose};
+use crate::reach::Reach;
 use crate::vec2::Vec2;
 use crate::yaw;
+use gait_types::Side;
 
 /// The number of margins of a plan: the ZMP at the four step ends, four
 /// each (along the foot, then across, each on both sides; a stop's second
@@ -80,11 +83,16 @@ use crate::yaw;
 /// right stance and the new right stance along the left's across axis,
 /// the old and the new left stance from the old right stance along its
 /// across axis, the new left stance from the new right stance along its
-/// across axis, and for a stop the final left foot from it; last, the
+/// across axis, and for a stop the final left foot from it; then the
 /// two stances' gaps before the foot-gap clamp ([`Plan::unclamped_gaps`]):
 /// a clamped plan depends on the stances before it, so the steady walk
-/// would not be reached, and a new command is not taken.
-pub const RULES: usize = 24;
+/// would not be reached, and a new command is not taken; last, the legs'
+/// reach ([`crate::reach`]): the left leg over the left stance from the
+/// start to mid-cycle, the right leg over the old right stance at the
+/// start (where it lifts), and the right leg over the right stance from
+/// mid-cycle to the end (for a stop, whose second half is the start
+/// backwards that validation checks, where it lands).
+pub const RULES: usize = 27;
 
 /// Every rule's margin (m), [`RULES`] of them; a rule a plan does not have
 /// has an infinite margin.
@@ -105,6 +113,11 @@ impl Margins {
     /// Whether the ZMP rules (the first 16) hold within the slack.
     pub fn zmp_keeps(&self) -> bool {
         self.0[..16].iter().all(|&m| m >= -slack())
+    }
+
+    /// Whether the legs' reach rules (the last 3) hold within the slack.
+    pub fn reach_keeps(&self) -> bool {
+        self.0[24..].iter().all(|&m| m >= -slack())
     }
 
     /// Whether every rule holds within [`gait_types::WALKABLE_SLACK`]: a
@@ -198,6 +211,31 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
         m[21] = apart(last.position, r.position, r, around_right);
     }
     m[22..24].copy_from_slice(&plan.unclamped_gaps);
+    // Each leg over its stance foot, and the right leg where it lifts
+    // from the old right stance, the body yawed as the COM (2.3.15).
+    let reach = Reach::of(gait.config());
+    let (w, half) = (gait.omega(), plan.turn / 2.0);
+    m[24] = reach.stance_margin(
+        w,
+        &plan.start,
+        &plan.mid,
+        plan.yaw_start,
+        half,
+        Side::Left,
+        l.position,
+    );
+    m[25] = reach.margin(
+        plan.start.position,
+        plan.yaw_start,
+        Side::Right,
+        from.right.position,
+    );
+    let mid = plan.yaw_start + half;
+    m[26] = if plan.final_left.is_none() {
+        reach.stance_margin(w, &plan.mid, &plan.end, mid, half, Side::Right, r.position)
+    } else {
+        reach.margin(plan.mid.position, mid, Side::Right, r.position)
+    };
     Margins(m)
 }
 
@@ -243,12 +281,12 @@ pub fn change(gait: &Gait, base: &Plan, wanted: Command) -> f64 {
 }
 
 /// The first speed limit, in the order forward, side, turn, that the
-/// planner would not reach from stepping in place (see the module docs):
-/// stepping in place keeps a rule by less than
-/// [`gait_types::REACH_MARGIN`], or for either
-/// sign the change from it to one grid step (2^-16) or the change from one
-/// step below the limit to the limit does. None for a limit of zero,
-/// which is stepping in place.
+/// planner would not reach from stepping in place (see the module docs),
+/// itself walkable ([`unwalkable_in_place`]): for either sign the change
+/// from it to one grid step (2^-16) or the change from one step below the
+/// limit to the limit keeps a rule by less than
+/// [`gait_types::REACH_MARGIN`]. None for a limit of zero, which is
+/// stepping in place.
 ///
 /// ```
 /// use gait_f64::{Config, Field, Reason};
@@ -275,8 +313,7 @@ pub fn unreachable_limit(gait: &Gait) -> Option<Field> {
         (Field::MaxTurn, Command::new(0.0, 0.0, 1.0), c.max_turn),
     ];
     let keep = reach_margin();
-    let (in_place, rest) = steady(gait, Command::ZERO);
-    let rest = rest.least() < keep;
+    let in_place = steady(gait, Command::ZERO).0;
     let grid = 1.0 / 65536.0;
     axes.into_iter().find_map(|(field, unit, limit)| {
         let at = |v: f64| Command::new(unit.forward * v, unit.side * v, unit.turn * v);
@@ -285,8 +322,32 @@ pub fn unreachable_limit(gait: &Gait) -> Option<Field> {
             change(gait, &in_place, at(s * grid)) < keep
                 || change(gait, &below, at(s * limit)) < keep
         };
-        (limit != 0.0 && (rest || fails(1.0) || fails(-1.0))).then_some(field)
+        (limit != 0.0 && (fails(1.0) || fails(-1.0))).then_some(field)
     })
+}
+
+/// The rules' groups in [`RULES`] order, each with the field that names
+/// it: the ZMP's, the feet's clearances and gaps, the legs' reach.
+pub const GROUPS: [(core::ops::Range<usize>, Field); 3] = [
+    (0..16, Field::ZmpMargin),
+    (16..24, Field::MinFootGap),
+    (24..RULES, Field::Thigh),
+];
+
+/// The field naming the first group of rules ([`GROUPS`]) that stepping
+/// in place breaks by more than half the slack, if any: every walk
+/// starts from stepping in place and every speed limit is reached from
+/// it. Half the slack, not zero: natural configurations sit at zero (feet
+/// foot_width + min_foot_gap apart), where the engines' verdicts would
+/// part by the rounding of their inputs, and the fixed engine's margins
+/// round a few LSB from there, within the slack a kept plan may lose.
+pub fn unwalkable_in_place(gait: &Gait) -> Option<Field> {
+    let m = steady(gait, Command::ZERO).1;
+    let edge = -slack() / 2.0;
+    GROUPS
+        .into_iter()
+        .find(|(rules, _)| m.0[rules.clone()].iter().any(|&v| v < edge))
+        .map(|(_, field)| field)
 }
 
 /// The margins of a plan, of the next cycle keeping its command, and of

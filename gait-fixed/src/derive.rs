@@ -371,7 +371,21 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         forward_gain,
         share: t!(one.sub(f2), OmegaFactor),
     };
-    match steady::unreachable_limit(&pendulum, &c, half_diagonal) {
+    let Some(reach_wide) = crate::reach::Wide::of(&c, omega) else {
+        return Err(ConfigError::new(Thigh, Reason::Unrepresentable));
+    };
+    let Some(reach) = crate::reach::Reach::of(&reach_wide) else {
+        return Err(ConfigError::new(Thigh, Reason::Unrepresentable));
+    };
+    match steady::unwalkable_in_place(&pendulum, &c, half_diagonal, &reach_wide) {
+        Ok(None) => {}
+        Ok(Some(field)) => return Err(ConfigError::new(field, Reason::InPlaceNotWalkable)),
+        Err(()) => return Err(ConfigError::new(MaxForward, Reason::Unrepresentable)),
+    }
+    if let Err(e) = steady::swing_peak(&pendulum, &c) {
+        return Err(e);
+    }
+    match steady::unreachable_limit(&pendulum, &c, half_diagonal, &reach_wide) {
         Ok(None) => {}
         Ok(Some(field)) => return Err(ConfigError::new(field, Reason::SpeedNotWalkable)),
         Err(()) => return Err(ConfigError::new(MaxForward, Reason::Unrepresentable)),
@@ -409,5 +423,6 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         feet,
         tables,
         body,
+        reach,
     })
 }

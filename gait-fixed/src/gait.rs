@@ -4,6 +4,7 @@
 
 use crate::config::{Config, MAX_TICKS_PER_STEP};
 use crate::math::q;
+use crate::reach::Reach;
 use crate::stance::BodyConstants;
 use fixed::types::I16F16;
 
@@ -86,6 +87,8 @@ pub struct Gait {
     pub(crate) feet: FootConstants,
     pub(crate) tables: Tables,
     pub(crate) body: BodyConstants,
+    /// The legs' reach, for the planner's margins.
+    pub(crate) reach: Reach,
 }
 
 impl Gait {

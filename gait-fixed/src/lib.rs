@@ -106,6 +106,7 @@ pub mod math;
 pub mod pendulum;
 #[doc(hidden)]
 pub mod plan;
+pub mod reach;
 #[doc(hidden)]
 pub mod stance;
 #[doc(hidden)]

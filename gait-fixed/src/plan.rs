@@ -136,34 +136,33 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     if command == from.command && !stop {
         return plan_command(gait, from, command, false, true, acted);
     }
-    let (plan, margins) = candidate(gait, from, command, stop, false, acted);
+    // At most two candidates and their margins live here at once (the
+    // wanted command's and the held one's); the trials keep theirs in
+    // their own frame ([`taken`]): on the ATmega2560 the planner's stack
+    // and the firmware's statics share 8 KB.
+    let (mut plan, mut margins) = candidate(gait, from, command, stop, false, acted);
     if margins.takes() {
         return plan;
     }
     acted.insert(Limits::WALKABILITY);
-    let (plan, margins) = if stop {
-        let walk = candidate(gait, from, Command::ZERO, false, false, acted);
-        if walk.1.takes() {
-            return walk.0;
+    if stop {
+        (plan, margins) = candidate(gait, from, Command::ZERO, false, false, acted);
+        if margins.takes() {
+            return plan;
         }
-        walk
-    } else {
-        (plan, margins)
-    };
+    }
     let (held, held_margins) = candidate(gait, from, from.command, false, true, acted);
     if held_margins.keeps() {
         let k = walkability::fraction(&held_margins, &margins);
         if k > 0 {
             let scaled = walkability::scale(from.command, plan.command, k);
-            let (p, m) = candidate(gait, from, scaled, false, false, acted);
-            if m.takes() {
+            if let Some(p) = taken(gait, from, scaled, acted) {
                 return p;
             }
         }
         let slower = limits::slowing_only(from.command, plan.command);
         if slower != from.command {
-            let (p, m) = candidate(gait, from, slower, false, false, acted);
-            if m.takes() {
+            if let Some(p) = taken(gait, from, slower, acted) {
                 return p;
             }
         }
@@ -178,6 +177,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         (held, held_margins)
     };
     acted.flag(Limits::ZMP, !m.now.zmp_keeps());
+    acted.flag(Limits::REACH, !m.now.reach_keeps());
     // The candidates were planned without the foot-gap clamp.
     let stop = closest.final_left.is_some();
     plan_command(
@@ -205,6 +205,14 @@ fn candidate(
     let plan = plan_command(gait, from, command, stop, clamp, acted);
     let margins = walkability::pair(gait, from, &plan);
     (plan, margins)
+}
+
+/// The walking plan of `command` from `from` if it may be taken: a
+/// [`candidate`] whose margins stay in this frame.
+#[inline(never)]
+fn taken(gait: &Gait, from: &CycleStart, command: Command, acted: Limits) -> Option<Plan> {
+    let plan = plan_command(gait, from, command, false, false, acted);
+    walkability::pair(gait, from, &plan).takes().then_some(plan)
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)

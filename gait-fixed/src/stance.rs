@@ -74,15 +74,27 @@ const fn q30(x: W) -> i32 {
     ((x.0 + (1 << 29)) >> 30) as i32
 }
 
-/// The left leg's six angles at the nominal stance in signed units, or
-/// `Err(())` beyond the leg's reach; `None` past the arithmetic's range.
-const fn nominal_angles(c: &Config) -> Option<Result<[i32; 6], ()>> {
+/// The hip seen from the ankle of a left leg in the foot's frame (yaw
+/// zero), with the COM at `com` (over the ground) and the sole at `sole`
+/// raised by `lift`: (com_x - d sin p - sole_x, com_y + w/2 - sole_y, H -
+/// a - d cos p - lift).
+const fn hip_from_ankle(c: &Config, com: [W; 2], sole: [W; 2], lift: W) -> Option<[W; 3]> {
     let b = &c.body;
     let (sp, cp) = q!(w(b.torso_pitch).sin_cos());
     let drop = w(b.hip_drop);
-    let rx = q!(drop.mul(sp)).neg();
-    let ry = q!(w(b.hip_width).sub(w(c.foot_separation))).half();
-    let rz = q!(q!(w(c.com_height).sub(w(b.ankle_height))).sub(q!(drop.mul(cp))));
+    let rx = q!(q!(com[0].sub(q!(drop.mul(sp)))).sub(sole[0]));
+    let ry = q!(q!(com[1].add(w(b.hip_width).half())).sub(sole[1]));
+    let rz = q!(q!(q!(w(c.com_height).sub(w(b.ankle_height))).sub(q!(drop.mul(cp)))).sub(lift));
+    Some([rx, ry, rz])
+}
+
+/// The left leg's six angles for the hip at `r` from the ankle
+/// ([`hip_from_ankle`]) in signed units, or `Err(())` beyond the leg's
+/// reach; `None` past the arithmetic's range.
+const fn leg_angles(c: &Config, r: [W; 3]) -> Option<Result<[i32; 6], ()>> {
+    let b = &c.body;
+    let (sp, cp) = q!(w(b.torso_pitch).sin_cos());
+    let [rx, ry, rz] = r;
     let (a, l) = (w(b.thigh), w(b.shank));
     let c2 = q!(q!(q!(rx.mul(rx)).add(q!(ry.mul(ry)))).add(q!(rz.mul(rz))));
     let num = q!(q!(c2.sub(q!(a.mul(a)))).sub(q!(l.mul(l))));
@@ -121,6 +133,63 @@ const fn nominal_angles(c: &Config) -> Option<Result<[i32; 6], ()>> {
     Some(Ok(out))
 }
 
+/// The reference engine's `body::check_swing_peak` for stepping in place
+/// with the COM at `com` a quarter cycle in, the stances at `left` and
+/// `right`: the right leg checked as its mirror image, a left leg (its
+/// ranges are the left's mirrored), the hip's lateral offset negated.
+pub(crate) const fn check_swing_peak(
+    c: &Config,
+    com: [W; 2],
+    left: [W; 2],
+    right: [W; 2],
+) -> Result<(), ConfigError> {
+    let unrepresentable = ConfigError::new(Field::StepHeight, Reason::Unrepresentable);
+    let Some(stance) = hip_from_ankle(c, com, left, W::ZERO) else {
+        return Err(unrepresentable);
+    };
+    // The right leg mirrored in the x-z plane (y negated): a left leg.
+    let (mirrored_com, mirrored_sole) = ([com[0], com[1].neg()], [right[0], right[1].neg()]);
+    let lift = W::from_q16(c.step_height);
+    let Some(swing) = hip_from_ankle(c, mirrored_com, mirrored_sole, lift) else {
+        return Err(unrepresentable);
+    };
+    // A foot raised to the hip's height or above: see the reference engine.
+    if !W::ZERO.lt(swing[2]) {
+        return Err(ConfigError::new(
+            Field::StepHeight,
+            Reason::SwingBeyondReach,
+        ));
+    }
+    let legs = [stance, swing];
+    let mut k = 0;
+    while k < 2 {
+        let angles = match leg_angles(c, legs[k]) {
+            Some(Ok(angles)) => angles,
+            Some(Err(())) => {
+                return Err(ConfigError::new(
+                    Field::StepHeight,
+                    Reason::SwingBeyondReach,
+                ))
+            }
+            None => return Err(unrepresentable),
+        };
+        let mut j = 0;
+        while j < 6 {
+            let [lo, hi] = c.body.joint_range[j];
+            let (lo_field, hi_field) = Joint::ALL[j].range_fields();
+            if angles[j] < units(lo) {
+                return Err(ConfigError::new(lo_field, Reason::SwingOutOfJointRange));
+            }
+            if angles[j] > units(hi) {
+                return Err(ConfigError::new(hi_field, Reason::SwingOutOfJointRange));
+            }
+            j += 1;
+        }
+        k += 1;
+    }
+    Ok(())
+}
+
 /// The body's checks, in the reference engine's order (every joint range
 /// not empty, the nominal stance within reach, each of its angles within
 /// range), and the constants of the body's pose.
@@ -137,7 +206,12 @@ pub(crate) const fn body_constants(c: &Config) -> Result<BodyConstants, ConfigEr
         range_units[k] = [units(lo), units(hi)];
         k += 1;
     }
-    let angles = match nominal_angles(c) {
+    let half = w(c.foot_separation).half();
+    let nominal = match hip_from_ankle(c, [W::ZERO; 2], [W::ZERO, half], W::ZERO) {
+        Some(r) => leg_angles(c, r),
+        None => None,
+    };
+    let angles = match nominal {
         Some(Ok(angles)) => angles,
         Some(Err(())) => return Err(ConfigError::new(Field::Thigh, Reason::StanceBeyondReach)),
         None => return Err(ConfigError::new(Field::Thigh, Reason::Unrepresentable)),

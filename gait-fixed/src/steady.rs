@@ -10,8 +10,8 @@
 //! the end velocity (2.2.3.1), the right one from the divergent component
 //! ([`crate::foot_solve`]), the COM follows the pendulum (2.3.1)-(2.3.4),
 //! and the margins are the planner's ([`crate::walkability`]): the ZMP at
-//! the four step ends, the five clearances and the two gaps before the
-//! foot-gap clamps. Each cycle of a steady walk is the cycle before moved
+//! the four step ends, the five clearances, the two gaps before the
+//! foot-gap clamps and the legs' five reaches ([`crate::reach`]). Each cycle of a steady walk is the cycle before moved
 //! by one cycle's rigid motion, so its stances before are its own moved
 //! back.
 //!
@@ -19,7 +19,7 @@
 //! ([`W::sin_cos`]). Error: a few hundred units of 2^-60, against a
 //! margin of 2^-12 m.
 
-use crate::config::{Config, Field, YawSplit};
+use crate::config::{Config, ConfigError, Field, Reason, YawSplit};
 use crate::wide::{q, W};
 use fixed::types::I16F16;
 
@@ -162,6 +162,79 @@ const fn turned(stance: W, a: W, b: W) -> Option<W> {
     Some(if da.lt(db) { db } else { da })
 }
 
+/// The reach margin ([`crate::reach`]) of the leg on `side` (1 left, -1
+/// right) over the sole at `sole`, the COM at `com` with `yaw`.
+const fn reach(r: &crate::reach::Wide, com: P, yaw: W, side: i128, sole: P) -> Option<W> {
+    let hip = q!(com.add(q!(hip_offset(r, yaw, side))));
+    let d = q!(hip.sub(sole));
+    q!(r.free.sub(q!(d.dot(d)))).mul(r.scale)
+}
+
+/// The leg's hip offset on `side` (1 left, -1 right) turned by `yaw`.
+const fn hip_offset(r: &crate::reach::Wide, yaw: W, side: i128) -> Option<P> {
+    let offset = P {
+        x: r.forward,
+        y: W(r.half_width.0 * side),
+    };
+    offset.turned(q!(yaw.sin_cos()))
+}
+
+/// The largest square along one axis of the hip's offset from the sole
+/// over a stance (the COM's offsets `u` and velocities `v` at its ends,
+/// the hip's offset `h` and its `sway`), as [`crate::reach`] bounds it.
+const fn axis(r: &crate::reach::Wide, u: [W; 2], v: [W; 2], h: W, sway: W) -> Option<W> {
+    let (mut lo, mut hi) = if u[0].lt(u[1]) {
+        (u[0], u[1])
+    } else {
+        (u[1], u[0])
+    };
+    let reverses = (v[0].0 < 0 && v[1].0 > 0) || (v[0].0 > 0 && v[1].0 < 0);
+    if reverses {
+        let k = q!(v[0].mul(r.inv_omega));
+        let gap = q!(q!(u[0].mul(u[0])).sub(q!(k.mul(k))));
+        let root = if gap.0 > 0 { q!(gap.sqrt()) } else { W::ZERO };
+        let turning = if u[0].0 < 0 { root.neg() } else { root };
+        if turning.lt(lo) {
+            lo = turning;
+        }
+        if hi.lt(turning) {
+            hi = turning;
+        }
+    }
+    let lo = q!(q!(lo.add(h)).sub(sway));
+    let hi = q!(q!(hi.add(h)).add(sway));
+    let (a, b) = (q!(lo.mul(lo)), q!(hi.mul(hi)));
+    Some(if a.lt(b) { b } else { a })
+}
+
+/// The reach margin of the leg on `side` over its stance foot at `sole`
+/// for the whole stance: the COM at `x` and `v` at its ends, its yaw
+/// `mid_yaw` in the middle, turning by `turn` (rad).
+const fn stance_reach(
+    r: &crate::reach::Wide,
+    x: [P; 2],
+    v: [P; 2],
+    mid_yaw: W,
+    turn: W,
+    side: i128,
+    sole: P,
+) -> Option<W> {
+    let h = q!(hip_offset(r, mid_yaw, side));
+    let sway = q!(r.offset.mul(turn.abs())).half();
+    let (u0, u1) = (q!(x[0].sub(sole)), q!(x[1].sub(sole)));
+    let ax = q!(axis(r, [u0.x, u1.x], [v[0].x, v[1].x], h.x, sway));
+    let ay = q!(axis(r, [u0.y, u1.y], [v[0].y, v[1].y], h.y, sway));
+    q!(r.free.sub(q!(ax.add(ay)))).mul(r.scale)
+}
+
+/// What the rules read beyond the configuration and the pendulum.
+struct Rules {
+    /// Half the foot's diagonal (the clearance's farthest reach).
+    half_diagonal: W,
+    /// The legs' reach.
+    reach: crate::reach::Wide,
+}
+
 /// (left - right) . across - spacing, with `across` of a stance's axes.
 const fn apart(left: P, right: P, (_, across): (P, P), spacing: W) -> Option<W> {
     q!(q!(left.sub(right)).dot(across)).sub(spacing)
@@ -190,6 +263,7 @@ struct Cycle {
     left: P,
     right: P,
     mid: P,
+    mid_v: P,
     end: P,
     end_v: P,
 }
@@ -276,6 +350,7 @@ const fn plan(p: &Pendulum, t: &Terms, c: &Config, from: &From, speeds: Speeds) 
         left,
         right,
         mid,
+        mid_v,
         end,
         end_v,
     })
@@ -283,10 +358,29 @@ const fn plan(p: &Pendulum, t: &Terms, c: &Config, from: &From, speeds: Speeds) 
 
 /// The smallest margin of `cycle`, the planner's rules
 /// ([`crate::walkability::margins`]) of a walking cycle.
-const fn least(p: &Pendulum, t: &Terms, c: &Config, cycle: &Cycle, half_diagonal: W) -> Option<W> {
+const fn least(p: &Pendulum, t: &Terms, c: &Config, cycle: &Cycle, rules: &Rules) -> Option<W> {
+    let [a, b, d] = q!(groups(p, t, c, cycle, rules));
+    let m = if a.lt(b) { a } else { b };
+    Some(if m.lt(d) { m } else { d })
+}
+
+/// The smallest margin of each group of the planner's rules
+/// (the reference engine's `walkability::GROUPS`): the ZMP's, the
+/// clearances and gaps, the legs' reach.
+const fn groups(
+    p: &Pendulum,
+    t: &Terms,
+    c: &Config,
+    cycle: &Cycle,
+    rules: &Rules,
+) -> Option<[W; 3]> {
+    let half_diagonal = rules.half_diagonal;
     let f = &cycle.from;
     let (left, right, yl, yr) = (cycle.left, cycle.right, cycle.yl, cycle.yr);
-    let next_yl = q!(q!(f.yaw.add(cycle.theta)).add(q!(cycle.theta.mul(t.left_share))));
+    let end_yaw = q!(f.yaw.add(cycle.theta));
+    let half = cycle.theta.half();
+    let quarter = half.half();
+    let next_yl = q!(end_yaw.add(q!(cycle.theta.mul(t.left_share))));
     let around_left = q!(clearance(c, q!(turned(yl, f.right_yaw, yr)), half_diagonal));
     let around_old = q!(clearance(
         c,
@@ -309,16 +403,43 @@ const fn least(p: &Pendulum, t: &Terms, c: &Config, cycle: &Cycle, half_diagonal
         // The gaps before the planner's foot-gap clamps, left then right.
         q!(apart(left, f.right, on_left, spacing)),
         q!(apart(left, right, on_right, spacing)),
+        // The legs' reach over each stance and where the right foot lifts.
+        q!(stance_reach(
+            &rules.reach,
+            [f.x, cycle.mid],
+            [f.v, cycle.mid_v],
+            q!(f.yaw.add(quarter)),
+            half,
+            1,
+            left
+        )),
+        q!(reach(&rules.reach, f.x, f.yaw, -1, f.right)),
+        q!(stance_reach(
+            &rules.reach,
+            [cycle.mid, cycle.end],
+            [cycle.mid_v, cycle.end_v],
+            q!(end_yaw.sub(quarter)),
+            half,
+            -1,
+            right
+        )),
     ];
-    let mut m = margins[0];
-    let mut i = 1;
-    while i < margins.len() {
-        if margins[i].lt(m) {
-            m = margins[i];
+    // The ZMP's four, the clearances' seven, the reach's three.
+    let ends = [4, 11, 14];
+    let mut out = [W::ZERO; 3];
+    let (mut i, mut g) = (0, 0);
+    while g < 3 {
+        let mut m = margins[i];
+        while i < ends[g] {
+            if margins[i].lt(m) {
+                m = margins[i];
+            }
+            i += 1;
         }
-        i += 1;
+        out[g] = m;
+        g += 1;
     }
-    Some(m)
+    Some(out)
 }
 
 /// The steady walk of `speeds`: its cycle from the COM at the origin at
@@ -363,7 +484,7 @@ const fn change(
     c: &Config,
     base: &Cycle,
     wanted: Speeds,
-    hd: W,
+    hd: &Rules,
 ) -> Option<W> {
     let now = q!(plan(p, t, c, &q!(base.successor()), wanted));
     let next = q!(plan(p, t, c, &q!(now.successor()), wanted));
@@ -375,6 +496,65 @@ const fn change(
     Some(if m.lt(d) { m } else { d })
 }
 
+/// The field naming the first group of rules that stepping in place
+/// breaks by more than half the slack (the reference engine's
+/// `walkability::unwalkable_in_place`, whose docs say why), if any;
+/// `Err(())` past the Q67.60 range.
+pub(crate) const fn unwalkable_in_place(
+    p: &Pendulum,
+    c: &Config,
+    half_diagonal: I16F16,
+    reach: &crate::reach::Wide,
+) -> Result<Option<Field>, ()> {
+    let rules = Rules {
+        half_diagonal: W::from_q16(half_diagonal),
+        reach: *reach,
+    };
+    let Some(t) = Terms::of(p, c.yaw_split) else {
+        return Err(());
+    };
+    let Some(in_place) = steady(p, &t, c, [W::ZERO; 3]) else {
+        return Err(());
+    };
+    let Some(m) = groups(p, &t, c, &in_place, &rules) else {
+        return Err(());
+    };
+    let fields = [Field::ZmpMargin, Field::MinFootGap, Field::Thigh];
+    let edge = W::from_q16(I16F16::from_bits(-gait_types::WALKABLE_SLACK / 2));
+    let mut g = 0;
+    while g < 3 {
+        if m[g].lt(edge) {
+            return Ok(Some(fields[g]));
+        }
+        g += 1;
+    }
+    Ok(None)
+}
+
+/// Stepping in place a quarter cycle in: the COM on the pendulum about
+/// the left stance, the left and the right stance; `None` past the
+/// Q67.60 range.
+const fn in_place_quarter(p: &Pendulum, c: &Config) -> Option<[[W; 2]; 3]> {
+    let t = q!(Terms::of(p, c.yaw_split));
+    let cycle = q!(steady(p, &t, c, [W::ZERO; 3]));
+    let quarter = q!(W::from_q16(c.cycle_time).div(W::int(4)));
+    let (ch, sh) = q!(q!(p.omega.mul(quarter)).cosh_sinh());
+    let f = &cycle.from;
+    let rel = q!(f.x.sub(cycle.left));
+    let com = q!(q!(q!(rel.scale(ch)).add(q!(f.v.scale(q!(sh.mul(t.inv_w)))))).add(cycle.left));
+    let (l, r) = (cycle.left, cycle.right);
+    Some([[com.x, com.y], [l.x, l.y], [r.x, r.y]])
+}
+
+/// The legs at stepping in place's swing peak
+/// ([`crate::stance::check_swing_peak`]).
+pub(crate) const fn swing_peak(p: &Pendulum, c: &Config) -> Result<(), ConfigError> {
+    match in_place_quarter(p, c) {
+        Some([com, left, right]) => crate::stance::check_swing_peak(c, com, left, right),
+        None => Err(ConfigError::new(Field::StepHeight, Reason::Unrepresentable)),
+    }
+}
+
 /// `v` along axis `i`, the others zero.
 const fn along(i: usize, v: W) -> Speeds {
     let mut s = [W::ZERO; 3];
@@ -383,18 +563,23 @@ const fn along(i: usize, v: W) -> Speeds {
 }
 
 /// The first speed limit, in the order forward, side, turn, not reached
-/// by the rules of the reference engine's `unreachable_limit`: stepping
-/// in place, and for each sign the change from it to one grid step and
-/// the change from one step below the limit to the limit, keep every
-/// margin by [`gait_types::REACH_MARGIN`]. None for a limit of zero
+/// by the rules of the reference engine's `unreachable_limit`: for each
+/// sign the change from stepping in place to one grid step and the change
+/// from one step below the limit to the limit keep every margin by
+/// [`gait_types::REACH_MARGIN`]. None for a limit of zero
 /// (stepping in place). `Err(())` past the Q67.60 range.
 pub(crate) const fn unreachable_limit(
     p: &Pendulum,
     c: &Config,
     half_diagonal: I16F16,
+    reach: &crate::reach::Wide,
 ) -> Result<Option<Field>, ()> {
     let keep = W::from_q16(I16F16::from_bits(gait_types::REACH_MARGIN));
-    let hd = W::from_q16(half_diagonal);
+    let rules = Rules {
+        half_diagonal: W::from_q16(half_diagonal),
+        reach: *reach,
+    };
+    let hd = &rules;
     let zero = [W::ZERO; 3];
     let t = match Terms::of(p, c.yaw_split) {
         Some(t) => t,
@@ -402,10 +587,6 @@ pub(crate) const fn unreachable_limit(
     };
     let Some(in_place) = steady(p, &t, c, zero) else {
         return Err(());
-    };
-    let rest = match least(p, &t, c, &in_place, hd) {
-        Some(m) => m.lt(keep),
-        None => return Err(()),
     };
     let limits = [
         (Field::MaxForward, c.max_forward),
@@ -418,9 +599,6 @@ pub(crate) const fn unreachable_limit(
         let (field, limit) = limits[i];
         let mut sign = 0;
         while sign < 2 && limit.to_bits() != 0 {
-            if rest {
-                return Ok(Some(field));
-            }
             let (l, g) = if sign == 0 {
                 (W::from_q16(limit), grid)
             } else {

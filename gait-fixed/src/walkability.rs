@@ -6,6 +6,8 @@
 //! e(delta) = W/2 cos delta + L/2 |sin delta| while tan |delta| <= L/W and
 //! the half diagonal beyond.
 //!
+//! The legs' reach at the step ends as [`crate::reach`] gives it.
+//!
 //! Method: the yaw differences' sine and cosine from [`crate::trig`], one
 //! rounded product per ZMP offset and per reach, one rounded dot product
 //! per distance; the margins differ from the reference engine's by a few
@@ -15,14 +17,17 @@
 use crate::gait::Gait;
 use crate::math::{add, dot30, mul, mul30, sub};
 use crate::plan::{CycleStart, Plan};
+use crate::reach::Stance;
 use crate::trig::Angle;
 use crate::vec2::{Unit, Vec2};
 use crate::yaw;
 use fixed::types::I16F16;
 
 /// The number of margins of a plan, in the reference engine's order: the
-/// ZMP's 16, the clearances' 6, the gaps before the foot-gap clamp.
-pub const RULES: usize = 24;
+/// ZMP's 16, the clearances' 6, the gaps before the foot-gap clamp, the
+/// legs' reach over each stance and where the right foot lifts
+/// ([`crate::reach`]).
+pub const RULES: usize = 27;
 
 /// Every rule's margin (m); a rule a plan does not have reads as the
 /// largest value.
@@ -46,6 +51,13 @@ impl Margins {
     /// Whether the ZMP rules (the first 16) hold within the slack.
     pub fn zmp_keeps(&self) -> bool {
         self.0[..16]
+            .iter()
+            .all(|m| m.to_bits() >= -gait_types::WALKABLE_SLACK)
+    }
+
+    /// Whether the legs' reach rules (the last 3) hold within the slack.
+    pub fn reach_keeps(&self) -> bool {
+        self.0[24..]
             .iter()
             .all(|m| m.to_bits() >= -gait_types::WALKABLE_SLACK)
     }
@@ -146,6 +158,35 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
         m[21] = apart(last.position, r.position, across, around_right);
     }
     m[22..24].copy_from_slice(&plan.unclamped_gaps);
+    // Each leg over its stance foot, and the right leg where it lifts
+    // from the old right stance, the body yawed as the COM (2.3.15).
+    let reach = &gait.reach;
+    let quarter = plan.turn / 4;
+    let hips = |units: i32| reach.hips(Vec2::ZERO, Unit::of(plan.yaw_start.offset(units)));
+    let (start, mid) = (&plan.start, &plan.mid);
+    let half = plan.turn / 2;
+    m[24] = reach.stance_margin(&Stance {
+        from: *start,
+        to: *mid,
+        hip: hips(quarter)[0],
+        turn: half,
+        sole: l.position,
+    });
+    let [_, right_hip] = reach.hips(start.position, Unit::of(plan.yaw_start));
+    m[25] = reach.margin(right_hip, from.right.position);
+    m[26] = if plan.final_left.is_none() {
+        reach.stance_margin(&Stance {
+            from: *mid,
+            to: plan.end,
+            hip: hips(plan.turn - quarter)[1],
+            turn: half,
+            sole: r.position,
+        })
+    } else {
+        let [_, right_hip] =
+            reach.hips(mid.position, Unit::of(plan.yaw_start.offset(plan.turn / 2)));
+        reach.margin(right_hip, r.position)
+    };
     Margins(m)
 }
 

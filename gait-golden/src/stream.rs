@@ -102,8 +102,9 @@ pub const CONFIGS: [(&str, Config); 4] = [
 ];
 
 /// omega T/2 near its largest (2.97): H 0.1 m, omega factor 1, T 0.6 s;
-/// 2 m/s forward, and side and turn limits just under the largest
-/// validation accepts (0.0444 m/s, 0.4626 rad/s).
+/// forward, side and turn limits just under the largest validation
+/// accepts (0.1446 m/s, as far as the 9 cm legs reach; 0.0444 m/s,
+/// 0.4626 rad/s).
 const fn fast() -> Config {
     let mut c = Config::drake();
     c.com_height = I16F16::lit("0.1");
@@ -114,10 +115,10 @@ const fn fast() -> Config {
     c.body.ankle_height = I16F16::lit("0.0133");
     c.omega_factor = I16F16::lit("1");
     c.cycle_time = I16F16::lit("0.6");
-    c.max_forward = I16F16::lit("2");
+    c.max_forward = I16F16::lit("0.14");
     c.max_side = I16F16::lit("0.04");
     c.max_turn = I16F16::lit("0.45");
-    c.max_forward_change = I16F16::lit("2");
+    c.max_forward_change = I16F16::lit("0.15");
     c.max_side_change = I16F16::lit("1");
     c.max_turn_change = I16F16::lit("4");
     c

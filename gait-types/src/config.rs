@@ -277,6 +277,11 @@ pub enum Reason {
     /// (which ends in its steady walk) keeps a walkability rule by less
     /// than [`crate::REACH_MARGIN`].
     SpeedNotWalkable,
+    /// Stepping in place, the walk every other starts from, breaks a
+    /// walkability rule by more than half [`crate::WALKABLE_SLACK`]: the ZMP's (named by zmp_margin), the feet's
+    /// clearance (min_foot_gap) or the legs' reach over the COM's sway
+    /// (thigh).
+    InPlaceNotWalkable,
     /// A joint's lowest angle is above its highest.
     JointRangeEmpty,
     /// At the nominal stance (the feet flat, foot_separation apart, the
@@ -286,6 +291,13 @@ pub enum Reason {
     StanceBeyondReach,
     /// The nominal stance needs a joint angle outside the joint's range.
     StanceOutOfJointRange,
+    /// At stepping in place's swing peak (a quarter cycle in, the COM
+    /// swayed over the stance foot, the swing foot raised by step_height
+    /// over its place) a foot is beyond its leg's reach.
+    SwingBeyondReach,
+    /// At stepping in place's swing peak a joint angle is outside its
+    /// range.
+    SwingOutOfJointRange,
     /// With the other values, gives a derived constant past the fixed
     /// engine's range. The field ranges are chosen so that no accepted
     /// configuration does; the reference engine never gives it.
@@ -310,6 +322,11 @@ impl Reason {
             }
             Reason::SpeedNotWalkable => {
                 "cannot be reached within the walkability rules from stepping in place"
+            }
+            Reason::InPlaceNotWalkable => "leaves stepping in place outside the walkability rules",
+            Reason::SwingBeyondReach => "lifts the swing foot beyond the leg's reach",
+            Reason::SwingOutOfJointRange => {
+                "is passed by a joint at the swing's peak when stepping in place"
             }
             Reason::JointRangeEmpty => "is above the joint's highest angle",
             Reason::StanceBeyondReach => "does not let the leg reach the nominal stance",

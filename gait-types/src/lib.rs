@@ -31,7 +31,7 @@ pub use config::{
     Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE,
 };
 pub use lcg::Lcg;
-pub use limits::{Limits, REACH_MARGIN, WALKABLE_SLACK};
+pub use limits::{Limits, LEG_REACH_RESERVE, REACH_MARGIN, WALKABLE_SLACK};
 pub use walk::{Activity, Axis, CycleKind, Events, Mode, Phase, Side, Support, WalkError};
 
 /// One unit of the grid, as a power of two: values are multiples of

@@ -12,6 +12,14 @@ pub const WALKABLE_SLACK: i32 = 8;
 /// of the change is always taken.
 pub const REACH_MARGIN: i32 = 2 * WALKABLE_SLACK;
 
+/// How much shorter than its full reach (the knee at the low end of its
+/// range) the planner keeps each leg at the step ends, in grid units (64
+/// = 0.98 mm): room for the slack a kept plan may lose, the fixed
+/// engine's rounding of the legs' geometry, and the legs' motion between
+/// the step ends, so that every tick's pose is within reach. A knee that
+/// must never straighten is kept bent by its range, not by this.
+pub const LEG_REACH_RESERVE: i32 = 64;
+
 /// The set of limits that acted on a plan.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Limits(u16);
@@ -47,9 +55,14 @@ impl Limits {
     /// No plan the planner tried is walkable: it walks the one that comes
     /// closest.
     pub const UNWALKABLE: Limits = Limits(1 << 10);
+    /// A leg cannot reach its foot at a step end by more than
+    /// [`WALKABLE_SLACK`] (the knee would straighten past the low end of
+    /// its range, less [`LEG_REACH_RESERVE`]): only in an
+    /// [`Limits::UNWALKABLE`] plan.
+    pub const REACH: Limits = Limits(1 << 11);
 
     /// Every limit with its name, in reporting order (bit i is `ALL[i]`).
-    pub const ALL: [(Limits, &'static str); 11] = [
+    pub const ALL: [(Limits, &'static str); 12] = [
         (Limits::FORWARD_SPEED, "forward_speed"),
         (Limits::SIDE_SPEED, "side_speed"),
         (Limits::TURN_SPEED, "turn_speed"),
@@ -61,6 +74,7 @@ impl Limits {
         (Limits::RANGE, "range"),
         (Limits::WALKABILITY, "walkability"),
         (Limits::UNWALKABLE, "unwalkable"),
+        (Limits::REACH, "reach"),
     ];
 
     /// The limits on the command: speeds and their changes.
@@ -105,7 +119,7 @@ impl Limits {
 
     /// The set with these raw bits (unknown bits are dropped).
     pub const fn from_bits(bits: u16) -> Limits {
-        Limits(bits & 0x7FF)
+        Limits(bits & 0xFFF)
     }
 
     /// The names of the limits that acted.

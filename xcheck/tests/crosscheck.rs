@@ -274,3 +274,53 @@ proptest! {
         }
     }
 }
+
+/// The largest difference (m) between the two engines' margins of the
+/// fixed engine's plans along `case`, each rule against the reference
+/// engine's margins of the same plan from the same cycle start, for the
+/// rules `rules` (indices into `RULES`); rules a plan does not have are
+/// skipped.
+fn margin_difference(case: &Case, rules: core::ops::Range<usize>) -> f64 {
+    use xcheck::crosscheck::{compare::Pair, convert};
+    let pair = Pair::of(case).unwrap();
+    let mut w = gait_fixed::Walker::new(&pair.fixed);
+    let mut last: Option<gait_fixed::Plan> = None;
+    let mut worst: f64 = 0.0;
+    for seg in &case.steps {
+        gait_golden::begin(&mut w, seg);
+        for _ in 0..seg.ticks {
+            let Some(plan) = w.tick().plan else { continue };
+            if let Some(before) = last.filter(|b| b.final_left.is_none()) {
+                let from = before.successor();
+                let x = gait_fixed::walkability::margins(&pair.fixed, &from, &plan);
+                let from_r = convert::cycle_start(&from);
+                let r =
+                    gait_f64::walkability::margins(&pair.reference, &from_r, &convert::plan(plan));
+                for k in rules.clone() {
+                    if x.0[k] != fixed::types::I16F16::MAX && r.0[k].is_finite() {
+                        worst = worst.max((x.0[k].to_num::<f64>() - r.0[k]).abs());
+                    }
+                }
+            }
+            last = Some(plan);
+        }
+    }
+    worst
+}
+
+proptest! {
+    #![proptest_config(proptest_config())]
+
+    /// The legs' reach margins (`gait_fixed::reach`) of the fixed
+    /// engine's plans are within 2 LSB of the reference engine's for the
+    /// same plans, on Drake and on all that validation accepts, under the
+    /// chips' random streams (1.5 LSB at most at 1,000 cases): the
+    /// rounding its docs count, inside the slack the planners' decisions
+    /// allow (8 LSB).
+    #[test]
+    fn the_reach_margins_agree(seed in any::<u32>(), far in 1u32..=10, drake in any::<bool>()) {
+        let case = cases::stream_case((!drake).then_some(u64::from(seed)), seed, far);
+        let d = margin_difference(&case, gait_fixed::walkability::RULES - 3..gait_fixed::walkability::RULES);
+        prop_assert!(d <= 2.0 / 65536.0, "{} LSB in {}", d * 65536.0, case.describe());
+    }
+}

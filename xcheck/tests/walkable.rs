@@ -8,6 +8,13 @@
 //! and on every example scenario. `GAIT_PROPTEST_CASES` cases (default 48)
 //! of each property.
 //!
+//! Every tick's pose is one the legs can take, by each engine's inverse
+//! kinematics of its own samples: on Drake every foot within reach and
+//! every joint within range; on the chips' stream configurations and on
+//! configurations from all that validation accepts, every foot on the
+//! ground within reach (what the planner's reach rules promise; a swing
+//! foot and the joint ranges beyond stepping in place are not yet rules).
+//!
 //! The step events of every tick follow the feet (`events_off_the_feet`),
 //! in both engines (the cross-check compares their supports, from which
 //! the events follow).
@@ -39,9 +46,23 @@ fn config() -> Config {
 
 /// The samples of `case` walked by the f64 engine and by the fixed one.
 fn samples(pair: &Pair, case: &Case) -> (Vec<gait_f64::Sample>, Vec<gait_f64::Sample>) {
+    let (r, x, _) = walked(pair, case);
+    (r, x)
+}
+
+/// The samples of `case` walked by both engines, and the fixed engine's
+/// poses of its samples.
+fn walked(
+    pair: &Pair,
+    case: &Case,
+) -> (
+    Vec<gait_f64::Sample>,
+    Vec<gait_f64::Sample>,
+    Vec<gait_fixed::BodyPose>,
+) {
     let mut wr = gait_f64::Walker::new(&pair.reference);
     let mut wx = gait_fixed::Walker::new(&pair.fixed);
-    let (mut r, mut x) = (Vec::new(), Vec::new());
+    let (mut r, mut x, mut poses) = (Vec::new(), Vec::new(), Vec::new());
     for seg in &case.steps {
         let _ = wr.command(convert::command(seg.command()));
         let _ = match seg.action {
@@ -52,10 +73,68 @@ fn samples(pair: &Pair, case: &Case) -> (Vec<gait_f64::Sample>, Vec<gait_f64::Sa
         gait_golden::begin(&mut wx, seg);
         for _ in 0..seg.ticks {
             r.push(wr.tick().sample);
-            x.push(convert::sample(wx.tick().sample));
+            let s = wx.tick().sample;
+            poses.push(pair.fixed.pose(&s));
+            x.push(convert::sample(s));
         }
     }
-    (r, x)
+    (r, x, poses)
+}
+
+/// How much of each tick's pose the legs are held to.
+#[derive(Clone, Copy, PartialEq)]
+enum Legs {
+    /// Every foot within its leg's reach and every joint within range.
+    Exact,
+    /// Every foot on the ground within its leg's reach (the planner's
+    /// reach rules; validation checks stepping in place's swing peak).
+    StanceReach,
+}
+
+/// The first tick at which a leg cannot do what `held` asks of it, on
+/// either engine (each engine's own inverse kinematics of its own
+/// samples), described.
+fn beyond_the_legs(
+    pair: &Pair,
+    r: &[gait_f64::Sample],
+    fixed: &[gait_fixed::BodyPose],
+    held: Legs,
+) -> Option<String> {
+    for (k, s) in r.iter().enumerate() {
+        let p = pair.reference.pose(s);
+        let x = &fixed[k];
+        let legs = [
+            ("f64 left", p.left.is_exact(), p.left.beyond_reach, s.left.z),
+            (
+                "f64 right",
+                p.right.is_exact(),
+                p.right.beyond_reach,
+                s.right.z,
+            ),
+            (
+                "fixed left",
+                x.left.is_exact(),
+                x.left.beyond_reach,
+                s.left.z,
+            ),
+            (
+                "fixed right",
+                x.right.is_exact(),
+                x.right.beyond_reach,
+                s.right.z,
+            ),
+        ];
+        for (leg, exact, beyond, z) in legs {
+            let fails = match held {
+                Legs::Exact => !exact,
+                Legs::StanceReach => beyond && z == 0.0,
+            };
+            if fails {
+                return Some(format!("tick {}: the {leg} leg: {p:?} / {x:?}", s.tick));
+            }
+        }
+    }
+    None
 }
 
 /// The first tick of `run` that breaks a promise, described.
@@ -110,10 +189,13 @@ fn events_off_the_feet(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option
     None
 }
 
-fn check(case: &Case) -> Result<(), TestCaseError> {
+fn check(case: &Case, held: Legs) -> Result<(), TestCaseError> {
     let pair = Pair::of(case).unwrap();
     let c = *pair.reference.config();
-    let (r, x) = samples(&pair, case);
+    let (r, x, poses) = walked(&pair, case);
+    if let Some(b) = beyond_the_legs(&pair, &r, &poses, held) {
+        prop_assert!(false, "{b} in {}", case.describe());
+    }
     if let Some(b) = broken(&r, &c) {
         prop_assert!(false, "f64: {b} in {}", case.describe());
     }
@@ -133,12 +215,25 @@ proptest! {
 
     #[test]
     fn drake_walks_are_walkable(seed in any::<u32>(), far in 1u32..=10) {
-        check(&cases::stream_case(None, seed, far))?;
+        check(&cases::stream_case(None, seed, far), Legs::Exact)?;
+    }
+
+    /// The chips' stream configurations, the ends of the envelope with
+    /// the Drake body scaled to them, walk within reach too.
+    #[test]
+    fn stream_configuration_walks_are_walkable(
+        which in 1usize..gait_golden::stream::CONFIGS.len(),
+        seed in any::<u32>(),
+        far in 1u32..=10,
+    ) {
+        let config = gait_golden::stream::CONFIGS[which].1;
+        let steps = gait_golden::stream::Stream::new(&config, seed, far).take(24).collect();
+        check(&Case { config, steps, decimal: None }, Legs::StanceReach)?;
     }
 
     #[test]
     fn validated_walks_are_walkable(seed in any::<u64>(), far in 1u32..=10) {
-        check(&cases::stream_case(Some(seed), seed as u32, far))?;
+        check(&cases::stream_case(Some(seed), seed as u32, far), Legs::StanceReach)?;
     }
 }
 

@@ -1,0 +1,221 @@
+//! How far a leg is from the end of its reach: the walkability rule that
+//! keeps every planned foot where its leg can put it.
+//!
+//! The leg reaches farthest with the knee at the low end of its range k
+//! (straight when k <= 0): hip to ankle R = sqrt(t^2 + s^2 + 2 t s cos k)
+//! for thigh t and shank s (the law of cosines). The planner keeps each
+//! leg [`gait_types::LEG_REACH_RESERVE`] short of it, a radius r = R less
+//! the reserve. A foot on the ground at sole position a (its ankle
+//! ankle_height above the sole) is within r of the hip h when
+//!
+//! (r^2 - dz^2 - |h - a|^2) / (2 (t + s)) >= 0,
+//!
+//! dz the hip's constant height above the ankle (com_height - hip_drop
+//! cos p - ankle_height for torso pitch p) and |h - a| the horizontal
+//! distance: the margin, in metres, which near the edge is about r less
+//! the hip-to-ankle distance (times R / (t + s), 1 for a knee that may
+//! straighten). The scale 1 / (2 (t + s)) needs no square root and is at
+//! most 25 per metre for the shortest legs validation accepts. The hip is the COM plus the hip joint's
+//! offset (-hip_drop sin p, +/- hip_width/2) turned by the COM's yaw
+//! (the body frame, [`crate::body`]). For given yaws the hip and the
+//! stances are affine in the command (2.3.14), so the margin is concave
+//! in it: between two commands it is at least the straight line between
+//! its two values, which is what the planner's scaling of a change and
+//! validation's reachable-limit argument need ([`crate::walkability`]).
+//!
+//! A leg on the ground is checked over its whole stance. Along each
+//! world axis the COM's offset from the stance foot is u(t) = A e^(wt) +
+//! B e^(-wt) (2.3.1): it runs between its two ends, and past one of them
+//! only where its velocity turns, at the one turning point u* with u*^2 =
+//! u0^2 - (v0 / w)^2 (the orbital energy v^2 - w^2 u^2 is conserved), on
+//! the side of u0. The hip adds its offset, turned by the COM's yaw in the
+//! middle of the stance; over the stance's turn theta the offset moves by
+//! at most |offset| theta / 2 from there (an arc is longer than its chord),
+//! added on both sides. The largest square of each axis's range, summed,
+//! bounds |h - a|^2 at every instant of the stance. The swing foot meets
+//! the rule where it lifts and lands, its stance's ends; in the air it is
+//! raised (nearer the hip) and passes under the hip.
+//!
+//! Method: direct evaluation. Error: a few ulp.
+
+use crate::config::Config;
+use crate::pendulum::ComState;
+use crate::vec2::Vec2;
+use gait_types::Side;
+
+/// A leg's reach, derived from the configuration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reach {
+    /// The hip joints' horizontal offsets from the COM in the COM's yawed
+    /// frame, left then right (m).
+    pub hips: [Vec2; 2],
+    /// r^2 - dz^2: the squared horizontal distance from hip to ankle at
+    /// which the leg is r long (m^2).
+    pub free: f64,
+    /// 1 / (2 (t + s)), the margin's scale (1/m).
+    pub inv_two_reach: f64,
+}
+
+impl Reach {
+    /// The reach of the configured legs.
+    pub fn of(c: &Config) -> Reach {
+        let b = &c.body;
+        let (t, s) = (b.thigh, b.shank);
+        let knee = b.joint_range[gait_types::Joint::Knee.index()][0].max(0.0);
+        let full = libm::sqrt(t * t + s * s + 2.0 * t * s * libm::cos(knee));
+        let reserve = f64::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
+        let r = (full - reserve).max(0.0);
+        let (sp, cp) = (libm::sin(b.torso_pitch), libm::cos(b.torso_pitch));
+        let dz = c.com_height - b.hip_drop * cp - b.ankle_height;
+        let forward = -b.hip_drop * sp;
+        let half = b.hip_width / 2.0;
+        Reach {
+            hips: [Vec2::new(forward, half), Vec2::new(forward, -half)],
+            free: r * r - dz * dz,
+            inv_two_reach: 1.0 / (2.0 * (t + s)),
+        }
+    }
+
+    /// The margin (m) of the leg of `side` over its foot on the ground at
+    /// `sole`, with the COM at `com` and yawed by `yaw`.
+    pub fn margin(&self, com: Vec2, yaw: f64, side: Side, sole: Vec2) -> f64 {
+        let hip = com + self.hips[side as usize].rotated(yaw);
+        let d = hip - sole;
+        self.of_square(d.dot(d))
+    }
+
+    /// The margin (m) of the leg of `side` over its stance foot at `sole`
+    /// over the whole stance, the COM on the pendulum (`omega`) about it
+    /// from `from` to `to`, its yaw from `yaw` turning by `turn` (see the
+    /// module docs).
+    #[allow(clippy::too_many_arguments)]
+    pub fn stance_margin(
+        &self,
+        omega: f64,
+        from: &ComState,
+        to: &ComState,
+        yaw: f64,
+        turn: f64,
+        side: Side,
+        sole: Vec2,
+    ) -> f64 {
+        let offset = self.hips[side as usize];
+        let hip = offset.rotated(yaw + turn / 2.0);
+        let sway = offset.norm() * libm::fabs(turn) / 2.0;
+        let axis = |u0: f64, u1: f64, v0: f64, v1: f64, h: f64| {
+            let (mut lo, mut hi) = (u0.min(u1), u0.max(u1));
+            if v0 * v1 < 0.0 {
+                let turning = libm::sqrt((u0 * u0 - (v0 / omega) * (v0 / omega)).max(0.0));
+                let turning = if u0 < 0.0 { -turning } else { turning };
+                (lo, hi) = (lo.min(turning), hi.max(turning));
+            }
+            let (lo, hi) = (lo + h - sway, hi + h + sway);
+            (lo * lo).max(hi * hi)
+        };
+        let (u0, u1) = (from.position - sole, to.position - sole);
+        let (v0, v1) = (from.velocity, to.velocity);
+        let square = axis(u0.x, u1.x, v0.x, v1.x, hip.x) + axis(u0.y, u1.y, v0.y, v1.y, hip.y);
+        self.of_square(square)
+    }
+
+    /// The margin for a squared horizontal hip-to-ankle distance.
+    fn of_square(&self, square: f64) -> f64 {
+        (self.free - square) * self.inv_two_reach
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::leg::{foot_in_body, Vec3};
+    use core::ops::Sub as _;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The margin against the body's own geometry: the ankle seen
+        /// from the hip in the body frame ([`foot_in_body`]) is within
+        /// the reserved reach r exactly when the margin is not negative,
+        /// the leg's inverse kinematics then reaches it with the knee in
+        /// range, and near the edge the margin is the distance left to r
+        /// (to second order). Feet around the hip out to 1.2 r, on the
+        /// Drake body (whose knee may straighten) upright and pitched.
+        #[test]
+        fn the_margin_is_the_distance_the_leg_has_left(
+            pitch in prop::sample::select(&[0.0, 0.2][..]),
+            yaw in -3.2f64..3.2,
+            (cx, cy) in (-1.0f64..1.0, -1.0f64..1.0),
+            left in any::<bool>(),
+            dir in -3.2f64..3.2,
+            out in 0.0f64..1.2,
+        ) {
+            let mut c = Config::drake();
+            c.body.torso_pitch = pitch;
+            let gait = c.validate().unwrap();
+            let c = gait.config();
+            let (body, leg) = (&c.body, c.body.leg());
+            let side = if left { Side::Left } else { Side::Right };
+            let reach = Reach::of(c);
+            // The reserved reach, by the law of cosines at the knee's
+            // lowest angle.
+            let (t, s, k) = (body.thigh, body.shank, body.joint_range[3][0]);
+            let reserve = f64::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
+            let r = libm::sqrt(t * t + s * s + 2.0 * t * s * libm::cos(k)) - reserve;
+            let com = Vec2::new(cx, cy);
+            let hip = com + reach.hips[side as usize].rotated(yaw);
+            let sole = hip + Vec2::heading(dir) * (out * r);
+            let m = reach.margin(com, yaw, side, sole);
+            let com3 = Vec3::new(com.x, com.y, c.com_height);
+            let sole3 = Vec3::new(sole.x, sole.y, 0.0);
+            let (at, turn) = foot_in_body(&leg, com3, yaw, pitch, sole3, yaw);
+            let distance = at.sub(body.hip(side)).norm();
+            prop_assert_eq!(m >= 0.0, distance <= r, "margin {} at {} of {}", m, distance, r);
+            let bound = (r - distance).abs() * ((r - distance).abs() + reserve) / r;
+            prop_assert!((m - (r - distance)).abs() <= bound + 1e-12, "{} vs {}", m, r - distance);
+            if m >= 0.0 {
+                let solved = leg.inverse(body.hip(side), at, &turn);
+                prop_assert!(!solved.beyond_reach && solved.joints.knee >= k - 1e-9);
+            }
+        }
+    }
+
+    proptest! {
+        /// The stance's margin is no more than the leg's margin at any of
+        /// 200 instants of the stance, the COM integrated on the pendulum
+        /// and the hip turned with the COM's yaw at each; and when the COM
+        /// moves along one axis only without turning, it is the least of
+        /// them (the turning point is where the leg stretches most).
+        #[test]
+        fn the_stance_margin_bounds_every_instant(
+            (ux, uy) in (-0.08f64..0.08, -0.08f64..0.08),
+            (vx, vy) in (-0.8f64..0.8, -0.8f64..0.8),
+            yaw in -3.2f64..3.2,
+            turn in -0.4f64..0.4,
+            left in any::<bool>(),
+            one_axis in any::<bool>(),
+        ) {
+            let gait = Config::drake().validate().unwrap();
+            let c = gait.config();
+            let reach = Reach::of(c);
+            let side = if left { Side::Left } else { Side::Right };
+            let (w, duration) = (gait.omega(), c.cycle_time / 2.0);
+            let sole = Vec2::new(0.3, -0.2);
+            let (ux, vx, turn) = if one_axis { (0.0, 0.0, 0.0) } else { (ux, vx, turn) };
+            let from = ComState::new(sole + Vec2::new(ux, uy), Vec2::new(vx, vy));
+            // The pendulum integrated (RK4), not the planner's closed form.
+            let to = crate::tests::rk4(from, sole, w, duration, 400);
+            let bound = reach.stance_margin(w, &from, &to, yaw, turn, side, sole);
+            let mut least = f64::INFINITY;
+            for k in 0..=200 {
+                let f = f64::from(k) / 200.0;
+                let x = crate::tests::rk4(from, sole, w, duration * f, 400).position;
+                least = least.min(reach.margin(x, yaw + turn * f, side, sole));
+            }
+            prop_assert!(bound <= least + 1e-9, "{} above {}", bound, least);
+            if one_axis {
+                // The instants miss the turning point by half a sample at
+                // most, 0.6 ms: by w^2 u (0.6 ms)^2 / 2 < 1 um.
+                prop_assert!(least - bound <= 1e-6, "{} far below {}", bound, least);
+            }
+        }
+    }
+}
