@@ -275,9 +275,13 @@ pub fn replay(gait: &gait_fixed::Gait, scenario: &Scenario, out: &mut impl Write
     replay_lines(gait, scenario, out, true)
 }
 
-/// [`replay`], with the pose lines only when `poses`: the ATmega2560
-/// firmware leaves them out, as its build computes wrong poses inside the
-/// replay (docs/AVR-TOOLCHAIN.md).
+/// [`replay`], with the pose lines only when `poses`: the ATmega1280's
+/// 128 KB of flash, where the chips' firmware compares the two engines'
+/// cycles, cannot hold the pose's code beside the rest.
+// Not inlined: a firmware's entry would keep this walker in its frame
+// while it runs others (the ATmega2560's stack shares 8 KB with the
+// statics).
+#[inline(never)]
 pub fn replay_lines(
     gait: &gait_fixed::Gait,
     scenario: &Scenario,
@@ -290,15 +294,29 @@ pub fn replay_lines(
             write_line(out, protocol::REFUSED, &[w.clock()])?;
         }
         for _ in 0..seg.ticks {
-            let t = w.tick();
-            if let Some(p) = &t.plan {
-                write_line(out, protocol::PLAN, &plan_words(p))?;
-            }
-            write_line(out, protocol::SAMPLE, &sample_words(&t.sample))?;
-            if poses {
-                write_line(out, protocol::POSE, &pose_words(&gait.pose(&t.sample)))?;
-            }
+            tick_lines(gait, &mut w, out, poses)?;
         }
+    }
+    Ok(())
+}
+
+/// One tick of [`replay_lines`] and its lines. Not inlined: the tick's
+/// plan, sample, pose and line words stay out of the frame that holds the
+/// walker while the walker plans.
+#[inline(never)]
+fn tick_lines(
+    gait: &gait_fixed::Gait,
+    w: &mut Walker<'_>,
+    out: &mut impl Write,
+    poses: bool,
+) -> fmt::Result {
+    let t = w.tick();
+    if let Some(p) = &t.plan {
+        write_line(out, protocol::PLAN, &plan_words(p))?;
+    }
+    write_line(out, protocol::SAMPLE, &sample_words(&t.sample))?;
+    if poses {
+        write_line(out, protocol::POSE, &pose_words(&gait.pose(&t.sample)))?;
     }
     Ok(())
 }

@@ -103,7 +103,7 @@ pub mod marker {
     /// Around `SINES` calls of the engine's `Angle::sin_cos`, same angles.
     pub const SIN_COS: (u8, u8) = (17, 18);
     /// Before a `Gait::pose` (both legs' inverse kinematics and the
-    /// servos) of a tick's sample (the AVR `pose` firmware).
+    /// servos) of a tick's sample (the AVR `golden` firmware).
     pub const POSE_START: u8 = 19;
     /// After it.
     pub const POSE_END: u8 = 20;

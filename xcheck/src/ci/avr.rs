@@ -88,12 +88,15 @@ pub struct Cycles {
     /// Per whole tick that plans (`Walker::tick`), in order; the fixed
     /// firmware only.
     pub planning_ticks: Vec<u64>,
-    /// Per `Gait::pose` (the `pose` firmware), in order.
+    /// Per `Gait::pose` (the golden firmware), in order.
     pub poses: Vec<u64>,
     /// The span of `PRODUCTS` Q16.16 multiplies, if timed.
     pub products: Option<u64>,
     /// The building-block spans, by start marker (`marker::BLOCKS`).
     pub blocks: Vec<(u64, u64)>,
+    /// The stack pointer's lowest value over the run (runner.c's `sp`
+    /// line): the stack used is [`RAM_END`] less this.
+    pub lowest_sp: i64,
 }
 
 impl Cycles {
@@ -103,6 +106,13 @@ impl Cycles {
         let (mut open, mut empty) = (None::<(u64, u64)>, None::<u64>);
         let mut spans = Vec::new();
         for line in log.lines() {
+            if let Some(sp) = line.strip_prefix("sp ") {
+                c.lowest_sp = sp
+                    .trim()
+                    .parse()
+                    .map_err(|_| Error::Parse(format!("marker log: bad line {line:?}")))?;
+                continue;
+            }
             let mut f = line.split_whitespace().map(str::parse::<u64>);
             let (Some(Ok(v)), Some(Ok(at))) = (f.next(), f.next()) else {
                 return Err(Error::Parse(format!("marker log: bad line {line:?}")));
@@ -389,13 +399,12 @@ pub struct Outcome {
     /// Cycles per whole tick that plans (`Walker::tick`: planning input,
     /// plan, sample, step on) on the ATmega2560.
     pub planning_tick_cycles: Spread,
-    /// Whether the `pose` firmware (the golden scenarios with their pose
-    /// lines, in a firmware of their own) matched the vectors line for
-    /// line on the ATmega2560.
-    pub pose_bit_exact: bool,
+    /// The golden firmware's stack at its deepest (bytes below the top of
+    /// SRAM; a run whose stack reaches the statics fails).
+    pub stack_bytes: i64,
     /// Cycles per `Gait::pose` (both legs' inverse kinematics and the
-    /// twelve servo positions) of a golden tick's sample, from the `pose`
-    /// firmware on the ATmega2560.
+    /// twelve servo positions) of a golden tick's sample on the
+    /// ATmega2560.
     pub pose_cycles: Spread,
     /// The slowest plan: scenario, tick, command.
     pub worst_plan: String,
@@ -545,8 +554,28 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
         .flat_map(|l| [l, "\n"])
         .collect();
     let markers = std::fs::read_to_string(&log).map_err(|e| Error::io(&log, e))?;
-    Ok((text, Cycles::parse(&markers)?))
+    let cycles = Cycles::parse(&markers)?;
+    // The stack grows down from the top of SRAM towards the statics
+    // (.data, with the gait a static copied there, then .bss): a run
+    // whose stack reached them overwrote them, and its lines and cycles
+    // say nothing.
+    let (_, data, bss) = crate::ci::targets::sizes("avr-size", elf)?;
+    let statics_end = RAM_START + data + bss;
+    if cycles.lowest_sp < statics_end {
+        return Err(Error::Check(format!(
+            "{}: the stack reached the statics on the {mcu} (lowest SP {:#x}, statics end at {statics_end:#x})",
+            elf.display(),
+            cycles.lowest_sp
+        )));
+    }
+    Ok((text, cycles))
 }
+
+/// The first SRAM address of the ATmega2560 and ATmega1280 (after the
+/// register file and the I/O space).
+const RAM_START: i64 = 0x200;
+/// Their last SRAM address, where the stack starts.
+pub const RAM_END: i64 = 0x21FF;
 
 /// Cycles per function inside plans, ticks and planning ticks of the
 /// ATmega2560 firmware, largest first: `(function, [plan, tick, planning
@@ -680,9 +709,10 @@ fn reference_expected() -> Result<String, Error> {
 /// pointer Y (`in r28, 0x3d` / `in r29, 0x3e`, then `sbiw` or `subi/sbci`);
 /// a load `ldd r, Y+k` with k, plus any `adiw`/`subi-sbci` moving Y, above
 /// that frame reads the caller's outgoing arguments. Adjustment pairs split
-/// by a tail-merged jump are ignored, so the check can miss a read (the
-/// golden vectors remain the gate); it found every one of the nine such
-/// functions of the f64 firmware and none in the fixed one.
+/// by a tail-merged jump are ignored and Y taken back to its base after an
+/// unconditional jump, so the check can miss a read (the golden vectors
+/// remain the gate); it found every one of the nine such functions of the
+/// f64 firmware and none in the fixed one.
 pub fn stack_arg_readers(disassembly: &str) -> Vec<String> {
     let mut found = Vec::new();
     let mut name = String::new();
@@ -763,6 +793,11 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
             // 0x3f, r0` (SREG saved around the adjustment), and the
             // epilogue writes Y back to SP: Y is at its base after either.
             "out" if a == "0x3d, r28" || a == "0x3f, r0" => delta = 0,
+            // What follows an unconditional jump is reached by jumps, each
+            // from code whose Y is back at its base: an adjustment pair
+            // split by a tail-merged jump (`subi` here, `sbci` there)
+            // restores Y at the jump's target.
+            "rjmp" | "jmp" | "ret" => delta = 0,
             "adiw" => delta += operand(a, "r28").unwrap_or(0),
             "sbiw" => delta -= operand(a, "r28").unwrap_or(0),
             "subi" => {
@@ -794,16 +829,13 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
 /// Builds and runs everything: the golden run on the ATmega2560 (with its
 /// baseline for sizes) and both engines on the ATmega1280.
 pub fn all() -> Result<Outcome, Error> {
-    let (with_poses, vectors) = crate::ci::targets::expected()?;
-    // The golden firmware leaves out the pose lines
-    // (gait_golden::replay_lines); the pose firmware writes them.
-    let want: String = with_poses
+    let (want, vectors) = crate::ci::targets::expected()?;
+    // The peer firmware leaves out the pose lines (gait_golden::replay_lines).
+    let without_poses: String = want
         .lines()
         .filter(|l| !l.starts_with(gait_golden::protocol::POSE))
         .flat_map(|l| [l, "\n"])
         .collect();
-    let (pose_text, pose_cycles) = simulate(&build(CHIP, "pose")?, CHIP)?;
-    let pose_bit_exact = split(&pose_text, &FIXED_LINES).0 == with_poses;
     let fixed = build(CHIP, "golden")?;
     let baseline = build(CHIP, "baseline")?;
     let embed = build(CHIP, "embed")?;
@@ -817,7 +849,7 @@ pub fn all() -> Result<Outcome, Error> {
         .arg(&fixed))?;
     let stack_args = stack_arg_readers(&String::from_utf8_lossy(&dis.stdout));
     let labels = schedule();
-    let peer_fixed = build(PEER_CHIP, "golden")?;
+    let peer_fixed = build(PEER_CHIP, "peer")?;
     let (peer_text, peer_cycles) = simulate(&peer_fixed, PEER_CHIP)?;
     // The reference (soft-float, libm, and since the walkability rules a
     // plan of up to fifteen candidates) may outgrow the chip's 128 KB, the
@@ -852,15 +884,15 @@ pub fn all() -> Result<Outcome, Error> {
         plan_cycles: Spread::of(cycles.plans),
         tick_cycles: Spread::of(cycles.ticks),
         planning_tick_cycles: Spread::of(cycles.planning_ticks),
-        pose_bit_exact,
-        pose_cycles: Spread::of(pose_cycles.poses),
+        stack_bytes: RAM_END - cycles.lowest_sp,
+        pose_cycles: Spread::of(cycles.poses),
         flash_bytes: (t + d) - (bt + bd),
         ram_bytes: (d + b) - (bd + bb),
         walker_bytes,
         gait_bytes,
         stack_args,
         peer: Peer {
-            fixed_bit_exact: split(&peer_text, &FIXED_LINES).0 == want,
+            fixed_bit_exact: split(&peer_text, &FIXED_LINES).0 == without_poses,
             f64_matches_host,
             fixed_plan_cycles: Spread::of(peer_cycles.plans),
             fixed_tick_cycles: Spread::of(peer_cycles.ticks),
@@ -945,5 +977,18 @@ mod tests {
             )),
             vec!["g".to_string()]
         );
+        // An adjustment split by a tail-merged jump: Y is back at its
+        // base where the jump lands, so the read after the next move up
+        // by 64 (offset 127) is a local.
+        let split = "00000300 <h>:\n 300:\tpush\tr28\n 302:\tin\tr28, 0x3d\t; 61\n 304:\tin\tr29, 0x3e\t; 62\n 306:\tsubi\tr28, 0x80\t; 128\n 308:\tsbci\tr29, 0x00\t; 0\n 30a:\tsubi\tr28, 0xC0\t; 192\n 30c:\tsbci\tr29, 0xFF\t; 255\n 30e:\tldd\tr24, Y+63\t; 0x3f\n 310:\tsubi\tr28, 0x40\t; 64\n 312:\trjmp\t.+4\n 314:\tsubi\tr28, 0xC0\n 316:\tsbci\tr29, 0xFF\n 318:\tldd\tr25, Y+63\n 31a:\tret\n";
+        assert!(stack_arg_readers(split).is_empty());
+    }
+
+    /// The runner's lowest stack pointer is read from its `sp` line.
+    #[test]
+    fn the_marker_log_gives_the_lowest_stack_pointer() {
+        let c = Cycles::parse("5 0\n6 2\nsp 4636\n").unwrap();
+        assert_eq!(c.lowest_sp, 4636);
+        assert!(Cycles::parse("5 0\n6 2\nsp low\n").is_err());
     }
 }

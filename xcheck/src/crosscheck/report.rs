@@ -418,7 +418,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         "plan_cycles": spread(&o.plan_cycles),
         "tick_cycles": spread(&o.tick_cycles),
         "planning_tick_cycles": spread(&o.planning_tick_cycles),
-        "pose_bit_exact": o.pose_bit_exact,
+        "stack_bytes": o.stack_bytes,
         "pose_cycles": spread(&o.pose_cycles),
         "mul_cycles": o.mul_cycles,
         "before_after": {
@@ -496,7 +496,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
     }
     let _ = write!(
         md,
-        "\nA whole tick that plans (`Walker::tick`: planning input, plan, sample, step on) on the {}: {} / {} / {} cycles (min / median / max). The body's pose (`Gait::pose`: both legs' inverse kinematics and the twelve servo positions), from the `pose` firmware (the golden scenarios with their pose lines, in a firmware of its own, as the golden firmware's build computes wrong poses: docs/AVR-TOOLCHAIN.md): {} / {} / {} cycles, pose lines bit-exact: {}.\n\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
+        "\nA whole tick that plans (`Walker::tick`: planning input, plan, sample, step on) on the {}: {} / {} / {} cycles (min / median / max). The body's pose (`Gait::pose`: both legs' inverse kinematics and the twelve servo positions): {} / {} / {} cycles. The golden firmware's stack at its deepest: {} B.\n\nf64 / fixed, worst case: plan {plan_ratio:.1}x, tick {tick_ratio:.1}x. Q16.16 multiply (`math::mul`, in a loop of {}): {:.0} cycles. Slowest plan: {}. Slowest tick: {}. Engine flash {} B, static RAM {} B (the {} B gait, a static, is copied to RAM at start), walker {} B (f64 walker {} B). Functions reading stack arguments: {}.\n",
         crate::ci::avr::CHIP,
         o.planning_tick_cycles.min,
         o.planning_tick_cycles.median,
@@ -504,7 +504,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         o.pose_cycles.min,
         o.pose_cycles.median,
         o.pose_cycles.max,
-        o.pose_bit_exact,
+        o.stack_bytes,
         crate::ci::avr::PRODUCTS,
         o.mul_cycles,
         o.worst_plan,
@@ -558,13 +558,13 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
         md.push_str(&table);
         let avr = crate::ci::avr::all().map_err(Error::Chips)?;
         println!(
-            "targets: avr bit_exact={} plan {:?} tick {:?} planning tick {:?} cycles; pose bit_exact={} {:?} cycles; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
+            "targets: avr bit_exact={} plan {:?} tick {:?} planning tick {:?} cycles; pose {:?} cycles; stack {} B; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
             avr.bit_exact,
             avr.plan_cycles,
             avr.tick_cycles,
             avr.planning_tick_cycles,
-            avr.pose_bit_exact,
             avr.pose_cycles,
+            avr.stack_bytes,
             crate::ci::avr::PEER_CHIP,
             avr.peer.f64_plan_cycles,
             avr.peer.f64_tick_cycles,
@@ -572,7 +572,6 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
             avr.stack_args
         );
         chips_ok &= avr.bit_exact
-            && avr.pose_bit_exact
             && avr.stack_args.is_empty()
             && avr.peer.fixed_bit_exact
             && (avr.peer.f64_matches_host || avr.peer.f64_does_not_fit.is_some());

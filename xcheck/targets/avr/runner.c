@@ -5,6 +5,8 @@
  * Each write the firmware makes to GPIOR0 (data address 0x3E) is logged
  * to the file named by the second argument as "<value> <cycle>": the
  * simulator's own cycle counter, so marked spans are exact cycle counts.
+ * The file ends with "sp <lowest>": the stack pointer's lowest value over
+ * the run, from which the host judges the stack.
  *
  * With AVR_PROFILE=FILE in the environment it also counts, for each
  * program address, the cycles spent there inside plan spans (markers 1..2),
@@ -82,7 +84,12 @@ int main(int argc, char **argv)
 		}
 	}
 	int state;
+	/* The stack pointer's lowest value (SPL, SPH at data 0x5D, 0x5E). */
+	uint16_t lowest_sp = 0xFFFF;
 	do {
+		uint16_t sp = avr->data[0x5D] | (uint16_t)avr->data[0x5E] << 8;
+		if (sp < lowest_sp)
+			lowest_sp = sp;
 		uint32_t pc = avr->pc;
 		avr_cycle_count_t before = avr->cycle;
 		int in = span;
@@ -102,6 +109,7 @@ int main(int argc, char **argv)
 					profile[1][w], profile[2][w]);
 		fclose(out);
 	}
+	fprintf(markers, "sp %u\n", (unsigned)lowest_sp);
 	fflush(stdout);
 	fclose(markers);
 	if (state == cpu_Crashed) {

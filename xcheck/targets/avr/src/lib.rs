@@ -6,12 +6,13 @@
 //!   compares bit for bit with the committed vectors, then the scenarios
 //!   again with each plan and each tick between two markers (the runner
 //!   logs each marker write with simavr's cycle counter, so the spans are
-//!   exact cycle counts), the product check and the building blocks;
-//! - `pose`: the golden scenarios with each tick's pose line (which the
-//!   `golden` firmware's build gets wrong: docs/AVR-TOOLCHAIN.md), then
-//!   each tick's `Gait::pose` between markers;
-//! - `f64` (feature `f64`): the same with the reference engine gait-f64
-//!   (soft-float, libm), the peer to beat;
+//!   exact cycle counts), each tick's `Gait::pose` between markers, the
+//!   product check and the building blocks;
+//! - `peer`, on the ATmega1280 (128 KB): the same without the pose lines
+//!   and timing, beside `f64` (feature `f64`): the same with the
+//!   reference engine gait-f64 (soft-float, libm), the peer to beat;
+//! - `stream-*`: the random command stream on each stream configuration,
+//!   each plan and tick timed;
 //! - `embed`: only walks, as a robot's firmware would (command, start, one
 //!   tick per control period, the body's pose, the twelve servo positions
 //!   out to GPIOR1), and `baseline` does
@@ -117,6 +118,9 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 /// Walks `segments` on `gait` until `plans` plans are made (or the
 /// segments end), each plan (`plan_cycle` alone), each tick that does not
 /// plan and each whole tick that plans between markers.
+// Not inlined: its walker would share the caller's frame with the
+// replay's, and the stack shares the chip's 8 KB with the statics.
+#[inline(never)]
 pub fn timed(
     gait: &gait_fixed::Gait,
     segments: impl Iterator<Item = gait_golden::Segment>,
@@ -159,6 +163,25 @@ pub fn timed(
                     mark(marker::TICK_END);
                     core::hint::black_box(&t);
                 }
+            }
+        }
+    }
+}
+
+/// Each `Gait::pose` of the golden scenarios' ticks between markers.
+/// Not inlined, for the reason of [`timed`].
+#[inline(never)]
+pub fn timed_poses(gait: &gait_fixed::Gait) {
+    for s in &gait_golden::SCENARIOS {
+        let mut w = gait_fixed::Walker::new(gait);
+        for seg in s.segments {
+            gait_golden::begin(&mut w, seg);
+            for _ in 0..seg.ticks {
+                let t = w.tick();
+                mark(marker::POSE_START);
+                let p = gait.pose(&t.sample);
+                mark(marker::POSE_END);
+                core::hint::black_box(&p);
             }
         }
     }

@@ -1,6 +1,6 @@
-//! The golden scenarios on the chip: their lines, then each plan and tick
-//! timed between markers, the product check and the building blocks
-//! (see the crate's documentation).
+//! The golden scenarios on the chip: their lines, then each plan, tick
+//! and pose timed between markers, the product check and the building
+//! blocks (see the crate's documentation).
 #![no_std]
 #![no_main]
 
@@ -17,8 +17,7 @@ fn run(out: &mut Uart) -> fmt::Result {
     let gait = &gait_golden::GAIT;
     for s in &gait_golden::SCENARIOS {
         gait_golden::protocol::scenario_line(out, s.name)?;
-        // Without the pose lines: see gait_golden::replay_lines.
-        gait_golden::replay_lines(gait, s, out, false)?;
+        gait_golden::replay(gait, s, out)?;
     }
     out.write_str(gait_golden::protocol::END)?;
     sizes(
@@ -31,13 +30,17 @@ fn run(out: &mut Uart) -> fmt::Result {
     for s in &gait_golden::SCENARIOS {
         gait_target_avr::timed(gait, s.segments.iter().copied(), u32::MAX);
     }
+    gait_target_avr::timed_poses(gait);
     products(out)
 }
 
 /// Writes `M` lines, the 64-bit sums of `mac` over the operands of
 /// `gait_golden::products` (every pair of edges on its accumulator, then
 /// each timed pair on 0) as two words each, then times `TIMED` Q16.16
-/// multiplies (`math::mul`, rounded to nearest) between markers.
+/// multiplies (`math::mul`, rounded to nearest) between markers. Not
+/// inlined: its operands would stay in the entry's frame under the
+/// replay and the timed walks (the stack shares 8 KB with the statics).
+#[inline(never)]
 fn products(out: &mut Uart) -> fmt::Result {
     use fixed::types::I16F16;
     use gait_golden::products::{edge_accumulator, timed_operands, EDGES};
