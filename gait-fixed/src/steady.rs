@@ -235,6 +235,23 @@ struct Rules {
     reach: crate::reach::Wide,
 }
 
+impl Rules {
+    const fn new(half_diagonal: I16F16, reach: &crate::reach::Wide) -> Rules {
+        Rules {
+            half_diagonal: W::from_q16(half_diagonal),
+            reach: *reach,
+        }
+    }
+}
+
+/// The cycle terms and stepping in place's steady cycle, which every
+/// check of validation starts from; `None` past the Q67.60 range.
+const fn in_place(p: &Pendulum, c: &Config) -> Option<(Terms, Cycle)> {
+    let t = q!(Terms::of(p, c.yaw_split));
+    let cycle = q!(steady(p, &t, c, [W::ZERO; 3]));
+    Some((t, cycle))
+}
+
 /// (left - right) . across - spacing, with `across` of a stance's axes.
 const fn apart(left: P, right: P, (_, across): (P, P), spacing: W) -> Option<W> {
     q!(q!(left.sub(right)).dot(across)).sub(spacing)
@@ -484,14 +501,14 @@ const fn change(
     c: &Config,
     base: &Cycle,
     wanted: Speeds,
-    hd: &Rules,
+    rules: &Rules,
 ) -> Option<W> {
     let now = q!(plan(p, t, c, &q!(base.successor()), wanted));
     let next = q!(plan(p, t, c, &q!(now.successor()), wanted));
     let after = q!(plan(p, t, c, &q!(next.successor()), wanted));
-    let a = q!(least(p, t, c, &now, hd));
-    let b = q!(least(p, t, c, &next, hd));
-    let d = q!(least(p, t, c, &after, hd));
+    let a = q!(least(p, t, c, &now, rules));
+    let b = q!(least(p, t, c, &next, rules));
+    let d = q!(least(p, t, c, &after, rules));
     let m = if a.lt(b) { a } else { b };
     Some(if m.lt(d) { m } else { d })
 }
@@ -506,17 +523,10 @@ pub(crate) const fn unwalkable_in_place(
     half_diagonal: I16F16,
     reach: &crate::reach::Wide,
 ) -> Result<Option<Field>, ()> {
-    let rules = Rules {
-        half_diagonal: W::from_q16(half_diagonal),
-        reach: *reach,
-    };
-    let Some(t) = Terms::of(p, c.yaw_split) else {
+    let Some((t, cycle)) = in_place(p, c) else {
         return Err(());
     };
-    let Some(in_place) = steady(p, &t, c, [W::ZERO; 3]) else {
-        return Err(());
-    };
-    let Some(m) = groups(p, &t, c, &in_place, &rules) else {
+    let Some(m) = groups(p, &t, c, &cycle, &Rules::new(half_diagonal, reach)) else {
         return Err(());
     };
     let fields = [Field::ZmpMargin, Field::MinFootGap, Field::Thigh];
@@ -535,8 +545,7 @@ pub(crate) const fn unwalkable_in_place(
 /// the left stance, the left and the right stance; `None` past the
 /// Q67.60 range.
 const fn in_place_quarter(p: &Pendulum, c: &Config) -> Option<[[W; 2]; 3]> {
-    let t = q!(Terms::of(p, c.yaw_split));
-    let cycle = q!(steady(p, &t, c, [W::ZERO; 3]));
+    let (t, cycle) = q!(in_place(p, c));
     let quarter = q!(W::from_q16(c.cycle_time).div(W::int(4)));
     let (ch, sh) = q!(q!(p.omega.mul(quarter)).cosh_sinh());
     let f = &cycle.from;
@@ -575,17 +584,8 @@ pub(crate) const fn unreachable_limit(
     reach: &crate::reach::Wide,
 ) -> Result<Option<Field>, ()> {
     let keep = W::from_q16(I16F16::from_bits(gait_types::REACH_MARGIN));
-    let rules = Rules {
-        half_diagonal: W::from_q16(half_diagonal),
-        reach: *reach,
-    };
-    let hd = &rules;
-    let zero = [W::ZERO; 3];
-    let t = match Terms::of(p, c.yaw_split) {
-        Some(t) => t,
-        None => return Err(()),
-    };
-    let Some(in_place) = steady(p, &t, c, zero) else {
+    let rules = Rules::new(half_diagonal, reach);
+    let Some((t, in_place)) = in_place(p, c) else {
         return Err(());
     };
     let limits = [
@@ -611,8 +611,8 @@ pub(crate) const fn unreachable_limit(
             let Some(below) = steady(p, &t, c, along(i, step_below)) else {
                 return Err(());
             };
-            let first = change(p, &t, c, &in_place, along(i, g), hd);
-            let last = change(p, &t, c, &below, along(i, l), hd);
+            let first = change(p, &t, c, &in_place, along(i, g), &rules);
+            let last = change(p, &t, c, &below, along(i, l), &rules);
             match (first, last) {
                 (Some(a), Some(b)) if a.lt(keep) || b.lt(keep) => return Ok(Some(field)),
                 (Some(_), Some(_)) => {}

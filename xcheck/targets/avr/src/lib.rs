@@ -168,6 +168,29 @@ pub fn timed(
     }
 }
 
+/// Every golden scenario's lines (with their pose lines when `poses`),
+/// the end line and the sizes line, then an empty span and each scenario
+/// walked again by [`timed`].
+pub fn golden(out: &mut Uart, poses: bool) -> fmt::Result {
+    let gait = &gait_golden::GAIT;
+    for s in &gait_golden::SCENARIOS {
+        gait_golden::protocol::scenario_line(out, s.name)?;
+        gait_golden::replay_lines(gait, s, out, poses)?;
+    }
+    out.write_str(gait_golden::protocol::END)?;
+    sizes(
+        out,
+        core::mem::size_of::<gait_fixed::Walker>(),
+        core::mem::size_of::<gait_fixed::Gait>(),
+    )?;
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
+    for s in &gait_golden::SCENARIOS {
+        timed(gait, s.segments.iter().copied(), u32::MAX);
+    }
+    Ok(())
+}
+
 /// Each `Gait::pose` of the golden scenarios' ticks between markers.
 /// Not inlined, for the reason of [`timed`].
 #[inline(never)]

@@ -6,8 +6,8 @@
 #![no_std]
 #![no_main]
 
-use core::fmt::{self, Write};
-use gait_target_avr::{mark, marker, sizes, Uart};
+use core::fmt;
+use gait_target_avr::Uart;
 
 #[no_mangle]
 pub extern "C" fn main() -> ! {
@@ -15,21 +15,5 @@ pub extern "C" fn main() -> ! {
 }
 
 fn run(out: &mut Uart) -> fmt::Result {
-    let gait = &gait_golden::GAIT;
-    for s in &gait_golden::SCENARIOS {
-        gait_golden::protocol::scenario_line(out, s.name)?;
-        gait_golden::replay_lines(gait, s, out, false)?;
-    }
-    out.write_str(gait_golden::protocol::END)?;
-    sizes(
-        out,
-        core::mem::size_of::<gait_fixed::Walker>(),
-        core::mem::size_of::<gait_fixed::Gait>(),
-    )?;
-    mark(marker::EMPTY_START);
-    mark(marker::EMPTY_END);
-    for s in &gait_golden::SCENARIOS {
-        gait_target_avr::timed(gait, s.segments.iter().copied(), u32::MAX);
-    }
-    Ok(())
+    gait_target_avr::golden(out, false)
 }
