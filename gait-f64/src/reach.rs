@@ -15,13 +15,14 @@
 //! distance: the margin, in metres, which near the edge is about r less
 //! the hip-to-ankle distance (times R / (t + s), 1 for a knee that may
 //! straighten). The scale 1 / (2 (t + s)) needs no square root and is at
-//! most 25 per metre for the shortest legs validation accepts. The hip is the COM plus the hip joint's
-//! offset (-hip_drop sin p, +/- hip_width/2) turned by the COM's yaw
-//! (the body frame, [`crate::body`]). For given yaws the hip and the
-//! stances are affine in the command (2.3.14), so the margin is concave
-//! in it: between two commands it is at least the straight line between
-//! its two values, which is what the planner's scaling of a change and
-//! validation's reachable-limit argument need ([`crate::walkability`]).
+//! most 25 per metre for the shortest legs validation accepts. The hip is
+//! the COM plus the hip joint's offset (-hip_drop sin p, +/- hip_width/2)
+//! turned by the COM's yaw (the body frame, [`crate::body`]). For given
+//! yaws the hip and the stances are affine in the command (2.3.14), so
+//! this margin is concave in it: between two commands it is at least the
+//! straight line between its two values, which is what the planner's
+//! scaling of a change and validation's reachable-limit argument need
+//! ([`crate::walkability`]).
 //!
 //! A leg on the ground is checked over its whole stance. Along each
 //! world axis the COM's offset from the stance foot is u(t) = A e^(wt) +
@@ -32,9 +33,14 @@
 //! middle of the stance; over the stance's turn theta the offset moves by
 //! at most |offset| theta / 2 from there (an arc is longer than its chord),
 //! added on both sides. The largest square of each axis's range, summed,
-//! bounds |h - a|^2 at every instant of the stance. The swing foot meets
-//! the rule where it lifts and lands, its stance's ends; in the air it is
-//! raised (nearer the hip) and passes under the hip.
+//! bounds |h - a|^2 at every instant of the stance. Each square is of a
+//! sum affine in the command, or, through the turning point, of a square
+//! root of the state: the stance's margin is concave in the command but
+//! for that, and the planner checks the margins of every scaled command
+//! before it takes it. The swing foot meets the rule where it lifts and
+//! lands, its stances' ends; between them it is not yet a rule (raised,
+//! it is nearer the hip, but a long, fast step on a leg near its reach
+//! can take it past for a tick, which the pose reports).
 //!
 //! Method: direct evaluation. Error: a few ulp.
 

@@ -13,11 +13,11 @@ pub const WALKABLE_SLACK: i32 = 8;
 pub const REACH_MARGIN: i32 = 2 * WALKABLE_SLACK;
 
 /// How much shorter than its full reach (the knee at the low end of its
-/// range) the planner keeps each leg at the step ends, in grid units (64
-/// = 0.98 mm): room for the slack a kept plan may lose, the fixed
-/// engine's rounding of the legs' geometry, and the legs' motion between
-/// the step ends, so that every tick's pose is within reach. A knee that
-/// must never straighten is kept bent by its range, not by this.
+/// range) the planner keeps each leg on the ground, in grid units (64 =
+/// 0.98 mm): room for the slack a kept plan may lose and the fixed
+/// engine's rounding of the legs' geometry, so that every stance tick's
+/// pose is within reach. A knee that must never straighten is kept bent
+/// by its range, not by this.
 pub const LEG_REACH_RESERVE: i32 = 64;
 
 /// The set of limits that acted on a plan.
@@ -55,9 +55,9 @@ impl Limits {
     /// No plan the planner tried is walkable: it walks the one that comes
     /// closest.
     pub const UNWALKABLE: Limits = Limits(1 << 10);
-    /// A leg cannot reach its foot at a step end by more than
-    /// [`WALKABLE_SLACK`] (the knee would straighten past the low end of
-    /// its range, less [`LEG_REACH_RESERVE`]): only in an
+    /// A leg cannot reach its stance foot, or the foot it lifts, by more
+    /// than [`WALKABLE_SLACK`] (the knee would straighten past the low end
+    /// of its range, less [`LEG_REACH_RESERVE`]): only in an
     /// [`Limits::UNWALKABLE`] plan.
     pub const REACH: Limits = Limits(1 << 11);
 
