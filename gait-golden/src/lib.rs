@@ -310,7 +310,18 @@ fn tick_lines(
     out: &mut impl Write,
     poses: bool,
 ) -> fmt::Result {
-    let t = w.tick();
+    tick_write(gait, &w.tick(), out, poses)
+}
+
+/// The lines of one tick: the words and the pose live in this frame, not
+/// in the one that waits for the walker.
+#[inline(never)]
+fn tick_write(
+    gait: &gait_fixed::Gait,
+    t: &gait_fixed::Tick,
+    out: &mut impl Write,
+    poses: bool,
+) -> fmt::Result {
     if let Some(p) = &t.plan {
         write_line(out, protocol::PLAN, &plan_words(p))?;
     }

@@ -146,11 +146,7 @@ pub fn timed(
         for _ in 0..seg.ticks {
             match w.planning_input() {
                 Some(from) => {
-                    let (target, stopping) = (w.target(), w.is_stopping());
-                    mark(marker::PLAN_START);
-                    let p = plan(gait, &from, &target, stopping);
-                    mark(marker::PLAN_END);
-                    core::hint::black_box(&p);
+                    time_plan(gait, &w, &from);
                     mark(marker::PLANNING_TICK_START);
                     let t = w.tick();
                     mark(marker::PLANNING_TICK_END);
@@ -191,6 +187,18 @@ pub fn golden(out: &mut Uart, poses: bool) -> fmt::Result {
     Ok(())
 }
 
+/// The plan `w` would make from `from`, alone, between markers. Not
+/// inlined: the plan stays out of the frame that waits for the walker's
+/// tick.
+#[inline(never)]
+fn time_plan(gait: &gait_fixed::Gait, w: &gait_fixed::Walker<'_>, from: &gait_fixed::CycleStart) {
+    let (target, stopping) = (w.target(), w.is_stopping());
+    mark(marker::PLAN_START);
+    let p = plan(gait, from, &target, stopping);
+    mark(marker::PLAN_END);
+    core::hint::black_box(&p);
+}
+
 /// Each `Gait::pose` of the golden scenarios' ticks between markers.
 /// Not inlined, for the reason of [`timed`].
 #[inline(never)]
@@ -200,14 +208,19 @@ pub fn timed_poses(gait: &gait_fixed::Gait) {
         for seg in s.segments {
             gait_golden::begin(&mut w, seg);
             for _ in 0..seg.ticks {
-                let t = w.tick();
-                mark(marker::POSE_START);
-                let p = gait.pose(&t.sample);
-                mark(marker::POSE_END);
-                core::hint::black_box(&p);
+                time_pose(gait, &w.tick().sample);
             }
         }
     }
+}
+
+/// `gait.pose(sample)` between markers, its pose in this frame.
+#[inline(never)]
+fn time_pose(gait: &gait_fixed::Gait, sample: &gait_fixed::Sample) {
+    mark(marker::POSE_START);
+    let p = gait.pose(sample);
+    mark(marker::POSE_END);
+    core::hint::black_box(&p);
 }
 
 /// The random stream (`gait_golden::stream`) of seed `seed` on `gait`
