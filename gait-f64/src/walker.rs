@@ -229,14 +229,18 @@ impl<'g> Walker<'g> {
         }
     }
 
+    /// Whether the next tick starts a walking cycle (one that plans the
+    /// next, not the start step's nor a stop's).
+    fn at_walking_boundary(&self) -> bool {
+        self.activity.mode() == Mode::Cycling && self.step == 0 && self.current.final_left.is_none()
+    }
+
     /// What the next [`Walker::tick`] will plan from, if it plans: the
     /// planner's input, for tools that replay or check a plan.
     pub fn planning_input(&self) -> Option<CycleStart> {
         match self.activity.mode() {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
-            Mode::Cycling if self.step == 0 && self.current.final_left.is_none() => {
-                Some(self.current.successor())
-            }
+            Mode::Cycling if self.at_walking_boundary() => Some(self.current.successor()),
             _ => None,
         }
     }
@@ -254,10 +258,7 @@ impl<'g> Walker<'g> {
     /// [`WalkError::STANDING_LIMIT`] from the origin or a velocity faster
     /// than [`WalkError::MEASURED_SPEED_LIMIT`].
     pub fn measured(&mut self, state: ComState) -> Result<(), WalkError> {
-        let at_boundary = self.activity.mode() == Mode::Cycling
-            && self.step == 0
-            && self.current.final_left.is_none();
-        if !at_boundary {
+        if !self.at_walking_boundary() {
             return Err(WalkError::NotAtCycleBoundary);
         }
         let (p, v) = (state.position, state.velocity);

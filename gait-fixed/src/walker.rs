@@ -205,21 +205,26 @@ impl<'g> Walker<'g> {
 
     /// The cycle being walked.
     fn current(&self) -> &Cycle {
-        if self.now {
-            &self.cycles[1]
-        } else {
-            &self.cycles[0]
-        }
+        &self.cycles[usize::from(self.now)]
+    }
+
+    /// The cycle being walked, to change.
+    fn current_mut(&mut self) -> &mut Cycle {
+        &mut self.cycles[usize::from(self.now)]
+    }
+
+    /// Whether the next tick starts a walking cycle (one that plans the
+    /// next, not the start step's nor a stop's).
+    fn at_walking_boundary(&self) -> bool {
+        self.activity.mode() == Mode::Cycling
+            && self.step == 0
+            && self.current().final_left.is_none()
     }
 
     /// The cycle planned to follow it (planned at the current cycle's
     /// first tick; before that, an older one).
     fn next(&self) -> &Cycle {
-        if self.now {
-            &self.cycles[0]
-        } else {
-            &self.cycles[1]
-        }
+        &self.cycles[usize::from(!self.now)]
     }
 
     /// The validated configuration.
@@ -299,7 +304,7 @@ impl<'g> Walker<'g> {
     pub fn planning_input(&self) -> Option<CycleStart> {
         match self.activity.mode() {
             Mode::Starting if self.step == 0 => Some(self.start_successor()),
-            Mode::Cycling if self.step == 0 && self.current().final_left.is_none() => Some(
+            Mode::Cycling if self.at_walking_boundary() => Some(
                 self.current()
                     .successor(self.cycle.wrapping_add(1), &self.end),
             ),
@@ -319,10 +324,7 @@ impl<'g> Walker<'g> {
     /// the origin or a velocity faster than
     /// [`WalkError::MEASURED_SPEED_LIMIT`].
     pub fn measured(&mut self, state: ComState) -> Result<(), WalkError> {
-        let at_boundary = self.activity.mode() == Mode::Cycling
-            && self.step == 0
-            && self.current().final_left.is_none();
-        if !at_boundary {
+        if !self.at_walking_boundary() {
             return Err(WalkError::NotAtCycleBoundary);
         }
         let (place, speed) = (
@@ -338,11 +340,7 @@ impl<'g> Walker<'g> {
         let cycle = self.current();
         let (left, right) = (cycle.left.position, cycle.right.position);
         self.end = pendulum::at(self.gait, n, &state, &left, &right);
-        if self.now {
-            self.cycles[1].start = state;
-        } else {
-            self.cycles[0].start = state;
-        }
+        self.current_mut().start = state;
         Ok(())
     }
 
@@ -390,11 +388,7 @@ impl<'g> Walker<'g> {
             // here would have, so a start still under way reads it alike.
             self.across = Unit::of(plan.right.yaw).left();
         }
-        if self.now {
-            self.cycles[0] = next;
-        } else {
-            self.cycles[1] = next;
-        }
+        self.cycles[usize::from(!self.now)] = next;
         plan
     }
 
