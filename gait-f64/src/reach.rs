@@ -142,9 +142,10 @@ mod tests {
         /// from the hip in the body frame ([`foot_in_body`]) is within
         /// the reserved reach r exactly when the margin is not negative,
         /// the leg's inverse kinematics then reaches it with the knee in
-        /// range, and near the edge the margin is the distance left to r
-        /// (to second order). Feet around the hip out to 1.2 r, on the
-        /// Drake body (whose knee may straighten) upright and pitched.
+        /// range, and the margin is (r - D)(r + D) / (2 (t + s)) for the
+        /// hip-to-ankle distance D, near the edge the distance left to r.
+        /// Feet around the hip out to 1.2 r, on the Drake body (whose knee
+        /// may straighten) upright and pitched.
         #[test]
         fn the_margin_is_the_distance_the_leg_has_left(
             pitch in prop::sample::select(&[0.0, 0.2][..]),
@@ -172,11 +173,14 @@ mod tests {
             let m = reach.margin(com, yaw, side, sole);
             let com3 = Vec3::new(com.x, com.y, c.com_height);
             let sole3 = Vec3::new(sole.x, sole.y, 0.0);
-            let (at, turn) = foot_in_body(&leg, com3, yaw, pitch, sole3, yaw);
+            // The validated pitch, on the grid, as the body holds it.
+            let (at, turn) = foot_in_body(&leg, com3, yaw, body.torso_pitch, sole3, yaw);
             let distance = at.sub(body.hip(side)).norm();
             prop_assert_eq!(m >= 0.0, distance <= r, "margin {} at {} of {}", m, distance, r);
-            let bound = (r - distance).abs() * ((r - distance).abs() + reserve) / r;
-            prop_assert!((m - (r - distance)).abs() <= bound + 1e-12, "{} vs {}", m, r - distance);
+            // (r^2 - D^2) / (2 (t + s)) = (r - D) (r + D) / (2 (t + s)):
+            // near the edge, the distance left.
+            let want = (r - distance) * (r + distance) / (2.0 * (t + s));
+            prop_assert!((m - want).abs() <= 1e-12, "{} vs {}", m, want);
             if m >= 0.0 {
                 let solved = leg.inverse(body.hip(side), at, &turn);
                 prop_assert!(!solved.beyond_reach && solved.joints.knee >= k - 1e-9);
