@@ -82,6 +82,7 @@ impl Config {
             ticks_per_step: n as u16,
             feet,
             start,
+            reach: crate::reach::Reach::of(&c),
         };
         if let Some(field) = crate::walkability::unwalkable_in_place(&gait) {
             return Err(ConfigError::new(field, Reason::InPlaceNotWalkable));

@@ -14,6 +14,8 @@ pub struct Gait {
     pub(crate) ticks_per_step: u16,
     pub(crate) feet: FootMatrix,
     pub(crate) start: StartCurve,
+    /// The legs' reach, for the planner's margins.
+    pub(crate) reach: crate::reach::Reach,
 }
 
 impl Gait {

@@ -72,7 +72,6 @@ use crate::end_velocity;
 use crate::gait::Gait;
 use crate::pendulum::ComState;
 use crate::plan::{CycleStart, Plan, Pose};
-use crate::reach::Reach;
 use crate::vec2::Vec2;
 use crate::yaw;
 use gait_types::Side;
@@ -213,7 +212,7 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
     m[22..24].copy_from_slice(&plan.unclamped_gaps);
     // Each leg over its stance foot, and the right leg where it lifts
     // from the old right stance, the body yawed as the COM (2.3.15).
-    let reach = Reach::of(gait.config());
+    let reach = &gait.reach;
     let (w, half) = (gait.omega(), plan.turn / 2.0);
     m[24] = reach.stance_margin(
         w,

@@ -161,10 +161,18 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
     // Each leg over its stance foot, and the right leg where it lifts
     // from the old right stance, the body yawed as the COM (2.3.15).
     let reach = &gait.reach;
-    let quarter = plan.turn / 4;
-    let hips = |units: i32| reach.hips(Vec2::ZERO, Unit::of(plan.yaw_start.offset(units)));
+    let (quarter, half) = (plan.turn / 4, plan.turn / 2);
+    // A cycle that does not turn keeps the left stance's heading all
+    // through (the same angle, the same bits): no sine and cosine more.
+    let heading = |units: i32| {
+        if plan.turn == 0 {
+            heading_left
+        } else {
+            Unit::of(plan.yaw_start.offset(units))
+        }
+    };
+    let hips = |units: i32| reach.hips(Vec2::ZERO, heading(units));
     let (start, mid) = (&plan.start, &plan.mid);
-    let half = plan.turn / 2;
     m[24] = reach.stance_margin(&Stance {
         from: *start,
         to: *mid,
@@ -172,7 +180,7 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
         turn: half,
         sole: l.position,
     });
-    let [_, right_hip] = reach.hips(start.position, Unit::of(plan.yaw_start));
+    let [_, right_hip] = reach.hips(start.position, heading(0));
     m[25] = reach.margin(right_hip, from.right.position);
     m[26] = if plan.final_left.is_none() {
         reach.stance_margin(&Stance {
@@ -183,8 +191,7 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
             sole: r.position,
         })
     } else {
-        let [_, right_hip] =
-            reach.hips(mid.position, Unit::of(plan.yaw_start.offset(plan.turn / 2)));
+        let [_, right_hip] = reach.hips(mid.position, heading(half));
         reach.margin(right_hip, r.position)
     };
     Margins(m)
