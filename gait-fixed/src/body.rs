@@ -103,9 +103,9 @@ impl Gait {
     /// of its own, with its arguments in registers (docs/AVR-TOOLCHAIN.md).
     #[inline(never)]
     fn leg_pose(&self, k: usize, foot: &Foot, sample: &Sample, to_body: &Rot) -> LegPose {
-        let b = &self.body;
+        let (b, leg) = (&self.body, self.config.body.leg());
         let com = sample.com.position;
-        let drop = b.leg.ankle_height.saturating_sub(self.config.com_height);
+        let drop = leg.ankle_height.saturating_sub(self.config.com_height);
         let offset = Vec3::new(
             foot.position.x.saturating_sub(com.x),
             foot.position.y.saturating_sub(com.y),
@@ -119,7 +119,7 @@ impl Gait {
         let turn = b
             .unpitch
             .then_z(Angle(foot.yaw.0.wrapping_sub(sample.yaw.0)));
-        let s = b.leg.inverse_fine(hip_from_ankle, &turn);
+        let s = leg.inverse_fine(hip_from_ankle, &turn);
         let mut angles = s.joints.to_array();
         let mut clamped = JointSet::EMPTY;
         for joint in Joint::ALL {

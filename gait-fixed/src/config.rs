@@ -78,6 +78,15 @@ pub struct Body {
 }
 
 impl Body {
+    /// The leg's segments.
+    pub const fn leg(&self) -> crate::leg::Leg {
+        crate::leg::Leg {
+            thigh: self.thigh,
+            shank: self.shank,
+            ankle_height: self.ankle_height,
+        }
+    }
+
     /// The reference engine's Drake-sized body.
     pub const fn drake() -> Body {
         Body {

@@ -18,7 +18,7 @@
 
 use crate::arc::atan2_wide;
 use crate::config::{Config, ConfigError, Field, Joint, Reason};
-use crate::leg::{Leg, Rot};
+use crate::leg::Rot;
 use crate::trig::{Angle, UNITS_PER_RAD_Q32};
 use crate::wide::{q, PI, W};
 use fixed::types::I16F16;
@@ -26,8 +26,6 @@ use fixed::types::I16F16;
 /// What the body's pose reads, derived once.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BodyConstants {
-    /// The leg's segments.
-    pub leg: Leg,
     /// The hip joints in the body frame, left then right, in Q8.24 (bits
     /// of 2^-24 m: half the hip width exactly).
     pub hips: [[i64; 3]; 2],
@@ -237,11 +235,6 @@ pub(crate) const fn body_constants(c: &Config) -> Result<BodyConstants, ConfigEr
     // units per rad x 2 pi x 2^16, from Q16.16 bits: bits x 2 pi, rounded.
     let scale = (b.servo_units_per_rad.to_bits() as i128 * 2 * PI.0 + (1 << 59)) >> 60;
     Ok(BodyConstants {
-        leg: Leg {
-            thigh: b.thigh,
-            shank: b.shank,
-            ankle_height: b.ankle_height,
-        },
         hips: [[0, half_width, drop], [0, -half_width, drop]],
         unpitch: Rot([[c_, 0, -s], [0, 1 << 30, 0], [s, 0, c_]]),
         range_units,
