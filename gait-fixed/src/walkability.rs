@@ -162,15 +162,7 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
     // from the old right stance, the body yawed as the COM (2.3.15).
     let reach = &gait.reach;
     let (quarter, half) = (plan.turn / 4, plan.turn / 2);
-    // A cycle that does not turn keeps the left stance's heading all
-    // through (the same angle, the same bits): no sine and cosine more.
-    let heading = |units: i32| {
-        if plan.turn == 0 {
-            heading_left
-        } else {
-            Unit::of(plan.yaw_start.offset(units))
-        }
-    };
+    let heading = |units: i32| Unit::of(plan.yaw_start.offset(units));
     let hips = |units: i32| reach.hips(Vec2::ZERO, heading(units));
     let (start, mid) = (&plan.start, &plan.mid);
     m[24] = reach.stance_margin(&Stance {
