@@ -91,3 +91,61 @@ pub fn walk(case: &Case) -> Result<Cost, gait_fixed::ConfigError> {
     }
     Ok(cost)
 }
+
+/// The counts of each plan a timed walk of `segments` on `gait` makes, in
+/// the order the chips' firmware times them (`timed` of
+/// `xcheck/targets/avr`, the Cortex-M firmware's equivalent, and the
+/// labels of `xcheck::ci::avr::schedule`): `plan_cycle` alone, until
+/// `plans` plans.
+pub fn plans(
+    gait: &gait_fixed::Gait,
+    segments: impl Iterator<Item = gait_golden::Segment>,
+    plans: usize,
+) -> Vec<Counts> {
+    let _alone = ONE_AT_A_TIME
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let mut w = Walker::new(gait);
+    let mut out = Vec::new();
+    for seg in segments {
+        if out.len() >= plans {
+            break;
+        }
+        gait_golden::begin(&mut w, &seg);
+        for _ in 0..seg.ticks {
+            if let Some(from) = w.planning_input() {
+                take();
+                let p = gait_fixed::plan_cycle(gait, &from, w.target(), w.is_stopping());
+                core::hint::black_box(p);
+                out.push(take());
+            }
+            core::hint::black_box(w.tick());
+        }
+    }
+    out
+}
+
+/// The counts of each plan of the golden scenarios' timed pass, then of
+/// each of the chips' random streams (`gait_golden::stream::CONFIGS`),
+/// each list in its firmware's order.
+pub fn chip_plans() -> Vec<(String, Vec<Counts>)> {
+    let mut all = Vec::new();
+    let mut golden = Vec::new();
+    for sc in &gait_golden::SCENARIOS {
+        golden.extend(plans(
+            &gait_golden::GAIT,
+            sc.segments.iter().copied(),
+            usize::MAX,
+        ));
+    }
+    all.push(("golden".to_string(), golden));
+    for (k, (name, config)) in gait_golden::stream::CONFIGS.iter().enumerate() {
+        let Ok(gait) = config.validate() else {
+            continue;
+        };
+        let stream = gait_golden::stream::Stream::new(config, gait_golden::stream::SEED, 10);
+        let limit = gait_golden::stream::PLANS[k] as usize;
+        all.push((format!("stream {name}"), plans(&gait, stream, limit)));
+    }
+    all
+}

@@ -159,3 +159,35 @@ fn the_golden_scenarios_stop_short_of_the_longest_path() {
         .unwrap();
     assert!(most < b.plan_command.products, "{most}");
 }
+
+/// The counts `cargo xcheck report --targets` turns into the chips' bound
+/// per plan (`xcheck::ci::bound`) are of the plans the firmware times: as
+/// many golden plans as the golden vectors print, and each stream's
+/// planned length, within the plan maxima.
+#[test]
+fn the_chip_plans_are_the_firmware_plans() {
+    let all = xcheck_cost::chip_plans();
+    let printed: usize = gait_golden::SCENARIOS
+        .iter()
+        .map(|sc| {
+            let path = format!(
+                "{}/../../gait-golden/vectors/{}.txt",
+                env!("CARGO_MANIFEST_DIR"),
+                sc.name
+            );
+            let text = std::fs::read_to_string(path).unwrap();
+            text.lines()
+                .filter(|l| l.starts_with(gait_golden::protocol::PLAN))
+                .count()
+        })
+        .sum();
+    assert_eq!(all[0].0, "golden");
+    assert_eq!(all[0].1.len(), printed);
+    let most = Budget::load().unwrap().cost.plan.products;
+    for (k, (name, _)) in gait_golden::stream::CONFIGS.iter().enumerate() {
+        let (walk, counted) = &all[k + 1];
+        assert_eq!(walk, &format!("stream {name}"));
+        assert!(counted.len() >= gait_golden::stream::PLANS[k] as usize);
+        assert!(counted.iter().all(|c| c.products <= most));
+    }
+}

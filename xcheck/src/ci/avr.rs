@@ -298,6 +298,8 @@ pub struct StreamRun {
     pub name: &'static str,
     /// Cycles per plan.
     pub plan_cycles: Percentiles,
+    /// Cycles of each plan, in the firmware's order.
+    pub plans: Vec<u64>,
     /// Cycles per tick that does not plan.
     pub tick_cycles: Percentiles,
     /// Cycles per whole tick that plans.
@@ -327,6 +329,7 @@ pub fn streams() -> Result<Vec<StreamRun>, Error> {
             plan_cycles: Percentiles::of(&cycles.plans),
             tick_cycles: Percentiles::of(&cycles.ticks),
             planning_tick_cycles: Percentiles::of(&cycles.planning_ticks),
+            plans: cycles.plans,
         });
     }
     Ok(out)
@@ -426,6 +429,9 @@ pub struct Outcome {
     pub peer: Peer,
     /// The random stream on each of `gait_golden::stream::CONFIGS`.
     pub streams: Vec<StreamRun>,
+    /// The bound on a plan's cycles for every input, and how the streams
+    /// met it.
+    pub plan_bound: crate::ci::bound::PlanBound,
 }
 
 /// Both engines on the peer chip.
@@ -828,7 +834,7 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
 
 /// Builds and runs everything: the golden run on the ATmega2560 (with its
 /// baseline for sizes) and both engines on the ATmega1280.
-pub fn all() -> Result<Outcome, Error> {
+pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<Outcome, Error> {
     let (want, vectors) = crate::ci::targets::expected()?;
     // The peer firmware leaves out the pose lines (gait_golden::replay_lines).
     let without_poses: String = want
@@ -870,6 +876,8 @@ pub fn all() -> Result<Outcome, Error> {
         Err(e) => return Err(e),
     };
     let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &REFERENCE_LINES);
+    let streams = streams()?;
+    let plan_bound = crate::ci::bound::of_chip(counts, &cycles.plans, &streams, max_products);
     let f64_matches_host = match f64_does_not_fit {
         None => ref_got == reference_expected()?,
         Some(_) => false,
@@ -901,7 +909,8 @@ pub fn all() -> Result<Outcome, Error> {
             f64_walker_bytes,
             f64_does_not_fit,
         },
-        streams: streams()?,
+        streams,
+        plan_bound,
     })
 }
 

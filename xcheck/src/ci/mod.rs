@@ -9,6 +9,7 @@
 //! `GAIT_FUZZ_SECONDS` per target (default 60).
 
 pub mod avr;
+pub mod bound;
 pub mod fuzz;
 pub mod targets;
 

@@ -98,6 +98,9 @@ pub struct Outcome {
     /// The random stream on each of `gait_golden::stream::CONFIGS`
     /// (instructions).
     pub streams: Vec<crate::ci::avr::StreamRun>,
+    /// The bound on a plan's instructions for every input, and how the
+    /// streams met it.
+    pub plan_bound: crate::ci::bound::PlanBound,
 }
 
 /// (text, data, bss) of an ELF from a binutils `size` (`size` or
@@ -141,7 +144,7 @@ fn build(dir: &Path, b: &Board) -> Result<(), Error> {
     }
 }
 
-fn root() -> PathBuf {
+pub(crate) fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
@@ -265,6 +268,7 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
             worst_plan: crate::ci::avr::worst(&plans, &labels.plans),
             worst_tick: crate::ci::avr::worst(&ticks, &labels.ticks),
             plan_cycles: Percentiles::of(&plans),
+            plans: plans.clone(),
             tick_cycles: Percentiles::of(&ticks),
             planning_tick_cycles: Percentiles::of(&planning),
         });
@@ -273,7 +277,11 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
 }
 
 /// Builds and runs one board.
-pub fn board(b: &Board) -> Result<Outcome, Error> {
+pub fn board(
+    b: &Board,
+    counts: &crate::ci::bound::PlanCounts,
+    max_products: u32,
+) -> Result<Outcome, Error> {
     let dir = root().join("xcheck/targets/cortex-m");
     let bin = |name: &str| dir.join(format!("target/{}/release/{name}", b.target));
     build(&dir, b)?;
@@ -317,19 +325,20 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
     // SysTick ticks to instructions: the calibration loop ran a known
     // number of instructions.
     let (ct, ci) = calibration;
-    let to_instr = |v: Vec<u64>| {
-        Spread::of(
-            v.into_iter()
-                .map(|n| (n * ci + ct / 2) / ct.max(1))
-                .collect(),
-        )
+    let instructions = |v: Vec<u64>| -> Vec<u64> {
+        v.into_iter()
+            .map(|n| (n * ci + ct / 2) / ct.max(1))
+            .collect()
     };
+    let plans = instructions(plans);
+    let plan_bound = crate::ci::bound::of_chip(counts, &plans, &streams, max_products);
+    let to_instr = |v: Vec<u64>| Spread::of(instructions(v));
     Ok(Outcome {
         key: b.key,
         bit_exact: got == want,
         vectors,
         float_symbols,
-        plan_instructions: to_instr(plans),
+        plan_instructions: Spread::of(plans),
         tick_instructions: to_instr(ticks),
         planning_tick_instructions: to_instr(planning),
         pose_instructions: to_instr(poses),
@@ -338,14 +347,18 @@ pub fn board(b: &Board) -> Result<Outcome, Error> {
         walker_bytes: on_chip.0,
         gait_bytes: on_chip.1,
         streams,
+        plan_bound,
     })
 }
 
 /// Runs every board; `Err` only when one cannot be built or run.
-pub fn cortex_m_all() -> Result<Vec<Outcome>, Error> {
+pub fn cortex_m_all(
+    counts: &crate::ci::bound::PlanCounts,
+    max_products: u32,
+) -> Result<Vec<Outcome>, Error> {
     let mut all = Vec::new();
     for b in &BOARDS {
-        let o = board(b)?;
+        let o = board(b, counts, max_products)?;
         println!(
             "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} pose {:?} instructions, engine flash {} B, RAM {} B, walker {} B",
             o.key,

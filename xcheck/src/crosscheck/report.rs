@@ -295,6 +295,35 @@ pub fn cases_from_env() -> usize {
         .unwrap_or(300)
 }
 
+/// `plan_bound` of a chip's section in report.json.
+fn plan_bound_json(b: &crate::ci::bound::PlanBound) -> Value {
+    json!({
+        "per_product": b.per_product,
+        "max_products": b.max_products,
+        "bound": b.bound,
+        "golden_max": b.golden_max,
+        "stream_max": b.stream_max,
+        "stream_per_product": b.stream_per_product,
+        "stream_products": b.stream_products,
+        "holds": b.holds(),
+    })
+}
+
+/// The Markdown line of a chip's bound per plan.
+fn plan_bound_markdown(chip: &str, unit: &str, b: &crate::ci::bound::PlanBound) -> String {
+    format!(
+        "\nThe bound on one plan for every input on the {chip} (`xcheck::ci::bound`): the most {unit} a golden plan spent per counted product, {:.1}, times the {} products of budget.toml's `[cost.plan]`: {} {unit}. Slowest golden plan {}, slowest stream plan {} ({:.1} per product at most, {} products at most): {}.\n",
+        b.per_product,
+        b.max_products,
+        b.bound,
+        b.golden_max,
+        b.stream_max,
+        b.stream_per_product,
+        b.stream_products,
+        if b.holds() { "within the bound" } else { "FAIL: over the bound, or the spans do not line up with the host's counts" }
+    )
+}
+
 fn spread(s: &crate::ci::targets::Spread) -> Value {
     json!({ "min": s.min, "median": s.median, "max": s.max })
 }
@@ -319,6 +348,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
                 "gait_bytes": o.gait_bytes,
                 "float_symbols": o.float_symbols,
                 "stream": stream_json(&o.streams),
+                "plan_bound": plan_bound_json(&o.plan_bound),
             }),
         );
         let (p, t, pt) = (
@@ -352,6 +382,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
     }
     for o in all {
         md.push_str(&stream_markdown(o.key, "instructions", &o.streams));
+        md.push_str(&plan_bound_markdown(o.key, "instructions", &o.plan_bound));
     }
     (Value::Object(m), md)
 }
@@ -448,6 +479,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
             "tick_cycles": spread(&p.fixed_tick_cycles),
         },
         "stream": stream_json(&o.streams),
+        "plan_bound": plan_bound_json(&o.plan_bound),
     });
     let row = |chip: &str,
                engine: &str,
@@ -529,6 +561,11 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         crate::ci::avr::SINES,
     );
     md.push_str(&stream_markdown(crate::ci::avr::CHIP, "cycles", &o.streams));
+    md.push_str(&plan_bound_markdown(
+        crate::ci::avr::CHIP,
+        "cycles",
+        &o.plan_bound,
+    ));
     (v, md)
 }
 
@@ -549,14 +586,22 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
     let mut doc = r.json();
     let mut chips_ok = true;
     if targets {
-        let all = crate::ci::targets::cortex_m_all().map_err(Error::Chips)?;
+        // What each plan the firmware times counts on the host, and the
+        // most a plan may count: the chips' bound per plan.
+        let counts = crate::ci::bound::plan_counts().map_err(Error::Chips)?;
+        let most = crate::crosscheck::budget::Budget::load()
+            .map_err(|e| Error::Chips(crate::ci::Error::Parse(e.to_string())))?
+            .cost
+            .plan
+            .products;
+        let all = crate::ci::targets::cortex_m_all(&counts, most).map_err(Error::Chips)?;
         chips_ok = all
             .iter()
-            .all(|o| o.bit_exact && o.float_symbols.is_empty());
+            .all(|o| o.bit_exact && o.float_symbols.is_empty() && o.plan_bound.holds());
         let (v, table) = targets_section(&all);
         doc["targets"] = v;
         md.push_str(&table);
-        let avr = crate::ci::avr::all().map_err(Error::Chips)?;
+        let avr = crate::ci::avr::all(&counts, most).map_err(Error::Chips)?;
         println!(
             "targets: avr bit_exact={} plan {:?} tick {:?} planning tick {:?} cycles; pose {:?} cycles; stack {} B; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
             avr.bit_exact,
@@ -572,6 +617,7 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
             avr.stack_args
         );
         chips_ok &= avr.bit_exact
+            && avr.plan_bound.holds()
             && avr.stack_args.is_empty()
             && avr.peer.fixed_bit_exact
             && (avr.peer.f64_matches_host || avr.peer.f64_does_not_fit.is_some());
@@ -635,7 +681,7 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
     println!("wrote {} and report.json", dir.join("report.md").display());
     if !chips_ok {
         return Err(Error::Chips(crate::ci::Error::Check(
-            "a firmware differs from the golden vectors (or the AVR reference from the host), links float routines, or reads stack arguments on the ATmega2560".into(),
+            "a firmware differs from the golden vectors (or the AVR reference from the host), links float routines, reads stack arguments on the ATmega2560, or a stream plan is over the chip's bound per plan".into(),
         )));
     }
     if !regressions.is_empty() && !update_baseline {
