@@ -53,6 +53,13 @@ enum Cmd {
         #[arg(long, default_value_t = 15)]
         rows: usize,
     },
+    /// Check an AVR firmware for functions that read stack-passed
+    /// arguments, which rustc reads one byte off on 3-byte-PC chips
+    /// (ATmega2560/2561). Fails when it finds one.
+    AvrLint {
+        /// The firmware's ELF.
+        elf: PathBuf,
+    },
     /// Run every check CI runs: format, lints, tests, fuzz, report, targets.
     Ci,
 }
@@ -90,6 +97,7 @@ fn main() -> ExitCode {
                 .map_err(|e| e.to_string())
         }
         Cmd::Profile { rows } => xcheck::ci::avr::profile_command(rows).map_err(|e| e.to_string()),
+        Cmd::AvrLint { elf } => xcheck::ci::avr::lint_command(&elf).map_err(|e| e.to_string()),
         Cmd::Ci => xcheck::ci::run().map_err(|e| e.to_string()),
     };
     match result {

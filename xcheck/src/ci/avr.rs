@@ -708,6 +708,40 @@ fn reference_expected() -> Result<String, Error> {
     Ok(out.0)
 }
 
+/// The `avr-lint` command: disassembles a user's AVR firmware (`elf`,
+/// with `avr-objdump`) and lists the functions that read stack-passed
+/// arguments ([`stack_arg_readers`]), which rustc's AVR backend reads one
+/// byte off on chips with a 3-byte program counter (ATmega2560 and 2561:
+/// docs/AVR-TOOLCHAIN.md). `Err` when there is one, so a firmware's CI can
+/// run it as a gate.
+pub fn lint_command(elf: &Path) -> Result<(), Error> {
+    let dis = run(Command::new("avr-objdump")
+        .args(["-d", "--no-show-raw-insn"])
+        .arg(elf))?;
+    if !dis.status.success() {
+        return Err(Error::Run {
+            program: format!("avr-objdump -d {}", elf.display()),
+            reason: String::from_utf8_lossy(&dis.stderr).into_owned(),
+        });
+    }
+    let found = stack_arg_readers(&String::from_utf8_lossy(&dis.stdout));
+    if found.is_empty() {
+        println!(
+            "avr-lint: {}: no function reads stack-passed arguments",
+            elf.display()
+        );
+        return Ok(());
+    }
+    for f in &found {
+        println!("{:#}", rustc_demangle::demangle(f));
+    }
+    Err(Error::Check(format!(
+        "{}: {} function(s) above read stack-passed arguments, which rustc reads one byte off on 3-byte-PC AVRs (ATmega2560/2561): pass fewer or smaller arguments (a reference to a struct), see docs/AVR-TOOLCHAIN.md",
+        elf.display(),
+        found.len()
+    )))
+}
+
 /// Functions in `disassembly` (avr-objdump -d) that read above their own
 /// frame and saved registers' base, that is, read stack-passed arguments.
 ///
