@@ -44,6 +44,10 @@ pub struct CycleStart {
     /// The right stance of the previous cycle: the foot on the ground when
     /// the new left stance lands.
     pub right: Pose,
+    /// Whether the previous cycle is the start step, whose left foot
+    /// swings on the start curve rather than on the pendulum about the
+    /// right stance.
+    pub after_start: bool,
 }
 
 /// The plan of one cycle.
@@ -111,6 +115,7 @@ impl Plan {
             command: self.command,
             left: self.left,
             right: self.right,
+            after_start: false,
         }
     }
 }
@@ -138,8 +143,11 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64, clamp: boo
 /// cycle where the last plan ended, which is where the command's steady
 /// walk passes (2.2), so the second of them is that steady walk, and
 /// keeping a command once taken stays walkable in every cycle to come: a
-/// command kept from the cycle before is planned without checking again
-/// (one plan, as in a steady walk). A new command is tried in order:
+/// command kept from the cycle before is planned once and its own margins
+/// checked, which hold from the states the plans predicted; from a
+/// measured state, or after a cycle flagged unwalkable, they may not, and
+/// the command is then planned as a new one. A new command is tried in
+/// order:
 ///
 /// 1. the command within its speed and change limits;
 /// 2. for a stop, a walking cycle with the command at zero instead (the
@@ -147,10 +155,13 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64, clamp: boo
 /// 3. the previous cycle's command with as much of the change to the
 ///    wanted one as keeps every margin walkable, the largest of the shares
 ///    1, 1/2, 1/4, ... 1/65536: between two commands of the same turn the
-///    margins are linear in the command, so the share follows from the
-///    margins of the previous command's plans and the wanted one's
-///    ([`walkability::fraction`]); a change of turn bends them a little,
-///    so the plans it gives are checked;
+///    margins are linear (the reach's concave) in the command, so the
+///    share follows from the margins of the previous command's plans and
+///    the wanted one's ([`walkability::fraction`]); a change of turn bends
+///    them a little, so the plans it gives are checked; when the cycles
+///    after the scaled one fail (the wanted plan's own margins failing,
+///    theirs were not known) and the change keeps the turn, the share of
+///    the scaled change that keeps all three is tried once more;
 /// 4. the changes of the wanted command that slow a component down, the
 ///    other components held: a change that is not walkable in one
 ///    component (a side step while turning) does not hold up slowing down
@@ -162,7 +173,7 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64, clamp: boo
 /// from the state the plans predict, and validation keeps stepping in
 /// place walkable), the closer of 1 and 5 to walkable is walked, flagged
 /// `UNWALKABLE`, planned again with the foot-gap clamp. Each step plans
-/// three cycles: at most fifteen plans, five candidates (the fallback
+/// three cycles: at most eighteen plans, six candidates (the fallback
 /// follows three, and plans once more; the fixed engine's cycles:
 /// `cargo xcheck report --targets`). The
 /// limits that acted say which way was taken (`WALKABILITY` from 2 on). A
@@ -174,10 +185,14 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let command = limits::command(gait, wanted, from.command, &mut acted);
     let stop = stopping && command == Command::ZERO;
     // A command kept was checked when it was taken, with the two cycles
-    // after it: this is the first of them, from the state that plan
-    // predicted (the walker always starts there).
+    // after it, from the states those plans predicted; a walker that
+    // starts elsewhere (a measured state, or after a cycle flagged
+    // unwalkable) finds out here, and plans as for a new command.
     if command == from.command && !stop {
-        return plan_command(gait, from, command, false, true, acted);
+        let kept = plan_command(gait, from, command, false, true, acted);
+        if walkability::margins(gait, from, &kept).keeps() {
+            return kept;
+        }
     }
     let (plan, margins) = candidate(gait, from, command, stop, false, acted);
     if margins.takes() {
@@ -201,6 +216,27 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
             let (p, m) = candidate(gait, from, scaled, false, false, acted);
             if m.takes() {
                 return p;
+            }
+            // Its own plan keeps its margins, but the two cycles after it
+            // (which the wanted command's margins did not give, as its
+            // plan was not walkable) may not: the next cycle's left swing
+            // lands the foot the change moved. For a change of the same
+            // turn, whose margins are concave in the command, once more
+            // with the share of this change that keeps all three. (Not
+            // for a change of turn: the turn bends the margins, and a
+            // share taken there can leave the command held below the
+            // reserve, from where no change is taken.)
+            let k = if scaled.turn == from.command.turn {
+                walkability::fraction(&held_margins, &m)
+            } else {
+                0
+            };
+            if k > 0 {
+                let again = walkability::scale(from.command, scaled, k);
+                let (p, m) = candidate(gait, from, again, false, false, acted);
+                if m.takes() {
+                    return p;
+                }
             }
         }
         let slower = limits::slowing_only(from.command, plan.command);

@@ -37,10 +37,21 @@
 //! sum affine in the command, or, through the turning point, of a square
 //! root of the state: the stance's margin is concave in the command but
 //! for that, and the planner checks the margins of every scaled command
-//! before it takes it. The swing foot meets the rule where it lifts and
-//! lands, its stances' ends; between them it is not yet a rule (raised,
-//! it is nearer the hip, but a long, fast step on a leg near its reach
-//! can take it past for a tick, which the pose reports).
+//! before it takes it.
+//!
+//! A swinging foot is checked at every tick between lift-off and
+//! touch-down ([`Reach::swing_margin`]): raised by z, its ankle is r from
+//! the hip when r^2 - (dz - z)^2 is the squared horizontal distance, so
+//! the lift adds z (2 dz - z) to the room. Raised, the foot is nearer the
+//! hip, but the hip moves from the first tick while the swing curve leaves
+//! the ground and lands at rest: on a leg near its reach the distance
+//! peaks just inside the swing, not at its ends. The hip's offset turns
+//! with the COM's yaw; it is taken at one heading of the swing and widened
+//! by its sway on each axis, (|dx| + e)^2 + (|dy| + e)^2 >= (|d| + e)^2.
+//! The COM comes from the pendulum at each tick (a walking swing), or
+//! from the start curve (the start's swing, and a stop's backwards). For
+//! given yaws the distance along each axis is affine in the command, so
+//! each tick's margin, and their least, is concave in it, as the stance's.
 //!
 //! Method: direct evaluation. Error: a few ulp.
 
@@ -60,6 +71,29 @@ pub struct Reach {
     pub free: f64,
     /// 1 / (2 (t + s)), the margin's scale (1/m).
     pub inv_two_reach: f64,
+    /// dz, the hip's height above the ankle of a foot on the ground (m).
+    pub drop: f64,
+}
+
+/// One swing of a leg, for [`Reach::swing_margin`]: the foot from its
+/// last stance to its next at the swing curve's peak `height`
+/// ([`crate::swing`]), the hip's offset turned by the COM's yaw `yaw`,
+/// from which the COM's yaw differs by at most `turn` / 2 over the swing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Swing {
+    /// The swinging leg.
+    pub side: Side,
+    /// Where the foot lifts.
+    pub from: Vec2,
+    /// Where it lands.
+    pub to: Vec2,
+    /// The swing curve's peak height (m).
+    pub height: f64,
+    /// The COM's yaw the hip's offset is turned by (rad).
+    pub yaw: f64,
+    /// Twice the most the COM's yaw differs from `yaw` over the swing
+    /// (rad).
+    pub turn: f64,
 }
 
 impl Reach {
@@ -79,6 +113,7 @@ impl Reach {
             hips: [Vec2::new(forward, half), Vec2::new(forward, -half)],
             free: r * r - dz * dz,
             inv_two_reach: 1.0 / (2.0 * (t + s)),
+            drop: dz,
         }
     }
 
@@ -122,6 +157,31 @@ impl Reach {
         let (v0, v1) = (from.velocity, to.velocity);
         let square = axis(u0.x, u1.x, v0.x, v1.x, hip.x) + axis(u0.y, u1.y, v0.y, v1.y, hip.y);
         self.of_square(square)
+    }
+
+    /// The margin (m) of the leg over its swinging foot at each of the
+    /// swing's `ticks` strictly between lift-off and touch-down, each the
+    /// COM's position and the swing's phase s in (0, 1): the smallest of
+    /// (r^2 - (dz - z)^2 - (|dx| + e)^2 - (|dy| + e)^2) / (2 (t + s)), for
+    /// the foot raised by z = [`crate::swing::height`] and moved by
+    /// [`crate::swing::blend`], (dx, dy) from it to the hip with the
+    /// offset turned by the swing's `yaw`, and e = |offset| turn / 2 the
+    /// most the offset moves from there (an arc is longer than its chord).
+    /// The largest value when there is no tick.
+    pub fn swing_margin(&self, swing: &Swing, ticks: impl Iterator<Item = (Vec2, f64)>) -> f64 {
+        let offset = self.hips[swing.side as usize];
+        let hip = offset.rotated(swing.yaw);
+        let sway = offset.norm() * libm::fabs(swing.turn) / 2.0;
+        let step = swing.to - swing.from;
+        let least = ticks
+            .map(|(com, s)| {
+                let z = crate::swing::height(s, swing.height);
+                let d = com + hip - (swing.from + step * crate::swing::blend(s));
+                let (dx, dy) = (libm::fabs(d.x) + sway, libm::fabs(d.y) + sway);
+                self.free + z * (2.0 * self.drop - z) - dx * dx - dy * dy
+            })
+            .fold(f64::INFINITY, f64::min);
+        least * self.inv_two_reach
     }
 
     /// The margin for a squared horizontal hip-to-ankle distance.
@@ -225,6 +285,68 @@ mod tests {
                 // The instants miss the turning point by half a sample at
                 // most, 0.6 ms: by w^2 u (0.6 ms)^2 / 2 < 1 um.
                 prop_assert!(least - bound <= 1e-6, "{} far below {}", bound, least);
+            }
+        }
+    }
+
+    proptest! {
+        /// The swing's margin against the body's own geometry at each of
+        /// the swing's ticks: the COM integrated on the pendulum (RK4)
+        /// about the stance, the hip turned with the COM's yaw at the
+        /// tick, the foot raised and moved on the swing curves, the ankle
+        /// seen from the hip in the body frame ([`foot_in_body`]). The
+        /// margin is no more than the leg's at any tick, and without a
+        /// turn it is the least of them.
+        #[test]
+        fn the_swing_margin_bounds_every_tick(
+            (ux, uy) in (-0.08f64..0.08, -0.08f64..0.08),
+            (vx, vy) in (-0.6f64..0.6, -0.6f64..0.6),
+            (fx, fy, tx, ty) in (-0.1f64..0.1, -0.1f64..0.1, -0.1f64..0.1, -0.1f64..0.1),
+            yaw in -3.2f64..3.2,
+            turn in -0.3f64..0.3,
+            left in any::<bool>(),
+            still in any::<bool>(),
+        ) {
+            let gait = Config::drake().validate().unwrap();
+            let c = gait.config();
+            let (body, leg) = (&c.body, c.body.leg());
+            let reach = Reach::of(c);
+            let side = if left { Side::Left } else { Side::Right };
+            let (w, n) = (gait.omega(), gait.ticks_per_step());
+            let turn = if still { 0.0 } else { turn };
+            let pivot = Vec2::new(0.3, -0.2);
+            let start = ComState::new(pivot + Vec2::new(ux, uy), Vec2::new(vx, vy));
+            let swing = Swing {
+                side,
+                from: start.position + Vec2::new(fx, fy),
+                to: start.position + Vec2::new(tx, ty),
+                height: c.step_height,
+                yaw,
+                turn,
+            };
+            let (t, s, k) = (body.thigh, body.shank, body.joint_range[3][0]);
+            let reserve = f64::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
+            let r = libm::sqrt(t * t + s * s + 2.0 * t * s * libm::cos(k)) - reserve;
+            let mut ticks = std::vec::Vec::new();
+            let mut least = f64::INFINITY;
+            for j in 1..n {
+                let phase = f64::from(j) / f64::from(n);
+                let com = crate::tests::rk4(start, pivot, w, f64::from(j) * gait.tick(), 400).position;
+                ticks.push((com, phase));
+                let b = crate::swing::blend(phase);
+                let foot = swing.from + (swing.to - swing.from) * b;
+                let z = crate::swing::height(phase, swing.height);
+                let com3 = Vec3::new(com.x, com.y, c.com_height);
+                let sole3 = Vec3::new(foot.x, foot.y, z);
+                let com_yaw = yaw + turn * (phase - 0.5);
+                let (at, _) = foot_in_body(&leg, com3, com_yaw, body.torso_pitch, sole3, com_yaw);
+                let d = at.sub(body.hip(side)).norm();
+                least = least.min((r - d) * (r + d) / (2.0 * (t + s)));
+            }
+            let bound = reach.swing_margin(&swing, ticks.into_iter());
+            prop_assert!(bound <= least + 1e-9, "{} above {}", bound, least);
+            if still {
+                prop_assert!(least - bound <= 1e-9, "{} far below {}", bound, least);
             }
         }
     }

@@ -111,6 +111,7 @@ fn sanity_figures_of_the_notes() {
             position: Vec2::new(-0.0175, -0.045),
             yaw: 0.0,
         },
+        after_start: false,
     };
     let p = plan_cycle(&gait, &from, cmd, false);
     assert!(p.limits.is_empty(), "{}", p.limits);
@@ -686,8 +687,10 @@ fn a_measured_push_is_walked_from_and_recovered() {
     // Walked on: each plan walkable or flagged, and back to 0.1 m/s.
     let mut last = plan;
     for _ in 0..20 * 2 * n {
+        let input = w.planning_input();
         if let Some(p) = w.tick().plan {
             let from = last.successor();
+            assert_eq!(Some(from), input, "cycle {}", p.cycle);
             let least = crate::walkability::pair(&gait, &from, &p).least();
             assert!(
                 least >= -1e-9 || p.limits.contains(Limits::UNWALKABLE),

@@ -90,8 +90,11 @@ use gait_types::Side;
 /// start to mid-cycle, the right leg over the old right stance at the
 /// start (where it lifts), and the right leg over the right stance from
 /// mid-cycle to the end (for a stop, whose second half is the start
-/// backwards that validation checks, where it lands).
-pub const RULES: usize = 27;
+/// backwards that validation checks, where it lands); then the legs over
+/// their swinging feet (`swings`): the left foot's swing to the new left
+/// stance, the right foot's to the new right stance, and a stop's left
+/// foot's to its final place.
+pub const RULES: usize = 30;
 
 /// Every rule's margin (m), [`RULES`] of them; a rule a plan does not have
 /// has an infinite margin.
@@ -114,7 +117,8 @@ impl Margins {
         self.0[..16].iter().all(|&m| m >= -slack())
     }
 
-    /// Whether the legs' reach rules (the last 3) hold within the slack.
+    /// Whether the legs' reach rules (from the 25th on) hold within the
+    /// slack.
     pub fn reach_keeps(&self) -> bool {
         self.0[24..].iter().all(|&m| m >= -slack())
     }
@@ -235,7 +239,96 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
     } else {
         reach.margin(plan.mid.position, mid, Side::Right, r.position)
     };
+    m[27..30].copy_from_slice(&swings(gait, from, plan));
     Margins(m)
+}
+
+/// The legs' reach over their swinging feet at every tick between
+/// lift-off and touch-down ([`crate::reach::Reach::swing_margin`]): the
+/// left foot's swing to the new left stance, in the second half of the
+/// cycle before (on the pendulum about the old right stance, which ends
+/// at the plan's start, or on the start curve after the start step), the
+/// right foot's to the new right stance in the first half, and for a
+/// stop the left foot's to its final place, on the start curve backwards.
+fn swings(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; 3] {
+    use crate::reach::Swing;
+    let (c, reach) = (gait.config(), &gait.reach);
+    let (n, tick, w) = (gait.ticks_per_step(), gait.tick(), gait.omega());
+    let low = crate::start::swing_height(c.step_height);
+    let at = |k: u16| f64::from(k) / f64::from(n);
+    // The COM k ticks into a half cycle about `pivot` from `start`, or
+    // k ticks before it reaches `start` when `back`.
+    let pendulum = |start: &ComState, pivot: Vec2, k: u16, back: bool| {
+        let t = f64::from(k) * tick;
+        let t = if back { -t } else { t };
+        crate::pendulum::propagate(*start, pivot, w, t).position
+    };
+    let left_swing = Swing {
+        side: Side::Left,
+        from: from.left.position,
+        to: plan.left.position,
+        height: c.step_height,
+        yaw: from.yaw,
+        turn: from.command.turn * c.cycle_time,
+    };
+    let left = if from.after_start {
+        // Lifts at 3T/4 of the start, phase (2j - 3n)/n at its tick j.
+        let across = Vec2::left_of(from.right.yaw);
+        let swing = Swing {
+            height: low,
+            turn: 0.0,
+            ..left_swing
+        };
+        let ticks = (0..2 * n).filter(|&j| 2 * j > 3 * n).map(|j| {
+            let (y, _, _) = gait.start().lateral(f64::from(j) * tick);
+            let s = f64::from(2 * j - 3 * n) / f64::from(n);
+            (from.state.position + across * y, s)
+        });
+        reach.swing_margin(&swing, ticks)
+    } else {
+        let ticks = (1..n).map(|k| {
+            (
+                pendulum(&from.state, from.right.position, n - k, true),
+                at(k),
+            )
+        });
+        reach.swing_margin(&left_swing, ticks)
+    };
+    let right_swing = Swing {
+        side: Side::Right,
+        from: from.right.position,
+        to: plan.right.position,
+        height: c.step_height,
+        yaw: plan.yaw_start + plan.turn / 4.0,
+        turn: plan.turn / 2.0,
+    };
+    let ticks = (1..n).map(|k| (pendulum(&plan.start, plan.left.position, k, false), at(k)));
+    let right = reach.swing_margin(&right_swing, ticks);
+    let stop = match &plan.final_left {
+        Some(last) => {
+            // The backward start's tick i: the start curve at T - i ticks,
+            // the foot at phase 2i/n until it lands at T/4.
+            let across = Vec2::left_of(plan.right.yaw);
+            let swing = Swing {
+                side: Side::Left,
+                from: plan.left.position,
+                to: last.position,
+                height: low,
+                yaw: plan.right.yaw,
+                turn: 0.0,
+            };
+            let ticks = (1..n).filter(|&i| 2 * i < n).map(|i| {
+                let (y, _, _) = gait.start().lateral(c.cycle_time - f64::from(i) * tick);
+                (
+                    plan.end.position + across * y,
+                    f64::from(2 * i) / f64::from(n),
+                )
+            });
+            reach.swing_margin(&swing, ticks)
+        }
+        None => f64::INFINITY,
+    };
+    [left, right, stop]
 }
 
 /// The steady walk of `command` (within the speed limits): its plan,
@@ -256,6 +349,7 @@ pub fn steady(gait: &Gait, command: Command) -> (Plan, Margins) {
         command,
         left: far,
         right: far,
+        after_start: false,
     };
     let none = crate::Limits::NONE;
     let first = crate::plan::plan_command(gait, &from, command, false, false, none);

@@ -226,6 +226,7 @@ impl<'g> Walker<'g> {
             command: Command::ZERO,
             left: self.stance.left,
             right: self.stance.right,
+            after_start: true,
         }
     }
 

@@ -377,7 +377,8 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     let Some(reach) = crate::reach::Reach::of(&reach_wide) else {
         return Err(ConfigError::new(Thigh, Reason::Unrepresentable));
     };
-    match steady::unwalkable_in_place(&pendulum, &c, half_diagonal, &reach_wide) {
+    let rules = steady::Rules::new(half_diagonal, &reach_wide, &tables, n as usize);
+    match steady::unwalkable_in_place(&pendulum, &c, &rules) {
         Ok(None) => {}
         Ok(Some(field)) => return Err(ConfigError::new(field, Reason::InPlaceNotWalkable)),
         Err(()) => return Err(ConfigError::new(MaxForward, Reason::Unrepresentable)),
@@ -385,7 +386,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     if let Err(e) = steady::swing_peak(&pendulum, &c) {
         return Err(e);
     }
-    match steady::unreachable_limit(&pendulum, &c, half_diagonal, &reach_wide) {
+    match steady::unreachable_limit(&pendulum, &c, &rules) {
         Ok(None) => {}
         Ok(Some(field)) => return Err(ConfigError::new(field, Reason::SpeedNotWalkable)),
         Err(()) => return Err(ConfigError::new(MaxForward, Reason::Unrepresentable)),

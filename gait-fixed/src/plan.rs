@@ -43,6 +43,10 @@ pub struct CycleStart {
     pub left: Pose,
     /// The right stance of the previous cycle.
     pub right: Pose,
+    /// Whether the previous cycle is the start step, whose left foot
+    /// swings on the start curve rather than on the pendulum about the
+    /// right stance.
+    pub after_start: bool,
 }
 
 /// The plan of one cycle.
@@ -105,6 +109,7 @@ impl Plan {
             command: self.command,
             left: self.left,
             right: self.right,
+            after_start: false,
         }
     }
 }
@@ -131,10 +136,14 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     let command = limits::command(gait, wanted, from.command, &mut acted);
     let stop = stopping && command == Command::ZERO;
     // A command kept was checked when it was taken, with the two cycles
-    // after it: this is the first of them, from the state that plan
-    // predicted (the walker always starts there).
+    // after it, from the states those plans predicted; a walker that
+    // starts elsewhere (a measured state, or after a cycle flagged
+    // unwalkable) finds out here, and plans as for a new command.
     if command == from.command && !stop {
-        return plan_command(gait, from, command, false, true, acted);
+        let kept = plan_command(gait, from, command, false, true, acted);
+        if walkability::margins(gait, from, &kept).keeps() {
+            return kept;
+        }
     }
     // At most two candidates and their margins live here at once (the
     // wanted command's and the held one's); the trials keep theirs in
@@ -156,13 +165,13 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         let k = walkability::fraction(&held_margins, &margins);
         if k > 0 {
             let scaled = walkability::scale(from.command, plan.command, k);
-            if let Some(p) = taken(gait, from, scaled, acted) {
+            if let Some(p) = taken(gait, from, scaled, acted, Some(&held_margins)) {
                 return p;
             }
         }
         let slower = limits::slowing_only(from.command, plan.command);
         if slower != from.command {
-            if let Some(p) = taken(gait, from, slower, acted) {
+            if let Some(p) = taken(gait, from, slower, acted, None) {
                 return p;
             }
         }
@@ -208,11 +217,34 @@ fn candidate(
 }
 
 /// The walking plan of `command` from `from` if it may be taken: a
-/// [`candidate`] whose margins stay in this frame.
+/// [`candidate`] whose margins stay in this frame. With the margins of
+/// the command `held` from the cycle before, a change scaled back by the
+/// share of it whose own plan keeps its margins: when the two cycles after
+/// it do not (its margins did not say, as it was not walkable as wanted),
+/// and the change keeps the turn, once more with the share of this change
+/// that keeps all three (the reference engine's `plan_cycle`, step 3,
+/// says why).
 #[inline(never)]
-fn taken(gait: &Gait, from: &CycleStart, command: Command, acted: Limits) -> Option<Plan> {
-    let plan = plan_command(gait, from, command, false, false, acted);
-    walkability::pair(gait, from, &plan).takes().then_some(plan)
+fn taken(
+    gait: &Gait,
+    from: &CycleStart,
+    command: Command,
+    acted: Limits,
+    held: Option<&walkability::Pair>,
+) -> Option<Plan> {
+    let mut plan = plan_command(gait, from, command, false, false, acted);
+    let mut margins = walkability::pair(gait, from, &plan);
+    let same_turn = command.turn == from.command.turn;
+    if let (false, true, Some(held)) = (margins.takes(), same_turn, held) {
+        let k = walkability::fraction(held, &margins);
+        if k == 0 {
+            return None;
+        }
+        let again = walkability::scale(from.command, command, k);
+        plan = plan_command(gait, from, again, false, false, acted);
+        margins = walkability::pair(gait, from, &plan);
+    }
+    margins.takes().then_some(plan)
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)

@@ -9,7 +9,8 @@
 //! bounded axis by axis from the stance's ends and the COM's turning
 //! point u* (u*^2 = u0^2 - (v0 / w)^2), the hip's offset turned by the
 //! yaw in the middle of the stance and widened by its sway |offset|
-//! theta / 2.
+//! theta / 2; over a swing, at every tick between lift-off and
+//! touch-down, the foot raised by z adding z (2 dz - z) to the room.
 //!
 //! The methods taking vectors are inlined, as their vectors would not fit
 //! AVR's argument registers (docs/AVR-TOOLCHAIN.md); a stance comes by
@@ -19,16 +20,19 @@
 //! pi |offset| (Q16.16) derived at validation in the Q67.60 arithmetic of
 //! [`crate::wide`], rounded once; the hip offsets turned by the COM's
 //! heading with one rounded product per component; v0 / w rounded, the
-//! turning point's root floored ([`crate::arc`]); squares exact in
-//! Q32.32 and the scale applied in one rounding. Error: each rounding of
-//! a distance, times |h - a| / (t + s) <= 1, and the result's: within 2
-//! LSB of the reference engine's margins of the same plans (1.5 LSB at
-//! most over 1,000 random walks: `the_reach_margins_agree` in
-//! `xcheck/tests/crosscheck.rs`).
+//! turning point's root floored ([`crate::arc`]); a swing's COM and
+//! foot from the tables with one rounding per component; squares exact
+//! in Q32.32 and the scale applied in one rounding. Error: each rounding
+//! of a distance, times |h - a| / (t + s) <= 1, and the result's: within
+//! 2 LSB of the reference engine's margins of the same plans over 1,000
+//! random walks (`the_reach_margins_agree` in
+//! `xcheck/tests/crosscheck.rs`; the stances' at most 1.5 LSB).
 
 use crate::config::Config;
+use crate::count::read;
+use crate::gait::Gait;
 use crate::mac::mac;
-use crate::math::{add, mul, narrow, sub};
+use crate::math::{add, mul, narrow, sub, Acc};
 use crate::pendulum::ComState;
 use crate::vec2::{Unit, Vec2};
 use crate::wide::{q, W};
@@ -51,6 +55,8 @@ pub(crate) struct Wide {
     pub inv_omega: W,
     /// |offset|, the hip joint's horizontal distance from the COM.
     pub offset: W,
+    /// dz, the hip's height above the ankle of a foot on the ground.
+    pub drop: W,
 }
 
 impl Wide {
@@ -87,6 +93,7 @@ impl Wide {
             scale: q!(W::ONE.div(q!(legs.add(legs)))),
             inv_omega: q!(W::ONE.div(omega)),
             offset,
+            drop: dz,
         })
     }
 }
@@ -109,6 +116,10 @@ pub struct Reach {
     /// pi |offset| in Q16.16 bits: the sway of a stance's turn of u
     /// units (2^32 a turn) is this times |u| / 2^32.
     sway: i32,
+    /// 2 dz, twice the hip's height above the ankle of a foot on the
+    /// ground: a swing foot raised by z is r^2 - (dz - z)^2 = free +
+    /// z (2 dz - z) from reach.
+    two_drop: I16F16,
 }
 
 impl Reach {
@@ -122,6 +133,7 @@ impl Reach {
             scale: q!(wide.scale.to_q16()).to_bits(),
             inv_omega: q!(wide.inv_omega.to_q16()),
             sway: q!(q!(crate::wide::PI.mul(wide.offset)).to_q16()).to_bits(),
+            two_drop: q!(q!(wide.drop.add(wide.drop)).to_q16()),
         })
     }
 
@@ -148,12 +160,106 @@ impl Reach {
     /// reference, within AVR's argument registers.
     #[inline(never)]
     pub fn stance_margin(&self, s: &Stance) -> I16F16 {
-        let sway = crate::math::q((mac(0, self.sway, s.turn.unsigned_abs() as i32) >> 32) as i32);
+        let sway = self.sway(s.turn);
         let (u0, u1) = (s.from.position - s.sole, s.to.position - s.sole);
         let (v0, v1) = (s.from.velocity, s.to.velocity);
         let x = self.axis([u0.x, u1.x], [v0.x, v1.x], s.hip.x, sway);
         let y = self.axis([u0.y, u1.y], [v0.y, v1.y], s.hip.y, sway);
         self.of_square(x + y)
+    }
+
+    /// |offset| theta / 2, how far the hip's offset moves from its
+    /// heading's over a turn theta of `turn` units (2^32 a turn; below
+    /// 2^31 in magnitude).
+    #[inline(always)]
+    fn sway(&self, turn: i32) -> I16F16 {
+        crate::math::q((mac(0, self.sway, turn.unsigned_abs() as i32) >> 32) as i32)
+    }
+
+    /// The margin (m) of a leg over its swinging foot at every tick
+    /// strictly between lift-off and touch-down (the reference engine's
+    /// `Reach::swing_margin`): the smallest over the swing's ticks of
+    /// (free + z (2 dz - z) - (|dx| + e)^2 - (|dy| + e)^2) / (2 (t + s)),
+    /// z the foot's height, (dx, dy) from the foot to the hip and e the
+    /// sway of [`Swing::turn`]; the largest value when there is no tick.
+    /// A call, for the reason of [`Reach::stance_margin`].
+    #[inline(never)]
+    pub fn swing_margin(&self, g: &Gait, s: &Swing) -> I16F16 {
+        let n = g.ticks_per_step;
+        let sway = self.sway(s.turn);
+        // Pendulum phase j from 1 to n - 1; start tick j from 3n/2
+        // (exclusive) to 2n (exclusive), phase 2j - 3n; stop tick i from 0
+        // (exclusive) while 2i < n, phase 2i.
+        let (first, ticks) = match s.path {
+            Path::Pendulum { .. } => (1, n.saturating_sub(1)),
+            Path::Start { .. } => (3 * n / 2 + 1, 2 * n - (3 * n / 2 + 1)),
+            Path::Stop { .. } => (1, (n.saturating_sub(1)) / 2),
+        };
+        // The largest of sq - z (2 dz - z), Q32.32 bits.
+        let mut most = i64::MIN;
+        for j in first..first + ticks {
+            let (com, phase, low) = self.swing_com(g, &s.path, j);
+            let b = read(&g.tables.blend, phase);
+            let z = read(&g.tables.height, phase);
+            let z = if low {
+                crate::start::swing_height(z)
+            } else {
+                z
+            };
+            let foot = s.from + Vec2::new(mul(s.step.x, b), mul(s.step.y, b));
+            let d = com + s.hip - foot;
+            let (ax, ay) = (
+                add(d.x.saturating_abs(), sway),
+                add(d.y.saturating_abs(), sway),
+            );
+            // Each square is at most 2^62: their sum is capped where the
+            // margin is the most negative anyway (181 m). The lift's
+            // room is below 2^36 (the step height and 2 dz validated
+            // below 2 m each).
+            let sq = square(ax).saturating_add(square(ay)).min(1 << 47) as i64;
+            let lift = mac(0, z.to_bits(), sub(self.two_drop, z).to_bits());
+            most = most.max(sq - lift);
+        }
+        if most == i64::MIN {
+            return I16F16::MAX;
+        }
+        self.of_excess(most)
+    }
+
+    /// The COM at tick `j` of a swing on `path`, the swing tables' index
+    /// of its phase there, and whether the swing is the start's or the
+    /// stop's (a quarter of a walking swing's height).
+    #[inline(always)]
+    fn swing_com(&self, g: &Gait, path: &Path, j: u16) -> (Vec2, usize, bool) {
+        let (n, t) = (g.ticks_per_step, &g.tables);
+        match path {
+            Path::Pendulum { start, pivot, back } => {
+                let k = usize::from(if *back { n - j } else { j });
+                let (c, w) = (read(&t.cosh, k), read(&t.sinh_over_omega, k));
+                let v = if *back {
+                    -start.velocity
+                } else {
+                    start.velocity
+                };
+                let off = start.position - *pivot;
+                let at =
+                    |o: I16F16, v: I16F16, p: I16F16| add(p, Acc::ZERO.mul(o, c).mul(v, w).round());
+                let com = Vec2::new(at(off.x, v.x, pivot.x), at(off.y, v.y, pivot.y));
+                (com, usize::from(j), false)
+            }
+            Path::Start { base, across } => {
+                let y = read(&t.start_y, usize::from(j));
+                (
+                    *base + Vec2::of_unit(*across, y),
+                    usize::from(2 * j - 3 * n),
+                    true,
+                )
+            }
+            Path::Stop { base, across } => {
+                let y = read(&t.start_y, usize::from(2 * n - j));
+                (*base + Vec2::of_unit(*across, y), usize::from(2 * j), true)
+            }
+        }
     }
 
     /// The largest square of the hip's offset from the sole along one
@@ -181,10 +287,22 @@ impl Reach {
         if sq >= 1 << 47 {
             return I16F16::MIN;
         }
-        // |free - sq| < 2^47: split at bit 16, so that each part times
-        // the scale (below 2^21) fits: diff scale / 2^32 =
+        self.of_excess(sq as i64)
+    }
+
+    /// The margin for `excess`, a squared hip-to-sole distance less any
+    /// room a raised foot gains (Q32.32 bits, below 2^47; the most
+    /// negative value from there).
+    #[inline(always)]
+    fn of_excess(&self, excess: i64) -> I16F16 {
+        if excess >= 1 << 47 {
+            return I16F16::MIN;
+        }
+        // |free - excess| < 2^48 (free and the lift's room are below
+        // 2^36): split at bit 16, so that each part times the scale
+        // (below 2^21) fits: diff scale / 2^32 =
         // (hi scale + lo scale / 2^16) / 2^16, rounded once.
-        let diff = self.free - sq as i64;
+        let diff = self.free - excess;
         let (hi, lo) = ((diff >> 16) as i32, (diff & 0xFFFF) as i32);
         let low = mac(0, lo, self.scale) >> 16;
         narrow::<16>(mac(low + (1 << 15), hi, self.scale))
@@ -214,6 +332,55 @@ pub struct Stance {
     pub turn: i32,
     /// The stance foot.
     pub sole: Vec2,
+}
+
+/// One swing of a leg, for [`Reach::swing_margin`].
+#[derive(Clone, Copy, Debug)]
+pub struct Swing {
+    /// Where the foot lifts.
+    pub from: Vec2,
+    /// Where it lands less where it lifts.
+    pub step: Vec2,
+    /// The leg's hip offset turned by the COM's heading of the swing
+    /// ([`Reach::hips`] of the origin).
+    pub hip: Vec2,
+    /// Twice the most the COM's yaw differs from that heading over the
+    /// swing, in units of 2^-32 turn (below 2^30 in magnitude: a cycle's
+    /// turn).
+    pub turn: i32,
+    /// How the COM moves.
+    pub path: Path,
+}
+
+/// How the COM moves while a foot swings.
+#[derive(Clone, Copy, Debug)]
+pub enum Path {
+    /// On the pendulum about `pivot` through `start` (2.3.1): the half
+    /// cycle from it, or when `back` the half cycle that ends there.
+    Pendulum {
+        /// The COM at the half cycle's start (its end when `back`).
+        start: ComState,
+        /// The stance foot.
+        pivot: Vec2,
+        /// Whether the half cycle ends at `start`.
+        back: bool,
+    },
+    /// On the start curve from `base` along `across` (the start step's
+    /// left swing, from 3T/4).
+    Start {
+        /// The COM standing.
+        base: Vec2,
+        /// The right stance's left axis.
+        across: Unit,
+    },
+    /// On the start curve backwards from `base` along `across` (a stop's
+    /// left swing, over its first quarter cycle).
+    Stop {
+        /// The COM's rest point.
+        base: Vec2,
+        /// The right stance's left axis.
+        across: Unit,
+    },
 }
 
 /// x^2 in Q32.32 bits, exact: at most 2^62.

@@ -11,7 +11,9 @@
 //! ([`crate::foot_solve`]), the COM follows the pendulum (2.3.1)-(2.3.4),
 //! and the margins are the planner's ([`crate::walkability`]): the ZMP at
 //! the four step ends, the five clearances, the two gaps before the
-//! foot-gap clamps and the legs' five reaches ([`crate::reach`]). Each cycle of a steady walk is the cycle before moved
+//! foot-gap clamps and the legs' reach over their stances, where the
+//! right foot lifts and over both swings ([`crate::reach`]). Each cycle
+//! of a steady walk is the cycle before moved
 //! by one cycle's rigid motion, so its stances before are its own moved
 //! back.
 //!
@@ -20,6 +22,7 @@
 //! margin of 2^-12 m.
 
 use crate::config::{Config, ConfigError, Field, Reason, YawSplit};
+use crate::gait::Tables;
 use crate::wide::{q, W};
 use fixed::types::I16F16;
 
@@ -228,20 +231,86 @@ const fn stance_reach(
 }
 
 /// What the rules read beyond the configuration and the pendulum.
-struct Rules {
+pub(crate) struct Rules<'a> {
     /// Half the foot's diagonal (the clearance's farthest reach).
     half_diagonal: W,
     /// The legs' reach.
     reach: crate::reach::Wide,
+    /// The per-tick tables (the swings' COM and curves).
+    tables: &'a Tables,
+    /// Ticks a step.
+    n: usize,
 }
 
-impl Rules {
-    const fn new(half_diagonal: I16F16, reach: &crate::reach::Wide) -> Rules {
+impl<'a> Rules<'a> {
+    /// The rules of a gait whose feet reach `half_diagonal`, whose legs
+    /// reach as `reach` and whose tables over `n` ticks a step are
+    /// `tables`.
+    pub(crate) const fn new(
+        half_diagonal: I16F16,
+        reach: &crate::reach::Wide,
+        tables: &'a Tables,
+        n: usize,
+    ) -> Rules<'a> {
         Rules {
             half_diagonal: W::from_q16(half_diagonal),
             reach: *reach,
+            tables,
+            n,
         }
     }
+}
+
+/// One swing for [`swing_reach`]: the COM on the pendulum about `pivot`
+/// from `x`, `v` over the half cycle (ending there when `back`), the foot
+/// from `from` to `to`, the hip's offset on `side` turned by `yaw`, from
+/// which the COM's yaw differs by at most `turn` / 2.
+#[derive(Clone, Copy)]
+struct Swing {
+    x: P,
+    v: P,
+    pivot: P,
+    back: bool,
+    from: P,
+    to: P,
+    yaw: W,
+    turn: W,
+    side: i128,
+}
+
+/// The reach margin of a leg over its swinging foot at every tick
+/// between lift-off and touch-down, as [`crate::reach::Reach::swing_margin`]
+/// bounds it, the COM's hyperbolic terms and the swing curves read from
+/// the tables (exact to 2^-17).
+const fn swing_reach(rules: &Rules, s: &Swing) -> Option<W> {
+    let (r, t, n) = (&rules.reach, rules.tables, rules.n);
+    let h = q!(hip_offset(r, s.yaw, s.side));
+    let sway = q!(r.offset.mul(s.turn.abs())).half();
+    let step = q!(s.to.sub(s.from));
+    let rel = q!(s.x.sub(s.pivot));
+    let two_drop = q!(r.drop.add(r.drop));
+    let mut least = W(i128::MAX);
+    let mut j = 1;
+    while j < n {
+        let k = if s.back { n - j } else { j };
+        let (c, w) = (W::from_q16(t.cosh[k]), W::from_q16(t.sinh_over_omega[k]));
+        let w = if s.back { w.neg() } else { w };
+        let com = q!(q!(q!(rel.scale(c)).add(q!(s.v.scale(w)))).add(s.pivot));
+        let (b, z) = (W::from_q16(t.blend[j]), W::from_q16(t.height[j]));
+        let foot = q!(s.from.add(q!(step.scale(b))));
+        let d = q!(q!(com.add(h)).sub(foot));
+        let (ax, ay) = (q!(d.x.abs().add(sway)), q!(d.y.abs().add(sway)));
+        let lift = q!(z.mul(q!(two_drop.sub(z))));
+        let slack = q!(q!(q!(r.free.add(lift)).sub(q!(ax.mul(ax)))).sub(q!(ay.mul(ay))));
+        if slack.lt(least) {
+            least = slack;
+        }
+        j += 1;
+    }
+    if least.0 == i128::MAX {
+        return Some(least);
+    }
+    least.mul(r.scale)
 }
 
 /// The cycle terms and stepping in place's steady cycle, which every
@@ -264,6 +333,8 @@ struct From {
     x: P,
     v: P,
     yaw: W,
+    /// The cycle before's turn (rad).
+    turn: W,
     left: P,
     left_yaw: W,
     right: P,
@@ -292,6 +363,7 @@ impl Cycle {
             x: self.end,
             v: self.end_v,
             yaw: q!(self.from.yaw.add(self.theta)),
+            turn: self.theta,
             left: self.left,
             left_yaw: self.yl,
             right: self.right,
@@ -440,9 +512,40 @@ const fn groups(
             -1,
             right
         )),
+        // The legs over their swinging feet: the left foot's swing to the
+        // new left stance in the cycle before, the right foot's to the new
+        // right stance.
+        q!(swing_reach(
+            rules,
+            &Swing {
+                x: f.x,
+                v: f.v,
+                pivot: f.right,
+                back: true,
+                from: f.left,
+                to: left,
+                yaw: f.yaw,
+                turn: f.turn,
+                side: 1,
+            }
+        )),
+        q!(swing_reach(
+            rules,
+            &Swing {
+                x: f.x,
+                v: f.v,
+                pivot: left,
+                back: false,
+                from: f.right,
+                to: right,
+                yaw: q!(f.yaw.add(quarter)),
+                turn: half,
+                side: -1,
+            }
+        )),
     ];
-    // The ZMP's four, the clearances' seven, the reach's three.
-    let ends = [4, 11, 14];
+    // The ZMP's four, the clearances' seven, the reach's five.
+    let ends = [4, 11, 16];
     let mut out = [W::ZERO; 3];
     let (mut i, mut g) = (0, 0);
     while g < 3 {
@@ -476,6 +579,7 @@ const fn steady(p: &Pendulum, t: &Terms, c: &Config, speeds: Speeds) -> Option<C
         x: P::ZERO,
         v: body,
         yaw: W::ZERO,
+        turn: W::ZERO,
         left: far,
         left_yaw: W::ZERO,
         right: far,
@@ -488,6 +592,7 @@ const fn steady(p: &Pendulum, t: &Terms, c: &Config, speeds: Speeds) -> Option<C
     from.right = q!(q!(first.right.sub(first.end)).turned(back));
     from.left_yaw = q!(first.yl.sub(first.theta));
     from.right_yaw = q!(first.yr.sub(first.theta));
+    from.turn = first.theta;
     plan(p, t, c, &from, speeds)
 }
 
@@ -520,13 +625,12 @@ const fn change(
 pub(crate) const fn unwalkable_in_place(
     p: &Pendulum,
     c: &Config,
-    half_diagonal: I16F16,
-    reach: &crate::reach::Wide,
+    rules: &Rules,
 ) -> Result<Option<Field>, ()> {
     let Some((t, cycle)) = in_place(p, c) else {
         return Err(());
     };
-    let Some(m) = groups(p, &t, c, &cycle, &Rules::new(half_diagonal, reach)) else {
+    let Some(m) = groups(p, &t, c, &cycle, rules) else {
         return Err(());
     };
     let fields = [Field::ZmpMargin, Field::MinFootGap, Field::Thigh];
@@ -580,11 +684,9 @@ const fn along(i: usize, v: W) -> Speeds {
 pub(crate) const fn unreachable_limit(
     p: &Pendulum,
     c: &Config,
-    half_diagonal: I16F16,
-    reach: &crate::reach::Wide,
+    rules: &Rules,
 ) -> Result<Option<Field>, ()> {
     let keep = W::from_q16(I16F16::from_bits(gait_types::REACH_MARGIN));
-    let rules = Rules::new(half_diagonal, reach);
     let Some((t, in_place)) = in_place(p, c) else {
         return Err(());
     };
@@ -611,8 +713,8 @@ pub(crate) const fn unreachable_limit(
             let Some(below) = steady(p, &t, c, along(i, step_below)) else {
                 return Err(());
             };
-            let first = change(p, &t, c, &in_place, along(i, g), &rules);
-            let last = change(p, &t, c, &below, along(i, l), &rules);
+            let first = change(p, &t, c, &in_place, along(i, g), rules);
+            let last = change(p, &t, c, &below, along(i, l), rules);
             match (first, last) {
                 (Some(a), Some(b)) if a.lt(keep) || b.lt(keep) => return Ok(Some(field)),
                 (Some(_), Some(_)) => {}

@@ -6,7 +6,8 @@
 //! e(delta) = W/2 cos delta + L/2 |sin delta| while tan |delta| <= L/W and
 //! the half diagonal beyond.
 //!
-//! The legs' reach at the step ends as [`crate::reach`] gives it.
+//! The legs' reach over the stances and the swings as [`crate::reach`]
+//! gives it.
 //!
 //! Method: the yaw differences' sine and cosine from [`crate::trig`], one
 //! rounded product per ZMP offset and per reach, one rounded dot product
@@ -17,7 +18,8 @@
 use crate::gait::Gait;
 use crate::math::{add, dot30, mul, mul30, sub};
 use crate::plan::{CycleStart, Plan};
-use crate::reach::Stance;
+use crate::reach::{Path, Stance, Swing};
+use crate::trig::turn_units;
 use crate::trig::Angle;
 use crate::vec2::{Unit, Vec2};
 use crate::yaw;
@@ -25,9 +27,9 @@ use fixed::types::I16F16;
 
 /// The number of margins of a plan, in the reference engine's order: the
 /// ZMP's 16, the clearances' 6, the gaps before the foot-gap clamp, the
-/// legs' reach over each stance and where the right foot lifts
-/// ([`crate::reach`]).
-pub const RULES: usize = 27;
+/// legs' reach over each stance and where the right foot lifts, and over
+/// the swings ([`crate::reach`]).
+pub const RULES: usize = 30;
 
 /// Every rule's margin (m); a rule a plan does not have reads as the
 /// largest value.
@@ -55,7 +57,8 @@ impl Margins {
             .all(|m| m.to_bits() >= -gait_types::WALKABLE_SLACK)
     }
 
-    /// Whether the legs' reach rules (the last 3) hold within the slack.
+    /// Whether the legs' reach rules (from the 25th on) hold within the
+    /// slack.
     pub fn reach_keeps(&self) -> bool {
         self.0[24..]
             .iter()
@@ -165,15 +168,17 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
     let heading = |units: i32| Unit::of(plan.yaw_start.offset(units));
     let hips = |units: i32| reach.hips(Vec2::ZERO, heading(units));
     let (start, mid) = (&plan.start, &plan.mid);
+    let at_quarter = hips(quarter);
     m[24] = reach.stance_margin(&Stance {
         from: *start,
         to: *mid,
-        hip: hips(quarter)[0],
+        hip: at_quarter[0],
         turn: half,
         sole: l.position,
     });
-    let [_, right_hip] = reach.hips(start.position, heading(0));
-    m[25] = reach.margin(right_hip, from.right.position);
+    let starting = heading(0);
+    let at_start = reach.hips(Vec2::ZERO, starting);
+    m[25] = reach.margin(start.position + at_start[1], from.right.position);
     m[26] = if plan.final_left.is_none() {
         reach.stance_margin(&Stance {
             from: *mid,
@@ -186,6 +191,60 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
         let [_, right_hip] = reach.hips(mid.position, heading(half));
         reach.margin(right_hip, r.position)
     };
+    // Each leg over its swinging foot between lift-off and touch-down
+    // (the reference engine's `walkability::swings`).
+    let left_path = if from.after_start {
+        Path::Start {
+            base: from.state.position,
+            across: starting.left(),
+        }
+    } else {
+        Path::Pendulum {
+            start: from.state,
+            pivot: from.right.position,
+            back: true,
+        }
+    };
+    let before = turn_units(from.command.turn, gait.turn_units_per_rate);
+    m[27] = reach.swing_margin(
+        gait,
+        &Swing {
+            from: from.left.position,
+            step: l.position - from.left.position,
+            hip: at_start[0],
+            turn: if from.after_start { 0 } else { before },
+            path: left_path,
+        },
+    );
+    m[28] = reach.swing_margin(
+        gait,
+        &Swing {
+            from: from.right.position,
+            step: r.position - from.right.position,
+            hip: at_quarter[1],
+            turn: half,
+            path: Path::Pendulum {
+                start: *start,
+                pivot: l.position,
+                back: false,
+            },
+        },
+    );
+    if let Some(last) = &plan.final_left {
+        m[29] = reach.swing_margin(
+            gait,
+            &Swing {
+                from: l.position,
+                step: last.position - l.position,
+                hip: reach.hips(Vec2::ZERO, heading_right)[0],
+                turn: 0,
+                path: Path::Stop {
+                    base: plan.end.position,
+                    across: heading_right.left(),
+                },
+            },
+        );
+    }
     Margins(m)
 }
 

@@ -87,6 +87,7 @@ impl Cycle {
             command: self.command,
             left: self.left,
             right: self.right,
+            after_start: false,
         }
     }
 }
@@ -296,6 +297,7 @@ impl<'g> Walker<'g> {
             command: Command::ZERO,
             left: self.stance.left,
             right: self.stance.right,
+            after_start: true,
         }
     }
 

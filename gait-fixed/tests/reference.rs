@@ -106,6 +106,7 @@ proptest! {
             command: cmd,
             left: x::Pose { position: x::Vec2::new(q(-0.05), q(0.045)), yaw: x::Angle(yaw) },
             right: x::Pose { position: x::Vec2::new(q(0.0), q(-0.045)), yaw: x::Angle(yaw) },
+            after_start: false,
         };
         // The plan of the command itself, before the walkability rules
         // choose among candidates.

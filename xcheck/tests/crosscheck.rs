@@ -311,16 +311,16 @@ fn margin_difference(case: &Case, rules: core::ops::Range<usize>) -> f64 {
 proptest! {
     #![proptest_config(proptest_config())]
 
-    /// The legs' reach margins (`gait_fixed::reach`) of the fixed
-    /// engine's plans are within 2 LSB of the reference engine's for the
-    /// same plans, on Drake and on all that validation accepts, under the
-    /// chips' random streams (1.5 LSB at most at 1,000 cases): the
-    /// rounding its docs count, inside the slack the planners' decisions
-    /// allow (8 LSB).
+    /// The legs' reach margins (`gait_fixed::reach`: the stances, where
+    /// the right foot lifts, the swings) of the fixed engine's plans are
+    /// within 2 LSB of the reference engine's for the same plans, on
+    /// Drake and on all that validation accepts, under the chips' random
+    /// streams (at 1,000 cases too): the rounding its docs count, inside
+    /// the slack the planners' decisions allow (8 LSB).
     #[test]
     fn the_reach_margins_agree(seed in any::<u32>(), far in 1u32..=10, drake in any::<bool>()) {
         let case = cases::stream_case((!drake).then_some(u64::from(seed)), seed, far);
-        let d = margin_difference(&case, gait_fixed::walkability::RULES - 3..gait_fixed::walkability::RULES);
+        let d = margin_difference(&case, 24..gait_fixed::walkability::RULES);
         prop_assert!(d <= 2.0 / 65536.0, "{} LSB in {}", d * 65536.0, case.describe());
     }
 }

@@ -86,9 +86,9 @@ fn walked(
 enum Legs {
     /// Every foot within its leg's reach and every joint within range.
     Exact,
-    /// Every foot on the ground within its leg's reach (the planner's
-    /// reach rules; validation checks stepping in place's swing peak).
-    StanceReach,
+    /// Every foot within its leg's reach, on the ground and swinging (the
+    /// planner's reach rules, over the stances and the swings' ticks).
+    Reach,
 }
 
 /// The first tick at which a leg cannot do what `held` asks of it, on
@@ -104,30 +104,15 @@ fn beyond_the_legs(
         let p = pair.reference.pose(s);
         let x = &fixed[k];
         let legs = [
-            ("f64 left", p.left.is_exact(), p.left.beyond_reach, s.left.z),
-            (
-                "f64 right",
-                p.right.is_exact(),
-                p.right.beyond_reach,
-                s.right.z,
-            ),
-            (
-                "fixed left",
-                x.left.is_exact(),
-                x.left.beyond_reach,
-                s.left.z,
-            ),
-            (
-                "fixed right",
-                x.right.is_exact(),
-                x.right.beyond_reach,
-                s.right.z,
-            ),
+            ("f64 left", p.left.is_exact(), p.left.beyond_reach),
+            ("f64 right", p.right.is_exact(), p.right.beyond_reach),
+            ("fixed left", x.left.is_exact(), x.left.beyond_reach),
+            ("fixed right", x.right.is_exact(), x.right.beyond_reach),
         ];
-        for (leg, exact, beyond, z) in legs {
+        for (leg, exact, beyond) in legs {
             let fails = match held {
                 Legs::Exact => !exact,
-                Legs::StanceReach => beyond && z == 0.0,
+                Legs::Reach => beyond,
             };
             if fails {
                 return Some(format!("tick {}: the {leg} leg: {p:?} / {x:?}", s.tick));
@@ -228,12 +213,12 @@ proptest! {
     ) {
         let config = gait_golden::stream::CONFIGS[which].1;
         let steps = gait_golden::stream::Stream::new(&config, seed, far).take(24).collect();
-        check(&Case { config, steps, decimal: None }, Legs::StanceReach)?;
+        check(&Case { config, steps, decimal: None }, Legs::Reach)?;
     }
 
     #[test]
     fn validated_walks_are_walkable(seed in any::<u64>(), far in 1u32..=10) {
-        check(&cases::stream_case(Some(seed), seed as u32, far), Legs::StanceReach)?;
+        check(&cases::stream_case(Some(seed), seed as u32, far), Legs::Reach)?;
     }
 }
 

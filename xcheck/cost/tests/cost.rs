@@ -90,10 +90,11 @@ fn the_chips_streams_within_the_cost_maxima() {
 
 /// The walks that reach each piece's maximum (seeds k = 0, 1, 2, ...
 /// drawn as here; 2 is the first to reach a candidate plan's, 0 the
-/// margins' and the tick's): each is reached exactly, so a product added
+/// tick's and the margins' at Drake's 10 ticks a step, the chips' fine
+/// stream the margins' at 32): each is reached exactly, so a product added
 /// on a piece's longest path fails here (and one taken off it says the
 /// maxima can come down), whatever the random cases above happen to draw.
-/// A plan's maximum is fifteen of each piece (`[cost]` of budget.toml
+/// A plan's maximum is eighteen of each piece (`[cost]` of budget.toml
 /// derives it), checked below.
 #[test]
 fn the_longest_paths_reach_the_maxima_exactly() {
@@ -114,20 +115,59 @@ fn the_longest_paths_reach_the_maxima_exactly() {
         .unwrap()
     };
     assert_eq!(walk(2).plan_command.counts, b.plan_command.counts());
-    assert_eq!(walk(0).margins.counts, b.margins.counts());
+    let most = walk(0).margins.counts;
+    assert_eq!(most.sin_cos, b.margins.sin_cos);
+    // Drake (10 ticks a step): its longest margins are a stop's, 18 n +
+    // 145 + 7 floor((n - 1) / 2) products and 8 (n - 1) + 3 floor((n -
+    // 1) / 2) reads (budget.toml): the maxima at 32 ticks a step less the
+    // swings' ticks it does not have.
+    let fewer = |n: u32| {
+        (
+            18 * (32 - n) + 7 * (15 - (n - 1) / 2),
+            8 * (32 - n) + 3 * (15 - (n - 1) / 2),
+        )
+    };
+    let n = u32::from(
+        gait_fixed::Config::drake()
+            .validate()
+            .unwrap()
+            .ticks_per_step(),
+    );
+    assert_eq!(
+        (most.products, most.table_reads),
+        (
+            b.margins.products - fewer(n).0,
+            b.margins.table_reads - fewer(n).1
+        )
+    );
+    // The chips' fine stream, 32 ticks a step, reaches them.
+    let (_, fine) = gait_golden::stream::CONFIGS[3];
+    let steps = Stream::new(&fine, gait_golden::stream::SEED, 10)
+        .take(3000)
+        .collect();
+    let case = Case {
+        config: fine,
+        steps,
+        decimal: None,
+    };
+    let reached = xcheck_cost::walk(&case).unwrap().margins.counts;
+    assert_eq!(
+        (reached.products, reached.table_reads),
+        (b.margins.products, b.margins.table_reads)
+    );
     assert_eq!(walk(0).tick.counts, b.tick.counts());
 }
 
-/// The plan's maxima are what fifteen candidates and their margins may
+/// The plan's maxima are what eighteen candidates and their margins may
 /// take, and a planning tick adds the first sample's 15 products and 10
 /// table reads to them: budget.toml's figures follow from its pieces.
 #[test]
 fn the_plan_maxima_follow_from_the_pieces() {
     let b = Budget::load().unwrap().cost;
     let (c, m, p, t) = (b.plan_command, b.margins, b.plan, b.planning_tick);
-    assert_eq!(p.products, 15 * (c.products + m.products));
-    assert_eq!(p.table_reads, 15 * (c.table_reads + m.table_reads));
-    assert_eq!(p.sin_cos, 15 * (c.sin_cos + m.sin_cos));
+    assert_eq!(p.products, 18 * (c.products + m.products));
+    assert_eq!(p.table_reads, 18 * (c.table_reads + m.table_reads));
+    assert_eq!(p.sin_cos, 18 * (c.sin_cos + m.sin_cos));
     assert_eq!(
         (t.products, t.table_reads, t.sin_cos),
         (p.products + 15, p.table_reads + 10, p.sin_cos)

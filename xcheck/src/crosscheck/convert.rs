@@ -138,6 +138,7 @@ pub fn cycle_start(c: &x::CycleStart) -> r::CycleStart {
         command: command(c.command),
         left: pose(c.left),
         right: pose(c.right),
+        after_start: c.after_start,
     }
 }
 
