@@ -195,10 +195,23 @@ impl Reach {
             Path::Start { .. } => (3 * n / 2 + 1, 2 * n - (3 * n / 2 + 1)),
             Path::Stop { .. } => (1, (n.saturating_sub(1)) / 2),
         };
+        // The pendulum's offset from its pivot and its velocity, negated
+        // for the half cycle that ends at the state: the same every tick.
+        let (offset, velocity) = match &s.path {
+            Path::Pendulum { start, pivot, back } => (
+                start.position - *pivot,
+                if *back {
+                    -start.velocity
+                } else {
+                    start.velocity
+                },
+            ),
+            Path::Start { .. } | Path::Stop { .. } => (Vec2::ZERO, Vec2::ZERO),
+        };
         // The largest of sq - z (2 dz - z), Q32.32 bits.
         let mut most = i64::MIN;
         for j in first..first + ticks {
-            let (com, phase, low) = self.swing_com(g, &s.path, j);
+            let (com, phase, low) = swing_com(g, &s.path, offset, velocity, j);
             let b = read(&g.tables.blend, phase);
             let z = read(&g.tables.height, phase);
             let z = if low {
@@ -224,42 +237,6 @@ impl Reach {
             return I16F16::MAX;
         }
         self.of_excess(most)
-    }
-
-    /// The COM at tick `j` of a swing on `path`, the swing tables' index
-    /// of its phase there, and whether the swing is the start's or the
-    /// stop's (a quarter of a walking swing's height).
-    #[inline(always)]
-    fn swing_com(&self, g: &Gait, path: &Path, j: u16) -> (Vec2, usize, bool) {
-        let (n, t) = (g.ticks_per_step, &g.tables);
-        match path {
-            Path::Pendulum { start, pivot, back } => {
-                let k = usize::from(if *back { n - j } else { j });
-                let (c, w) = (read(&t.cosh, k), read(&t.sinh_over_omega, k));
-                let v = if *back {
-                    -start.velocity
-                } else {
-                    start.velocity
-                };
-                let off = start.position - *pivot;
-                let at =
-                    |o: I16F16, v: I16F16, p: I16F16| add(p, Acc::ZERO.mul(o, c).mul(v, w).round());
-                let com = Vec2::new(at(off.x, v.x, pivot.x), at(off.y, v.y, pivot.y));
-                (com, usize::from(j), false)
-            }
-            Path::Start { base, across } => {
-                let y = read(&t.start_y, usize::from(j));
-                (
-                    *base + Vec2::of_unit(*across, y),
-                    usize::from(2 * j - 3 * n),
-                    true,
-                )
-            }
-            Path::Stop { base, across } => {
-                let y = read(&t.start_y, usize::from(2 * n - j));
-                (*base + Vec2::of_unit(*across, y), usize::from(2 * j), true)
-            }
-        }
     }
 
     /// The largest square of the hip's offset from the sole along one
@@ -298,9 +275,9 @@ impl Reach {
         if excess >= 1 << 47 {
             return I16F16::MIN;
         }
-        // |free - excess| < 2^48 (free and the lift's room are below
-        // 2^36): split at bit 16, so that each part times the scale
-        // (below 2^21) fits: diff scale / 2^32 =
+        // excess > -2^36 (a lift's room) and free < 2^34, so |free -
+        // excess| < 2^47: split at bit 16, so that each part times the
+        // scale (below 2^21) fits: diff scale / 2^32 =
         // (hi scale + lo scale / 2^16) / 2^16, rounded once.
         let diff = self.free - excess;
         let (hi, lo) = ((diff >> 16) as i32, (diff & 0xFFFF) as i32);
@@ -381,6 +358,40 @@ pub enum Path {
         /// The right stance's left axis.
         across: Unit,
     },
+}
+
+/// The COM at tick `j` of a swing on `path` (the pendulum's `offset` from
+/// its pivot and `velocity` as [`Reach::swing_margin`] takes them), the
+/// swing tables' index of its phase there, and whether the swing is the
+/// start's or the stop's (a quarter of a walking swing's height).
+#[inline(always)]
+fn swing_com(g: &Gait, path: &Path, offset: Vec2, velocity: Vec2, j: u16) -> (Vec2, usize, bool) {
+    let (n, t) = (g.ticks_per_step, &g.tables);
+    match path {
+        Path::Pendulum { pivot, back, .. } => {
+            let k = usize::from(if *back { n - j } else { j });
+            let (c, w) = (read(&t.cosh, k), read(&t.sinh_over_omega, k));
+            let at =
+                |o: I16F16, v: I16F16, p: I16F16| add(p, Acc::ZERO.mul(o, c).mul(v, w).round());
+            let com = Vec2::new(
+                at(offset.x, velocity.x, pivot.x),
+                at(offset.y, velocity.y, pivot.y),
+            );
+            (com, usize::from(j), false)
+        }
+        Path::Start { base, across } => {
+            let y = read(&t.start_y, usize::from(j));
+            (
+                *base + Vec2::of_unit(*across, y),
+                usize::from(2 * j - 3 * n),
+                true,
+            )
+        }
+        Path::Stop { base, across } => {
+            let y = read(&t.start_y, usize::from(2 * n - j));
+            (*base + Vec2::of_unit(*across, y), usize::from(2 * j), true)
+        }
+    }
 }
 
 /// x^2 in Q32.32 bits, exact: at most 2^62.

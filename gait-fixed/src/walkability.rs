@@ -205,14 +205,20 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
             back: true,
         }
     };
-    let before = turn_units(from.command.turn, gait.turn_units_per_rate);
+    // The start step does not turn; a walking cycle before turned by its
+    // command's turn.
+    let before = if from.after_start {
+        0
+    } else {
+        turn_units(from.command.turn, gait.turn_units_per_rate)
+    };
     m[27] = reach.swing_margin(
         gait,
         &Swing {
             from: from.left.position,
             step: l.position - from.left.position,
             hip: at_start[0],
-            turn: if from.after_start { 0 } else { before },
+            turn: before,
             path: left_path,
         },
     );
