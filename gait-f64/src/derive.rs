@@ -74,6 +74,7 @@ impl Config {
             return Err(ConfigError::new(FootWidth, Reason::StartZmpOutside));
         }
         crate::body::check(&c)?;
+        let reach = crate::reach::Reach::of(&c)?;
         let gait = Gait {
             config: c,
             omega,
@@ -82,7 +83,7 @@ impl Config {
             ticks_per_step: n as u16,
             feet,
             start,
-            reach: crate::reach::Reach::of(&c),
+            reach,
         };
         if let Some(field) = crate::walkability::unwalkable_in_place(&gait) {
             return Err(ConfigError::new(field, Reason::InPlaceNotWalkable));

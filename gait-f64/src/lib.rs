@@ -53,6 +53,7 @@ mod derive;
 pub mod end_velocity;
 pub mod foot_solve;
 pub mod gait;
+pub mod joint_room;
 pub mod leg;
 pub mod limits;
 pub mod pendulum;

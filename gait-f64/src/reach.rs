@@ -53,6 +53,13 @@
 //! given yaws the distance along each axis is affine in the command, so
 //! each tick's margin, and their least, is concave in it, as the stance's.
 //!
+//! The joint ranges are a second room beside r^2 - dz^2
+//! ([`crate::joint_room`]): a disc about the point below the hip within
+//! which every joint is in range, one for a foot on the ground and one
+//! for every height of a swing. A foot on the ground has the least of the
+//! two rooms, a swinging one at each tick the least of r^2 - (dz - z)^2
+//! and the swing's; the margin stays concave in the command.
+//!
 //! Method: direct evaluation. Error: a few ulp.
 
 use crate::config::Config;
@@ -69,6 +76,12 @@ pub struct Reach {
     /// r^2 - dz^2: the squared horizontal distance from hip to ankle at
     /// which the leg is r long (m^2).
     pub free: f64,
+    /// The room of a foot on the ground: the least of `free` and the
+    /// joint ranges' ([`crate::joint_room`]) (m^2).
+    pub ground: f64,
+    /// The joint ranges' room for a swinging foot, at every height it
+    /// passes (m^2).
+    pub swing: f64,
     /// 1 / (2 (t + s)), the margin's scale (1/m).
     pub inv_two_reach: f64,
     /// dz, the hip's height above the ankle of a foot on the ground (m).
@@ -97,8 +110,9 @@ pub struct Swing {
 }
 
 impl Reach {
-    /// The reach of the configured legs.
-    pub fn of(c: &Config) -> Reach {
+    /// The reach of the configured legs, or the joint range that leaves
+    /// the ankle no room ([`crate::joint_room::rooms`]).
+    pub fn of(c: &Config) -> Result<Reach, gait_types::ConfigError> {
         let b = &c.body;
         let (t, s) = (b.thigh, b.shank);
         let knee = b.joint_range[gait_types::Joint::Knee.index()][0].max(0.0);
@@ -109,12 +123,16 @@ impl Reach {
         let dz = c.com_height - b.hip_drop * cp - b.ankle_height;
         let forward = -b.hip_drop * sp;
         let half = b.hip_width / 2.0;
-        Reach {
+        let free = r * r - dz * dz;
+        let rooms = crate::joint_room::rooms(c, r, dz)?;
+        Ok(Reach {
             hips: [Vec2::new(forward, half), Vec2::new(forward, -half)],
-            free: r * r - dz * dz,
+            free,
+            ground: free.min(rooms.ground),
+            swing: rooms.swing,
             inv_two_reach: 1.0 / (2.0 * (t + s)),
             drop: dz,
-        }
+        })
     }
 
     /// The margin (m) of the leg of `side` over its foot on the ground at
@@ -178,7 +196,7 @@ impl Reach {
                 let z = crate::swing::height(s, swing.height);
                 let d = com + hip - (swing.from + step * crate::swing::blend(s));
                 let (dx, dy) = (libm::fabs(d.x) + sway, libm::fabs(d.y) + sway);
-                self.free + z * (2.0 * self.drop - z) - dx * dx - dy * dy
+                (self.free + z * (2.0 * self.drop - z)).min(self.swing) - dx * dx - dy * dy
             })
             .fold(f64::INFINITY, f64::min);
         least * self.inv_two_reach
@@ -186,7 +204,7 @@ impl Reach {
 
     /// The margin for a squared horizontal hip-to-ankle distance.
     fn of_square(&self, square: f64) -> f64 {
-        (self.free - square) * self.inv_two_reach
+        (self.ground - square) * self.inv_two_reach
     }
 }
 
@@ -221,7 +239,7 @@ mod tests {
             let c = gait.config();
             let (body, leg) = (&c.body, c.body.leg());
             let side = if left { Side::Left } else { Side::Right };
-            let reach = Reach::of(c);
+            let reach = Reach::of(c).unwrap();
             // The reserved reach, by the law of cosines at the knee's
             // lowest angle.
             let (t, s, k) = (body.thigh, body.shank, body.joint_range[3][0]);
@@ -265,7 +283,7 @@ mod tests {
         ) {
             let gait = Config::drake().validate().unwrap();
             let c = gait.config();
-            let reach = Reach::of(c);
+            let reach = Reach::of(c).unwrap();
             let side = if left { Side::Left } else { Side::Right };
             let (w, duration) = (gait.omega(), c.cycle_time / 2.0);
             let sole = Vec2::new(0.3, -0.2);
@@ -295,8 +313,9 @@ mod tests {
         /// about the stance, the hip turned with the COM's yaw at the
         /// tick, the foot raised and moved on the swing curves, the ankle
         /// seen from the hip in the body frame ([`foot_in_body`]). The
-        /// margin is no more than the leg's at any tick, and without a
-        /// turn it is the least of them.
+        /// margin is no more than the leg's at any tick, or than the
+        /// joint ranges' room less the squared horizontal distance, and
+        /// without a turn it is the least of them.
         #[test]
         fn the_swing_margin_bounds_every_tick(
             (ux, uy) in (-0.08f64..0.08, -0.08f64..0.08),
@@ -310,7 +329,7 @@ mod tests {
             let gait = Config::drake().validate().unwrap();
             let c = gait.config();
             let (body, leg) = (&c.body, c.body.leg());
-            let reach = Reach::of(c);
+            let reach = Reach::of(c).unwrap();
             let side = if left { Side::Left } else { Side::Right };
             let (w, n) = (gait.omega(), gait.ticks_per_step());
             let turn = if still { 0.0 } else { turn };
@@ -340,8 +359,13 @@ mod tests {
                 let sole3 = Vec3::new(foot.x, foot.y, z);
                 let com_yaw = yaw + turn * (phase - 0.5);
                 let (at, _) = foot_in_body(&leg, com3, com_yaw, body.torso_pitch, sole3, com_yaw);
-                let d = at.sub(body.hip(side)).norm();
-                least = least.min((r - d) * (r + d) / (2.0 * (t + s)));
+                let gap = at.sub(body.hip(side));
+                let d = gap.norm();
+                // The joint ranges' room, a disc about the point below
+                // the hip: its own test is in `joint_room`.
+                let level = gap.x * gap.x + gap.y * gap.y;
+                let joints = (reach.swing - level) / (2.0 * (t + s));
+                least = least.min((r - d) * (r + d) / (2.0 * (t + s))).min(joints);
             }
             let bound = reach.swing_margin(&swing, ticks.into_iter());
             prop_assert!(bound <= least + 1e-9, "{} above {}", bound, least);

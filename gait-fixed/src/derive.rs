@@ -371,8 +371,10 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         forward_gain,
         share: t!(one.sub(f2), OmegaFactor),
     };
-    let Some(reach_wide) = crate::reach::Wide::of(&c, omega) else {
-        return Err(ConfigError::new(Thigh, Reason::Unrepresentable));
+    let reach_wide = match crate::reach::Wide::of(&c, omega) {
+        Some(Ok(wide)) => wide,
+        Some(Err(e)) => return Err(e),
+        None => return Err(ConfigError::new(Thigh, Reason::Unrepresentable)),
     };
     let Some(reach) = crate::reach::Reach::of(&reach_wide) else {
         return Err(ConfigError::new(Thigh, Reason::Unrepresentable));

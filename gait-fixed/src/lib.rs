@@ -95,6 +95,7 @@ pub mod end_velocity;
 pub mod foot_solve;
 #[doc(hidden)]
 pub mod gait;
+mod joint_room;
 pub mod leg;
 #[doc(hidden)]
 pub mod limits;

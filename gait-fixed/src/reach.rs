@@ -10,7 +10,9 @@
 //! point u* (u*^2 = u0^2 - (v0 / w)^2), the hip's offset turned by the
 //! yaw in the middle of the stance and widened by its sway |offset|
 //! theta / 2; over a swing, at every tick between lift-off and
-//! touch-down, the foot raised by z adding z (2 dz - z) to the room.
+//! touch-down, the foot raised by z adding z (2 dz - z) to the room. The
+//! joint ranges' rooms ([`crate::joint_room`]) cap the room of a foot on
+//! the ground and each swing tick's, with a comparison and no product.
 //!
 //! The methods taking vectors are inlined, as their vectors would not fit
 //! AVR's argument registers (docs/AVR-TOOLCHAIN.md); a stance comes by
@@ -28,7 +30,7 @@
 //! random walks (`the_reach_margins_agree` in
 //! `xcheck/tests/crosscheck.rs`; the stances' at most 1.5 LSB).
 
-use crate::config::Config;
+use crate::config::{Config, ConfigError};
 use crate::count::read;
 use crate::gait::Gait;
 use crate::mac::mac;
@@ -49,6 +51,11 @@ pub(crate) struct Wide {
     pub half_width: W,
     /// r^2 - dz^2 (m^2).
     pub free: W,
+    /// The room of a foot on the ground: the least of `free` and the
+    /// joint ranges' ([`crate::joint_room`]) (m^2).
+    pub ground: W,
+    /// The joint ranges' room for a swinging foot (m^2).
+    pub swing: W,
     /// 1 / (2 (t + s)) (1/m).
     pub scale: W,
     /// 1 / omega (s).
@@ -60,9 +67,10 @@ pub(crate) struct Wide {
 }
 
 impl Wide {
-    /// The reach of the configured legs, whose pendulum has `omega`;
-    /// `None` past the arithmetic's range.
-    pub(crate) const fn of(c: &Config, omega: W) -> Option<Wide> {
+    /// The reach of the configured legs, whose pendulum has `omega`, or
+    /// the joint range that leaves the ankle no room; `None` past the
+    /// arithmetic's range.
+    pub(crate) const fn of(c: &Config, omega: W) -> Option<Result<Wide, ConfigError>> {
         let b = &c.body;
         let (t, s) = (W::from_q16(b.thigh), W::from_q16(b.shank));
         let low = b.joint_range[gait_types::Joint::Knee.index()][0];
@@ -86,15 +94,26 @@ impl Wide {
         let forward = q!(drop.mul(sp)).neg();
         let half_width = W::from_q16(b.hip_width).half();
         let offset = q!(q!(q!(forward.mul(forward)).add(q!(half_width.mul(half_width)))).sqrt());
-        Some(Wide {
+        let free = q!(q!(r.mul(r)).sub(q!(dz.mul(dz))));
+        let rooms = match q!(crate::joint_room::rooms(c, r, dz)) {
+            Ok(rooms) => rooms,
+            Err(e) => return Some(Err(e)),
+        };
+        Some(Ok(Wide {
             forward,
             half_width,
-            free: q!(q!(r.mul(r)).sub(q!(dz.mul(dz)))),
+            free,
+            ground: if rooms.ground.lt(free) {
+                rooms.ground
+            } else {
+                free
+            },
+            swing: rooms.swing,
             scale: q!(W::ONE.div(q!(legs.add(legs)))),
             inv_omega: q!(W::ONE.div(omega)),
             offset,
             drop: dz,
-        })
+        }))
     }
 }
 
@@ -108,6 +127,12 @@ pub struct Reach {
     /// r^2 - dz^2 in Q32.32 bits: below 4 m^2 (2^34) for legs of at
     /// most 1 m each.
     free: i64,
+    /// free less the room of a foot on the ground (Q32.32 bits, in [0,
+    /// free]): what a square on the ground adds to its excess.
+    ground_cut: i64,
+    /// The joint ranges' room for a swinging foot less free (Q32.32
+    /// bits, in [-free, 2^36]): the most a raised foot's lift may add.
+    swing_cap: i64,
     /// 1 / (2 (t + s)) in Q16.16 bits: at most 25 (2^21 bits) for legs of
     /// at least 1 cm each.
     scale: i32,
@@ -125,11 +150,21 @@ pub struct Reach {
 impl Reach {
     /// `wide` rounded for the planner; `None` past its range.
     pub(crate) const fn of(wide: &Wide) -> Option<Reach> {
-        let free = (wide.free.0 + (1 << 27)) >> 28;
+        let free = q32(wide.free);
+        let ground = q32(wide.ground);
+        // Rooms past free plus 2^36 (16 m^2 of lift) change nothing.
+        let swing = q32(wide.swing);
+        let swing_cap = if swing - free > 1 << 36 {
+            1 << 36
+        } else {
+            swing - free
+        };
         Some(Reach {
             forward: q!(wide.forward.to_q16()),
             half_width: q!(wide.half_width.to_q16()),
             free: free as i64,
+            ground_cut: (free - ground) as i64,
+            swing_cap: swing_cap as i64,
             scale: q!(wide.scale.to_q16()).to_bits(),
             inv_omega: q!(wide.inv_omega.to_q16()),
             sway: q!(q!(crate::wide::PI.mul(wide.offset)).to_q16()).to_bits(),
@@ -231,7 +266,7 @@ impl Reach {
             // below 2 m each).
             let sq = square(ax).saturating_add(square(ay)).min(1 << 47) as i64;
             let lift = mac(0, z.to_bits(), sub(self.two_drop, z).to_bits());
-            most = most.max(sq - lift);
+            most = most.max(sq - lift.min(self.swing_cap));
         }
         if most == i64::MIN {
             return I16F16::MAX;
@@ -264,7 +299,7 @@ impl Reach {
         if sq >= 1 << 47 {
             return I16F16::MIN;
         }
-        self.of_excess(sq as i64)
+        self.of_excess(sq as i64 + self.ground_cut)
     }
 
     /// The margin for `excess`, a squared hip-to-sole distance less any
@@ -284,6 +319,11 @@ impl Reach {
         let low = mac(0, lo, self.scale) >> 16;
         narrow::<16>(mac(low + (1 << 15), hi, self.scale))
     }
+}
+
+/// Q32.32 bits of a Q67.60 value, rounded.
+const fn q32(x: W) -> i128 {
+    (x.0 + (1 << 27)) >> 28
 }
 
 /// The floored square root of the Q32.32 bits `gap`, in Q16.16 bits (a

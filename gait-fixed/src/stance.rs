@@ -51,12 +51,12 @@ const fn units(rad: I16F16) -> i32 {
 }
 
 /// A signed angle in radians.
-const fn radians(a: Angle) -> W {
+pub(crate) const fn radians(a: Angle) -> W {
     W((a.0 as i32 as i128 * PI.0) >> 31)
 }
 
 /// atan2 of two Q67.60 values, shifted together below 2^61.
-const fn atan2(y: W, x: W) -> Angle {
+pub(crate) const fn atan2(y: W, x: W) -> Angle {
     let larger = if y.0.abs() > x.0.abs() {
         y.0.abs()
     } else {

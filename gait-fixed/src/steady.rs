@@ -170,7 +170,7 @@ const fn turned(stance: W, a: W, b: W) -> Option<W> {
 const fn reach(r: &crate::reach::Wide, com: P, yaw: W, side: i128, sole: P) -> Option<W> {
     let hip = q!(com.add(q!(hip_offset(r, yaw, side))));
     let d = q!(hip.sub(sole));
-    q!(r.free.sub(q!(d.dot(d)))).mul(r.scale)
+    q!(r.ground.sub(q!(d.dot(d)))).mul(r.scale)
 }
 
 /// The leg's hip offset on `side` (1 left, -1 right) turned by `yaw`.
@@ -227,7 +227,7 @@ const fn stance_reach(
     let (u0, u1) = (q!(x[0].sub(sole)), q!(x[1].sub(sole)));
     let ax = q!(axis(r, [u0.x, u1.x], [v[0].x, v[1].x], h.x, sway));
     let ay = q!(axis(r, [u0.y, u1.y], [v[0].y, v[1].y], h.y, sway));
-    q!(r.free.sub(q!(ax.add(ay)))).mul(r.scale)
+    q!(r.ground.sub(q!(ax.add(ay)))).mul(r.scale)
 }
 
 /// What the rules read beyond the configuration and the pendulum.
@@ -301,7 +301,9 @@ const fn swing_reach(rules: &Rules, s: &Swing) -> Option<W> {
         let d = q!(q!(com.add(h)).sub(foot));
         let (ax, ay) = (q!(d.x.abs().add(sway)), q!(d.y.abs().add(sway)));
         let lift = q!(z.mul(q!(two_drop.sub(z))));
-        let slack = q!(q!(q!(r.free.add(lift)).sub(q!(ax.mul(ax)))).sub(q!(ay.mul(ay))));
+        let room = q!(r.free.add(lift));
+        let room = if r.swing.lt(room) { r.swing } else { room };
+        let slack = q!(q!(room.sub(q!(ax.mul(ax)))).sub(q!(ay.mul(ay))));
         if slack.lt(least) {
             least = slack;
         }

@@ -267,11 +267,17 @@ fn saturation_at_the_edge_of_the_range_is_refused_or_reported() {
     // Feet that long hit each other turning: walk straight only.
     c.max_turn = I16F16::ZERO;
     // Legs that reach them: 0.5 m thigh and shank, bent deep to stand
-    // (knee 2.69 rad, hip and ankle pitch -1.34 rad).
+    // (knee 2.69 rad, hip and ankle pitch -1.34 rad), their joints free
+    // to swing the leg 0.5 m either way (the joint ranges' room is a
+    // disc, its radius bounded by the rolls' ranges too).
     c.body.thigh = I16F16::from_num(0.5);
     c.body.shank = I16F16::from_num(0.5);
+    c.body.joint_range[2] = [I16F16::from_num(-3), I16F16::from_num(3)];
     c.body.joint_range[3][1] = I16F16::from_num(3);
-    c.body.joint_range[4][0] = I16F16::from_num(-1.8);
+    c.body.joint_range[4] = [I16F16::from_num(-3), I16F16::from_num(3)];
+    for roll in [1, 5] {
+        c.body.joint_range[roll] = [I16F16::from_num(-1.4), I16F16::from_num(1.4)];
+    }
     let g = c.validate().unwrap();
     let edge = x::Vec2::new(I16F16::MAX - I16F16::from_num(0.2), I16F16::ZERO);
     let refused = x::Walker::standing_at(&g, edge, x::Angle(0)).unwrap_err();

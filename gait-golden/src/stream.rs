@@ -113,6 +113,9 @@ const fn fast() -> Config {
     c.body.thigh = I16F16::lit("0.0444");
     c.body.shank = I16F16::lit("0.0444");
     c.body.ankle_height = I16F16::lit("0.0133");
+    // And its step height: a 3 cm lift folds the 9 cm legs past the
+    // ankle's range.
+    c.step_height = I16F16::lit("0.0133");
     c.omega_factor = I16F16::lit("1");
     c.cycle_time = I16F16::lit("0.6");
     c.max_forward = I16F16::lit("0.14");

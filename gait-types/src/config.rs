@@ -298,6 +298,10 @@ pub enum Reason {
     /// At stepping in place's swing peak a joint angle is outside its
     /// range.
     SwingOutOfJointRange,
+    /// Leaves the ankle no room around the point below its hip, on the
+    /// ground or at the swing's height, with every joint in range
+    /// (`joint_room` in either engine): the range end that binds.
+    NoJointRoom,
     /// With the other values, gives a derived constant past the fixed
     /// engine's range. The field ranges are chosen so that no accepted
     /// configuration does; the reference engine never gives it.
@@ -331,6 +335,9 @@ impl Reason {
             Reason::JointRangeEmpty => "is above the joint's highest angle",
             Reason::StanceBeyondReach => "does not let the leg reach the nominal stance",
             Reason::StanceOutOfJointRange => "leaves out the joint's angle at the nominal stance",
+            Reason::NoJointRoom => {
+                "leaves the ankle no room below the hip with every joint in range"
+            }
             Reason::Unrepresentable => "gives a constant beyond the fixed engine's range",
         }
     }

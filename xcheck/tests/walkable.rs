@@ -9,11 +9,10 @@
 //! of each property.
 //!
 //! Every tick's pose is one the legs can take, by each engine's inverse
-//! kinematics of its own samples: on Drake every foot within reach and
-//! every joint within range; on the chips' stream configurations and on
-//! configurations from all that validation accepts, every foot on the
-//! ground within reach (what the planner's reach rules promise; a swing
-//! foot and the joint ranges beyond stepping in place are not yet rules).
+//! kinematics of its own samples: every foot, on the ground and swinging,
+//! within reach and every joint within range, on Drake, on the chips'
+//! stream configurations and on configurations from all that validation
+//! accepts (what the planner's reach and joint-range rules promise).
 //!
 //! The step events of every tick follow the feet (`events_off_the_feet`),
 //! in both engines (the cross-check compares their supports, from which
@@ -81,40 +80,25 @@ fn walked(
     (r, x, poses)
 }
 
-/// How much of each tick's pose the legs are held to.
-#[derive(Clone, Copy, PartialEq)]
-enum Legs {
-    /// Every foot within its leg's reach and every joint within range.
-    Exact,
-    /// Every foot within its leg's reach, on the ground and swinging (the
-    /// planner's reach rules, over the stances and the swings' ticks).
-    Reach,
-}
-
-/// The first tick at which a leg cannot do what `held` asks of it, on
-/// either engine (each engine's own inverse kinematics of its own
-/// samples), described.
+/// The first tick at which a leg cannot take its pose, its foot beyond
+/// reach or a joint out of range, on either engine (each engine's own
+/// inverse kinematics of its own samples), described.
 fn beyond_the_legs(
     pair: &Pair,
     r: &[gait_f64::Sample],
     fixed: &[gait_fixed::BodyPose],
-    held: Legs,
 ) -> Option<String> {
     for (k, s) in r.iter().enumerate() {
         let p = pair.reference.pose(s);
         let x = &fixed[k];
         let legs = [
-            ("f64 left", p.left.is_exact(), p.left.beyond_reach),
-            ("f64 right", p.right.is_exact(), p.right.beyond_reach),
-            ("fixed left", x.left.is_exact(), x.left.beyond_reach),
-            ("fixed right", x.right.is_exact(), x.right.beyond_reach),
+            ("f64 left", p.left.is_exact()),
+            ("f64 right", p.right.is_exact()),
+            ("fixed left", x.left.is_exact()),
+            ("fixed right", x.right.is_exact()),
         ];
-        for (leg, exact, beyond) in legs {
-            let fails = match held {
-                Legs::Exact => !exact,
-                Legs::Reach => beyond,
-            };
-            if fails {
+        for (leg, exact) in legs {
+            if !exact {
                 return Some(format!("tick {}: the {leg} leg: {p:?} / {x:?}", s.tick));
             }
         }
@@ -174,11 +158,11 @@ fn events_off_the_feet(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option
     None
 }
 
-fn check(case: &Case, held: Legs) -> Result<(), TestCaseError> {
+fn check(case: &Case) -> Result<(), TestCaseError> {
     let pair = Pair::of(case).unwrap();
     let c = *pair.reference.config();
     let (r, x, poses) = walked(&pair, case);
-    if let Some(b) = beyond_the_legs(&pair, &r, &poses, held) {
+    if let Some(b) = beyond_the_legs(&pair, &r, &poses) {
         prop_assert!(false, "{b} in {}", case.describe());
     }
     if let Some(b) = broken(&r, &c) {
@@ -200,7 +184,7 @@ proptest! {
 
     #[test]
     fn drake_walks_are_walkable(seed in any::<u32>(), far in 1u32..=10) {
-        check(&cases::stream_case(None, seed, far), Legs::Exact)?;
+        check(&cases::stream_case(None, seed, far))?;
     }
 
     /// The chips' stream configurations, the ends of the envelope with
@@ -213,12 +197,12 @@ proptest! {
     ) {
         let config = gait_golden::stream::CONFIGS[which].1;
         let steps = gait_golden::stream::Stream::new(&config, seed, far).take(24).collect();
-        check(&Case { config, steps, decimal: None }, Legs::Reach)?;
+        check(&Case { config, steps, decimal: None })?;
     }
 
     #[test]
     fn validated_walks_are_walkable(seed in any::<u64>(), far in 1u32..=10) {
-        check(&cases::stream_case(Some(seed), seed as u32, far), Legs::Reach)?;
+        check(&cases::stream_case(Some(seed), seed as u32, far))?;
     }
 }
 
