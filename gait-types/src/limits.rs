@@ -55,9 +55,11 @@ impl Limits {
     /// No plan the planner tried is walkable: it walks the one that comes
     /// closest.
     pub const UNWALKABLE: Limits = Limits(1 << 10);
-    /// A leg cannot reach its stance foot, or the foot it lifts, by more
-    /// than [`WALKABLE_SLACK`] (the knee would straighten past the low end
-    /// of its range, less [`LEG_REACH_RESERVE`]): only in an
+    /// A leg cannot reach its stance foot, the foot it lifts or its
+    /// swinging foot, by more than [`WALKABLE_SLACK`] (the knee would
+    /// straighten past the low end of its range, less
+    /// [`LEG_REACH_RESERVE`], or the foot is outside the disc below the
+    /// hip within which every joint is in range): only in an
     /// [`Limits::UNWALKABLE`] plan.
     pub const REACH: Limits = Limits(1 << 11);
 

@@ -308,6 +308,40 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(config())]
+
+    /// Starting from standing and stopping after stepping in place, at any
+    /// tick of the first cycles, plans no step the planner could not make
+    /// walkable, in either engine, on all that validation accepts.
+    /// Validation proves stepping in place walkable, not the start's swing
+    /// nor a stop's from it: this holds them (3,000 configurations, none
+    /// unwalkable, when the joint ranges became rules).
+    #[test]
+    fn starting_and_stopping_in_place_is_walkable(seed in any::<u64>(), at in 0u32..4) {
+        let config = cases::config_validated(&mut cases::Rng::new(seed));
+        let fixed = config.validate().unwrap();
+        let reference = convert::config(&fixed).validate().unwrap();
+        let n = 2 * u32::from(reference.ticks_per_step());
+        let mut wr = gait_f64::Walker::new(&reference);
+        let mut wx = gait_fixed::Walker::new(&fixed);
+        wr.start().unwrap();
+        wx.start().unwrap();
+        let stop = n + at * n / 2 + seed as u32 % n;
+        for k in 0..stop + 4 * n {
+            if k == stop {
+                let _ = (wr.stop(), wx.stop());
+            }
+            if let Some(p) = wr.tick().plan {
+                prop_assert!(!p.limits.contains(gait_f64::Limits::UNWALKABLE), "f64 tick {}", k);
+            }
+            if let Some(p) = wx.tick().plan {
+                prop_assert!(!p.limits.contains(gait_fixed::Limits::UNWALKABLE), "fixed tick {}", k);
+            }
+        }
+    }
+}
+
 /// Drake's and the chips' stream configurations reach their limits
 /// exactly.
 #[test]
