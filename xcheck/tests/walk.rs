@@ -304,6 +304,27 @@ fn walk_writes_its_files_with_their_headers() {
             assert!(a.abs() <= std::f64::consts::PI, "{j}");
         }
     }
+    // The summary's fastest joint, from joints.csv's rows: the largest
+    // change of an angle between two rows over the tick.
+    let rows: Vec<Vec<f64>> = joints
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    let mut fastest = (0.0f64, 0usize, 0.0f64);
+    for pair in rows.windows(2) {
+        for j in 1..13 {
+            let v = (pair[1][j] - pair[0][j]).abs() / (pair[1][0] - pair[0][0]);
+            if v > fastest.0 {
+                fastest = (v, j, pair[1][0]);
+            }
+        }
+    }
+    let (speed, joint, at) = summary.fastest_joint.unwrap();
+    let header: Vec<&str> = joints.lines().next().unwrap().split(',').collect();
+    // joints.csv's angles have 9 decimals: 1e-9 rad a tick is 4e-8 rad/s.
+    assert!((speed - fastest.0).abs() < 1e-6, "{speed} vs {fastest:?}");
+    assert_eq!((joint, at), (header[fastest.1], fastest.2));
     for n in ["walk.svg", "timeline.svg", "joints.svg"] {
         let svg = read(n);
         assert!(svg.starts_with("<svg") && svg.contains("polyline"), "{n}");

@@ -44,6 +44,11 @@ pub struct Summary {
     pub clamped_poses: (usize, Option<f64>),
     /// The largest knee angle (rad) and when (s).
     pub deepest_knee: (f64, f64),
+    /// The fastest joint: the largest change of a joint's angle from one
+    /// tick to the next over the tick (rad/s), the joint (its
+    /// `joints.csv` column) and the later tick's time (s); none for a
+    /// single tick.
+    pub fastest_joint: Option<(f64, &'static str, f64)>,
 }
 
 impl Summary {
@@ -122,6 +127,17 @@ impl Summary {
                 _ => Some(s),
             })
             .map(|(t, d)| (t, d, stops.len()));
+        let mut fastest_joint: Option<(f64, &'static str, f64)> = None;
+        for (k, pair) in rec.poses.windows(2).enumerate() {
+            let (before, after) = (pair[0].angles(), pair[1].angles());
+            let t = rec.time(rec.samples[k + 1].tick);
+            for (j, name) in gait_types::JOINT_COLUMNS.iter().enumerate() {
+                let speed = (after[j] - before[j]).abs() / rec.tick;
+                if fastest_joint.is_none_or(|(v, _, _)| speed > v) {
+                    fastest_joint = Some((speed, name, t));
+                }
+            }
+        }
         let mut clamped_poses = (0, None);
         let mut deepest_knee = (f64::MIN, 0.0);
         for (s, pose) in rec.samples.iter().zip(&rec.poses) {
@@ -151,6 +167,7 @@ impl Summary {
             longest_stop,
             clamped_poses,
             deepest_knee,
+            fastest_joint,
         }
     }
 }
@@ -224,6 +241,12 @@ impl fmt::Display for Summary {
             f,
             "\njoints        {clamped}; deepest knee {knee:.3} rad at {at:.3} s"
         )?;
+        if let Some((speed, joint, at)) = self.fastest_joint {
+            write!(
+                f,
+                "\njoint speed   {speed:.2} rad/s at most ({joint} at {at:.3} s, tick to tick)"
+            )?;
+        }
         if let Some((t, d, n)) = self.longest_stop {
             write!(
                 f,
