@@ -140,7 +140,13 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
     if cos_knee < -1.0 || libm::acos(cos_knee.max(-1.0)) > range(Joint::Knee)[1] {
         return Err(no_room(fields(Joint::Knee).1));
     }
-    let far = reach.clamp(low, t + s);
+    let far = if reach < low {
+        low
+    } else if t + s < reach {
+        t + s
+    } else {
+        reach
+    };
     let (lean_lo, lean_hi) = angle_range(t, s, low, far);
     let (mu_lo, mu_hi) = angle_range(s, t, low, far);
     let (sp, cp) = (libm::sin(b.torso_pitch), libm::cos(b.torso_pitch));
