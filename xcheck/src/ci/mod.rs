@@ -12,6 +12,7 @@ pub mod avr;
 pub mod bound;
 pub mod fuzz;
 pub mod targets;
+pub mod templates;
 
 use std::fmt;
 use std::path::PathBuf;
@@ -117,7 +118,11 @@ fn ensure_tools() -> Result<(), Error> {
         .output()
         .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
         .unwrap_or_default();
-    for target in ["thumbv6m-none-eabi", "thumbv7m-none-eabi"] {
+    let mut targets = vec!["thumbv6m-none-eabi", "thumbv7m-none-eabi"];
+    targets.extend(crate::ci::templates::TARGETS);
+    targets.sort_unstable();
+    targets.dedup();
+    for target in targets {
         if !installed.lines().any(|l| l.trim() == target) {
             println!("ci: installing rustup target {target}");
             if !succeeds("rustup", &["target", "add", target]) {
@@ -186,6 +191,10 @@ fn fuzz() -> Result<(), Error> {
     crate::ci::fuzz::command(crate::ci::fuzz::seconds_from_env())
 }
 
+fn templates() -> Result<(), Error> {
+    crate::ci::templates::command()
+}
+
 fn report() -> Result<(), Error> {
     crate::crosscheck::report::command(std::path::Path::new("target/xcheck"), true, false)
         .map_err(|e| Error::Check(e.to_string()))
@@ -220,6 +229,10 @@ pub fn run() -> Result<(), Error> {
         Step {
             name: "fuzz",
             work: Work::Call(fuzz),
+        },
+        Step {
+            name: "templates",
+            work: Work::Call(templates),
         },
         Step {
             name: "report",
