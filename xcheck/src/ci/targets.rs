@@ -95,6 +95,9 @@ pub struct Outcome {
     pub walker_bytes: u64,
     /// size_of the validated gait (its tables) on the chip.
     pub gait_bytes: u64,
+    /// The golden firmware's stack high-water mark over its whole run
+    /// (the free RAM painted at its start, `C stack`).
+    pub stack_bytes: u64,
     /// The random stream on each of `gait_golden::stream::CONFIGS`
     /// (instructions).
     pub streams: Vec<crate::ci::avr::StreamRun>,
@@ -301,7 +304,7 @@ pub fn board(
     let mut got = String::new();
     let (mut plans, mut ticks, mut planning) = (Vec::new(), Vec::new(), Vec::new());
     let mut poses = Vec::new();
-    let (mut calibration, mut on_chip) = ((0u64, 1u64), (0, 0));
+    let (mut calibration, mut on_chip, mut stack) = ((0u64, 1u64), (0, 0), 0);
     for l in text.lines() {
         let f: Vec<&str> = l.split(' ').collect();
         let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
@@ -315,6 +318,7 @@ pub fn board(
             (true, Some(counts::TICK)) => ticks.push(num(2)),
             (true, Some(counts::PLANNING_TICK)) => planning.push(num(2)),
             (true, Some(counts::POSE)) => poses.push(num(2)),
+            (true, Some(counts::STACK)) => stack = num(2),
             (true, _) => {}
             _ => {
                 got.push_str(l);
@@ -346,6 +350,7 @@ pub fn board(
         ram_bytes: (d + bss) - (bd + bb),
         walker_bytes: on_chip.0,
         gait_bytes: on_chip.1,
+        stack_bytes: stack,
         streams,
         plan_bound,
     })
@@ -360,7 +365,7 @@ pub fn cortex_m_all(
     for b in &BOARDS {
         let o = board(b, counts, max_products)?;
         println!(
-            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} pose {:?} instructions, engine flash {} B, RAM {} B, walker {} B",
+            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} pose {:?} instructions, engine flash {} B, RAM {} B, walker {} B, golden stack {} B",
             o.key,
             o.bit_exact,
             o.vectors,
@@ -371,7 +376,8 @@ pub fn cortex_m_all(
             o.pose_instructions,
             o.flash_bytes,
             o.ram_bytes,
-            o.walker_bytes
+            o.walker_bytes,
+            o.stack_bytes
         );
         all.push(o);
     }

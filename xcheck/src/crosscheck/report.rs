@@ -331,7 +331,7 @@ fn spread(s: &crate::ci::targets::Spread) -> Value {
 /// `targets.*` of report.json and its table.
 fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
     let mut m = Map::new();
-    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the body's pose, the twelve servo positions out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\nA plan is `plan_cycle` alone; a tick is a `Walker::tick` that does not plan; a planning tick is a whole `Walker::tick` that plans (planning input, plan, sample, step on: the longest call a robot's control loop makes); a pose is `Gait::pose` of a tick's sample (both legs' inverse kinematics and the servo positions), which a firmware calls after each tick.\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | planning tick instructions min / median / max | pose instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the body's pose, the twelve servo positions out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\nA plan is `plan_cycle` alone; a tick is a `Walker::tick` that does not plan; a planning tick is a whole `Walker::tick` that plans (planning input, plan, sample, step on: the longest call a robot's control loop makes); a pose is `Gait::pose` of a tick's sample (both legs' inverse kinematics and the servo positions), which a firmware calls after each tick.\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | planning tick instructions min / median / max | pose instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B | golden stack B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for o in all {
         m.insert(
             o.key.into(),
@@ -346,6 +346,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
                 "ram_bytes": o.ram_bytes,
                 "walker_bytes": o.walker_bytes,
                 "gait_bytes": o.gait_bytes,
+                "stack_bytes": o.stack_bytes,
                 "float_symbols": o.float_symbols,
                 "stream": stream_json(&o.streams),
                 "plan_bound": plan_bound_json(&o.plan_bound),
@@ -358,7 +359,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
         );
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} | {} | {} | {} | {} |",
             o.key,
             o.bit_exact,
             o.vectors,
@@ -377,7 +378,8 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
             o.flash_bytes,
             o.ram_bytes,
             o.walker_bytes,
-            o.gait_bytes
+            o.gait_bytes,
+            o.stack_bytes
         );
     }
     for o in all {

@@ -79,6 +79,57 @@ pub fn entry(run: fn(&mut Host) -> fmt::Result) -> ! {
     exit(ok)
 }
 
+/// What a painted stack word holds until the stack reaches it.
+const PAINT: u32 = 0x5AFE_C0DE;
+
+/// The free RAM, word-aligned: from the statics' end (cortex-m-rt's
+/// `__sheap`) to 256 bytes below the stack pointer, and the stack's top
+/// (`_stack_start`).
+fn free_ram() -> (usize, usize, usize) {
+    extern "C" {
+        static __sheap: u32;
+        static _stack_start: u32;
+    }
+    // SAFETY: only the symbols' addresses are taken; cortex-m-rt's link.x
+    // defines both.
+    let (statics_end, top) = unsafe {
+        (
+            core::ptr::addr_of!(__sheap) as usize,
+            core::ptr::addr_of!(_stack_start) as usize,
+        )
+    };
+    let below_sp = (cortex_m::register::msp::read() as usize).saturating_sub(256);
+    ((statics_end + 3) & !3, below_sp & !3, top)
+}
+
+/// Paints the free RAM below the stack for [`stack_bytes`]. Called first
+/// in a firmware's run, with nothing on the stack below this call's
+/// frame.
+pub fn paint_stack() {
+    let (low, high, _) = free_ram();
+    let mut p = low;
+    while p < high {
+        // SAFETY: [low, high) holds no static (it is above `__sheap`) and
+        // no live frame (it is 256 B below this call's stack pointer, and
+        // this call calls nothing while it writes); no interrupt is
+        // enabled.
+        unsafe { core::ptr::write_volatile(p as *mut u32, PAINT) };
+        p += 4;
+    }
+}
+
+/// The stack's high-water mark since [`paint_stack`] (bytes below its
+/// top): the lowest word that no longer holds the paint.
+pub fn stack_bytes() -> u32 {
+    let (low, _, top) = free_ram();
+    let mut p = low;
+    // SAFETY: reads of RAM between the statics and the stack's top.
+    while p < top && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
+        p += 4;
+    }
+    (top - p) as u32
+}
+
 /// SysTick, free-running down-counter over its full 24 bits.
 pub fn systick() -> cortex_m::peripheral::SYST {
     let mut p = cortex_m::Peripherals::take().unwrap_or_else(|| exit(false));

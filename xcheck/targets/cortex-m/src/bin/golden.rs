@@ -14,6 +14,7 @@ fn main() -> ! {
 }
 
 fn run(host: &mut Host) -> fmt::Result {
+    gait_target_cortex_m::paint_stack();
     // Validated at compile time: no validation code or stack on the chip.
     let gait = &gait_golden::GAIT;
     for s in &gait_golden::SCENARIOS {
@@ -27,7 +28,8 @@ fn run(host: &mut Host) -> fmt::Result {
 /// Counts SysTick ticks per plan and per tick over every golden scenario
 /// and writes them as `C plan N` / `C tick N` lines, after a calibration
 /// line `C calibrate TICKS INSTRUCTIONS` from the loop above (QEMU runs
-/// with -icount, so SysTick counts instructions at a fixed ratio).
+/// with -icount, so SysTick counts instructions at a fixed ratio), then
+/// the stack's high-water mark of the whole run, `C stack BYTES`.
 fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     gait_target_cortex_m::calibrate(host)?;
     let walker = core::mem::size_of::<gait_fixed::Walker>() as u32;
@@ -36,5 +38,6 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     for s in &gait_golden::SCENARIOS {
         gait_target_cortex_m::timed(gait, s.segments.iter().copied(), u32::MAX, host)?;
     }
+    line(host, counts::STACK, &[gait_target_cortex_m::stack_bytes()])?;
     line(host, counts::END, &[])
 }
