@@ -50,8 +50,9 @@ pub mod counts {
     pub const PLANNING_TICK: &str = "planning-tick";
     /// `C pose N`: one `Gait::pose`, both legs and the servos.
     pub const POSE: &str = "pose";
-    /// `C stack BYTES`: the golden firmware's stack high-water mark, the
-    /// free RAM painted at its start (Cortex-M).
+    /// `C stack BYTES ROOM`: the golden firmware's stack high-water mark,
+    /// the free RAM painted at its start, and the room between the
+    /// statics and the stack's top (Cortex-M).
     pub const STACK: &str = "stack";
     /// `C end`: the last count.
     pub const END: &str = "end";

@@ -98,6 +98,9 @@ pub struct Outcome {
     /// The golden firmware's stack high-water mark over its whole run
     /// (the free RAM painted at its start, `C stack`).
     pub stack_bytes: u64,
+    /// The room between the statics and the stack's top: a mark as
+    /// large means the stack reached the statics.
+    pub stack_room: u64,
     /// The random stream on each of `gait_golden::stream::CONFIGS`
     /// (instructions).
     pub streams: Vec<crate::ci::avr::StreamRun>,
@@ -304,7 +307,7 @@ pub fn board(
     let mut got = String::new();
     let (mut plans, mut ticks, mut planning) = (Vec::new(), Vec::new(), Vec::new());
     let mut poses = Vec::new();
-    let (mut calibration, mut on_chip, mut stack) = ((0u64, 1u64), (0, 0), 0);
+    let (mut calibration, mut on_chip, mut stack) = ((0u64, 1u64), (0, 0), (0, 0));
     for l in text.lines() {
         let f: Vec<&str> = l.split(' ').collect();
         let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
@@ -318,7 +321,7 @@ pub fn board(
             (true, Some(counts::TICK)) => ticks.push(num(2)),
             (true, Some(counts::PLANNING_TICK)) => planning.push(num(2)),
             (true, Some(counts::POSE)) => poses.push(num(2)),
-            (true, Some(counts::STACK)) => stack = num(2),
+            (true, Some(counts::STACK)) => stack = (num(2), num(3)),
             (true, _) => {}
             _ => {
                 got.push_str(l);
@@ -350,7 +353,8 @@ pub fn board(
         ram_bytes: (d + bss) - (bd + bb),
         walker_bytes: on_chip.0,
         gait_bytes: on_chip.1,
-        stack_bytes: stack,
+        stack_bytes: stack.0,
+        stack_room: stack.1,
         streams,
         plan_bound,
     })
@@ -380,6 +384,12 @@ pub fn cortex_m_all(
             o.stack_bytes
         );
         all.push(o);
+    }
+    if let Some(o) = all.iter().find(|o| o.stack_bytes >= o.stack_room) {
+        return Err(Error::Check(format!(
+            "{}: the golden firmware's stack reached its statics ({} B of {} B)",
+            o.key, o.stack_bytes, o.stack_room
+        )));
     }
     if all
         .iter()

@@ -119,15 +119,17 @@ pub fn paint_stack() {
 }
 
 /// The stack's high-water mark since [`paint_stack`] (bytes below its
-/// top): the lowest word that no longer holds the paint.
-pub fn stack_bytes() -> u32 {
+/// top: the lowest word that no longer holds the paint), and the room
+/// the stack has above the statics. A mark as large as the room means
+/// the stack reached the statics.
+pub fn stack_bytes() -> (u32, u32) {
     let (low, _, top) = free_ram();
     let mut p = low;
     // SAFETY: reads of RAM between the statics and the stack's top.
     while p < top && unsafe { core::ptr::read_volatile(p as *const u32) } == PAINT {
         p += 4;
     }
-    (top - p) as u32
+    ((top - p) as u32, (top - low) as u32)
 }
 
 /// SysTick, free-running down-counter over its full 24 bits.

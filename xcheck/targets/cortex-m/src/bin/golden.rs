@@ -29,7 +29,8 @@ fn run(host: &mut Host) -> fmt::Result {
 /// and writes them as `C plan N` / `C tick N` lines, after a calibration
 /// line `C calibrate TICKS INSTRUCTIONS` from the loop above (QEMU runs
 /// with -icount, so SysTick counts instructions at a fixed ratio), then
-/// the stack's high-water mark of the whole run, `C stack BYTES`.
+/// the stack's high-water mark of the whole run and its room above the
+/// statics, `C stack BYTES ROOM`.
 fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     gait_target_cortex_m::calibrate(host)?;
     let walker = core::mem::size_of::<gait_fixed::Walker>() as u32;
@@ -38,6 +39,7 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     for s in &gait_golden::SCENARIOS {
         gait_target_cortex_m::timed(gait, s.segments.iter().copied(), u32::MAX, host)?;
     }
-    line(host, counts::STACK, &[gait_target_cortex_m::stack_bytes()])?;
+    let (stack, room) = gait_target_cortex_m::stack_bytes();
+    line(host, counts::STACK, &[stack, room])?;
     line(host, counts::END, &[])
 }
