@@ -25,10 +25,10 @@
 //!   atan2(sin p cos D, cos p cos a + sin p sin D sin a) (upright, phi =
 //!   0, the hip roll is -a and the hip yaw D).
 //!
-//! |D| is at most a cycle's largest turn, max_turn T (each foot's yaw is
+//! |D| is at most a cycle's largest turn, max_turn T: each foot's yaw is
 //! a stance yaw of the cycle, or a blend of two, and the COM's yaw runs
-//! across the cycle; measured over random walks at most 0.77 of it, the
-//! stance yaws a quarter of a cycle's turn from its middle). So each
+//! across the cycle (`xcheck/tests/walkable.rs` holds every tick of its
+//! walks to it, `feet_turned_past_a_cycle`). So each
 //! range end bounds theta, and the least of those bounds, theta*, gives
 //! the room rho^2 = (h tan theta*)^2: a foot whose horizontal distance
 //! from its hip is within rho at a height in the band has every joint in

@@ -16,7 +16,9 @@
 //!
 //! The step events of every tick follow the feet (`events_off_the_feet`),
 //! in both engines (the cross-check compares their supports, from which
-//! the events follow).
+//! the events follow), and no foot's yaw is farther from the COM's than a
+//! cycle's largest turn (`feet_turned_past_a_cycle`, what the joint
+//! ranges' room assumes).
 //!
 //! Walkable: the point-mass ZMP at least `zmp_margin` inside the stance
 //! foot (in double support, the hull of both feet), and the two footprints
@@ -175,8 +177,26 @@ fn check(case: &Case) -> Result<(), TestCaseError> {
         if let Some(b) = events_off_the_feet(run, &c) {
             prop_assert!(false, "{engine}: {b} in {}", case.describe());
         }
+        if let Some(b) = feet_turned_past_a_cycle(run, &c) {
+            prop_assert!(false, "{engine}: {b} in {}", case.describe());
+        }
     }
     Ok(())
+}
+
+/// The first tick at which a foot's yaw is farther from the COM's than a
+/// cycle's largest turn, max_turn T: the joint ranges' room
+/// (`joint_room` in either engine) holds the hip's joints to that
+/// difference, and the plans do not check it.
+fn feet_turned_past_a_cycle(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option<String> {
+    // Two Q16.16 angle roundings of slack.
+    let most = c.max_turn * c.cycle_time + 1e-4;
+    run.iter().find_map(|s| {
+        [s.left, s.right].iter().find_map(|f| {
+            let d = gait_f64::yaw::difference(s.yaw, f.yaw).abs();
+            (d > most).then(|| format!("tick {}: a foot {d} rad from the COM's yaw", s.tick))
+        })
+    })
 }
 
 proptest! {
