@@ -880,6 +880,9 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
     let baseline = build(CHIP, "baseline")?;
     let embed = build(CHIP, "embed")?;
     let (text, cycles) = simulate(&fixed, CHIP)?;
+    // The building blocks run in a firmware of their own (their crates'
+    // tables stay out of the golden firmware's RAM).
+    let (_, block_cycles) = simulate(&build(CHIP, "blocks")?, CHIP)?;
     let (got, (walker_bytes, gait_bytes)) = split(&text, &FIXED_LINES);
     let (products, _) = split(&text, &[PRODUCT]);
     let (bt, bd, bb) = crate::ci::targets::sizes("avr-size", &baseline)?;
@@ -919,7 +922,7 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
     Ok(Outcome {
         bit_exact: got == want && products == product_lines(),
         mul_cycles: cycles.products.unwrap_or(0) as f64 / PRODUCTS as f64,
-        blocks: Blocks::of(&cycles.blocks),
+        blocks: Blocks::of(&block_cycles.blocks),
         vectors,
         worst_plan: worst(&cycles.plans, &labels.plans),
         worst_tick: worst(&cycles.ticks, &labels.ticks),

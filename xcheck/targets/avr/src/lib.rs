@@ -6,8 +6,12 @@
 //!   compares bit for bit with the committed vectors, then the scenarios
 //!   again with each plan and each tick between two markers (the runner
 //!   logs each marker write with simavr's cycle counter, so the spans are
-//!   exact cycle counts), each tick's `Gait::pose` between markers, the
-//!   product check and the building blocks;
+//!   exact cycle counts), each tick's `Gait::pose` between markers and
+//!   the product check;
+//! - `blocks`: the building blocks a straightforward engine would use
+//!   (the `fixed` crate's multiplies, `cordic::sin_cos`) timed beside the
+//!   engine's sine and cosine; apart, so that their tables stay out of
+//!   the golden firmware's RAM;
 //! - `peer`, on the ATmega1280 (128 KB): the same without the pose lines
 //!   and timing, beside `f64` (feature `f64`): the same with the
 //!   reference engine gait-f64 (soft-float, libm), the peer to beat;
