@@ -14,6 +14,9 @@ pub extern "C" fn main() -> ! {
 }
 
 fn run(_: &mut Uart) -> fmt::Result {
+    // The markers' own cost, which the host takes off every span.
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
     let v = core::hint::black_box(gait_golden::products::timed_operands());
     before_and_after(&v);
     Ok(())
