@@ -149,8 +149,8 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
     };
     let (lean_lo, lean_hi) = angle_range(t, s, low, far);
     let (mu_lo, mu_hi) = angle_range(s, t, low, far);
-    let (sp, cp) = (libm::sin(b.torso_pitch), libm::cos(b.torso_pitch));
-    let sp = libm::fabs(sp);
+    let (sp_signed, cp) = (libm::sin(b.torso_pitch), libm::cos(b.torso_pitch));
+    let sp = libm::fabs(sp_signed);
     let turn = c.max_turn * c.cycle_time;
     let (sd, cd) = (libm::sin(turn), libm::cos(turn));
     let mut bounds: [(f64, Field); 7] = [(OPEN, Field::KneeMax); 7];
@@ -191,7 +191,6 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
     // The hip pitch: b - phi, phi's range over |a| up to the ankle
     // roll's bound.
     let a = bounds[0].0.clamp(0.0, OPEN);
-    let sp_signed = libm::sin(b.torso_pitch);
     let across = sp * sd * libm::sin(a);
     let (den_lo, den_hi) = (cp * libm::cos(a) - across, cp + across);
     let (num_lo, num_hi) = if sp_signed >= 0.0 {
