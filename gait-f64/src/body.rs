@@ -336,6 +336,8 @@ mod tests {
     fn a_symmetric_stance_gives_mirrored_legs() {
         let mut c = Config::drake();
         c.body.torso_pitch = 0.2;
+        // Pitched, Drake's knee walks at most 0.19 m/s.
+        c.max_forward = 0.18;
         let gait = c.validate().unwrap();
         let pose = gait.pose(&standing(&gait));
         let (l, r) = (pose.left.joints.to_array(), pose.right.joints.to_array());
@@ -397,6 +399,8 @@ mod tests {
             let mut c = Config::drake();
             c.body.torso_pitch = pitch;
             c.body.hip_width = hip_width;
+            // Not the joints' speed: fast servos.
+            c.body.max_joint_speed = [100.0; 6];
             let gait = c.validate().unwrap();
             let body = gait.config().body;
             let leg = body.leg();

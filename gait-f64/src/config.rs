@@ -64,6 +64,10 @@ pub struct Body {
     /// [`Joint::ALL`] order (rad); the right leg's mirror it
     /// ([`Joint::mirrors`]).
     pub joint_range: [[f64; 2]; 6],
+    /// The fastest each joint may turn, in [`Joint::ALL`] order (rad/s;
+    /// [`Joint::speed_field`]), both legs: the walkability rule of
+    /// [`crate::joint_speed`].
+    pub max_joint_speed: [f64; 6],
     /// [`Field::ServoUnitsPerRad`].
     pub servo_units_per_rad: f64,
     /// Each servo's position at joint angle zero, in its units, in
@@ -94,6 +98,7 @@ impl Body {
                 [-1.2, 1.0],
                 [-0.6, 0.6],
             ],
+            max_joint_speed: [DEFAULT_JOINT_SPEED; 6],
             servo_units_per_rad: 195.5696,
             servo_zero: [512; 12],
             servo_direction: [Direction::Forward; 12],
@@ -160,12 +165,12 @@ impl Config {
             cycle_time: 0.5,
             tick: 0.025,
             foot_separation: 0.09,
-            step_height: 0.03,
+            step_height: 0.018,
             yaw_split: YawSplit::Quarter,
             foot_length: 0.10,
             foot_width: 0.06,
             min_foot_gap: 0.01,
-            max_forward: 0.3,
+            max_forward: 0.2,
             max_side: 0.03,
             max_turn: 0.5,
             max_forward_change: 0.05,
@@ -214,6 +219,12 @@ impl Config {
             Field::AnkleHeight => return &mut self.body.ankle_height,
             Field::TorsoPitch => return &mut self.body.torso_pitch,
             Field::ServoUnitsPerRad => return &mut self.body.servo_units_per_rad,
+            Field::HipYawSpeed => return &mut self.body.max_joint_speed[0],
+            Field::HipRollSpeed => return &mut self.body.max_joint_speed[1],
+            Field::HipPitchSpeed => return &mut self.body.max_joint_speed[2],
+            Field::KneeSpeed => return &mut self.body.max_joint_speed[3],
+            Field::AnklePitchSpeed => return &mut self.body.max_joint_speed[4],
+            Field::AnkleRollSpeed => return &mut self.body.max_joint_speed[5],
             Field::HipYawMin => range(Joint::HipYaw, 0),
             Field::HipYawMax => range(Joint::HipYaw, 1),
             Field::HipRollMin => range(Joint::HipRoll, 0),
@@ -230,6 +241,10 @@ impl Config {
         &mut self.body.joint_range[joint][end]
     }
 }
+
+/// Drake's speed limit of every joint (rad/s): a Dynamixel AX-12 or
+/// MX-28 turns at about 6 rad/s under load.
+pub const DEFAULT_JOINT_SPEED: f64 = 6.0;
 
 /// The largest turn of one cycle, max_turn * T (rad).
 pub const MAX_TURN_PER_CYCLE: f64 = core::f64::consts::FRAC_PI_2;

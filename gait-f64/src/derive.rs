@@ -75,6 +75,16 @@ impl Config {
         }
         crate::body::check(&c)?;
         let reach = crate::reach::Reach::of(&c)?;
+        let rho = libm::sqrt(reach.ground.max(reach.swing).max(0.0));
+        let tick = c.cycle_time / (2 * n) as f64;
+        let joint_speed = crate::joint_speed::JointSpeed::of(&c, rho, tick).ok_or({
+            let field = if c.body.torso_pitch == 0.0 {
+                HipPitchSpeed
+            } else {
+                TorsoPitch
+            };
+            ConfigError::new(field, Reason::NoJointSpeedBudget)
+        })?;
         let gait = Gait {
             config: c,
             omega,
@@ -84,6 +94,7 @@ impl Config {
             feet,
             start,
             reach,
+            joint_speed,
         };
         if let Some(field) = crate::walkability::unwalkable_in_place(&gait) {
             return Err(ConfigError::new(field, Reason::InPlaceNotWalkable));

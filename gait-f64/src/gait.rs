@@ -16,6 +16,8 @@ pub struct Gait {
     pub(crate) start: StartCurve,
     /// The legs' reach, for the planner's margins.
     pub(crate) reach: crate::reach::Reach,
+    /// The joints' speed rule, for the planner's margins.
+    pub(crate) joint_speed: crate::joint_speed::JointSpeed,
 }
 
 impl Gait {

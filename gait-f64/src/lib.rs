@@ -54,6 +54,7 @@ pub mod end_velocity;
 pub mod foot_solve;
 pub mod gait;
 pub mod joint_room;
+pub mod joint_speed;
 pub mod leg;
 pub mod limits;
 pub mod pendulum;

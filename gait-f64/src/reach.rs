@@ -235,6 +235,8 @@ mod tests {
         ) {
             let mut c = Config::drake();
             c.body.torso_pitch = pitch;
+            // Not the joints' speed: fast servos.
+            c.body.max_joint_speed = [100.0; 6];
             let gait = c.validate().unwrap();
             let c = gait.config();
             let (body, leg) = (&c.body, c.body.leg());

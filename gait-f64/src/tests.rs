@@ -353,15 +353,15 @@ fn reversal_takes_the_cycles_the_acceleration_limit_implies() {
     let run = drive(
         &gait,
         &[
-            (per * 10, c(0.2, 0.0, 0.0), Some(true)),
-            (per * 12, c(-0.2, 0.0, 0.0), None),
+            (per * 10, c(0.15, 0.0, 0.0), Some(true)),
+            (per * 12, c(-0.15, 0.0, 0.0), None),
         ],
     );
     let first_back = run
         .plans
         .iter()
         .position(|p| {
-            p.command.forward < crate::config::on_grid(0.2)
+            p.command.forward < crate::config::on_grid(0.15)
                 && run.plans[0].command.forward > 0.0
                 && p.cycle > 5
         })
@@ -369,15 +369,15 @@ fn reversal_takes_the_cycles_the_acceleration_limit_implies() {
     let reached = run
         .plans
         .iter()
-        .position(|p| p.command.forward <= crate::config::on_grid(-0.2))
+        .position(|p| p.command.forward <= crate::config::on_grid(-0.15))
         .unwrap();
     let change = gait.config().max_forward_change;
-    let needed = libm::ceil(2.0 * crate::config::on_grid(0.2) / change) as usize;
+    let needed = libm::ceil(2.0 * crate::config::on_grid(0.15) / change) as usize;
     assert_eq!(reached - first_back + 1, needed);
     // And the COM really walks backwards at the commanded speed afterwards.
     let last = run.plans.last().unwrap();
     let per_cycle = (last.end.position - last.start.position).x;
-    assert!((per_cycle + crate::config::on_grid(0.2) * gait.config().cycle_time).abs() < 1e-9);
+    assert!((per_cycle + crate::config::on_grid(0.15) * gait.config().cycle_time).abs() < 1e-9);
 }
 
 #[test]

@@ -93,8 +93,10 @@ use gait_types::Side;
 /// backwards that validation checks, where it lands); then the legs over
 /// their swinging feet (`swings`): the left foot's swing to the new left
 /// stance, the right foot's to the new right stance, and a stop's left
-/// foot's to its final place.
-pub const RULES: usize = 30;
+/// foot's to its final place; last, the joints' speeds over the ticks the
+/// plan owns ([`crate::joint_speed::plan_margins`]): the pitch joints'
+/// (the knee's and the leg's lean), the rolls' and the hip yaw's.
+pub const RULES: usize = 33;
 
 /// Every rule's margin (m), [`RULES`] of them; a rule a plan does not have
 /// has an infinite margin.
@@ -117,10 +119,16 @@ impl Margins {
         self.0[..16].iter().all(|&m| m >= -slack())
     }
 
-    /// Whether the legs' reach rules (from the 25th on) hold within the
-    /// slack.
+    /// Whether the legs' reach rules (the 25th to the 30th) hold within
+    /// the slack.
     pub fn reach_keeps(&self) -> bool {
-        self.0[24..].iter().all(|&m| m >= -slack())
+        self.0[24..30].iter().all(|&m| m >= -slack())
+    }
+
+    /// Whether the joint speed rules (from the 31st on) hold within the
+    /// slack.
+    pub fn joint_speed_keeps(&self) -> bool {
+        self.0[30..].iter().all(|&m| m >= -slack())
     }
 
     /// Whether every rule holds within [`gait_types::WALKABLE_SLACK`]: a
@@ -240,6 +248,7 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
         reach.margin(plan.mid.position, mid, Side::Right, r.position)
     };
     m[27..30].copy_from_slice(&swings(gait, from, plan));
+    m[30..33].copy_from_slice(&crate::joint_speed::plan_margins(gait, from, plan));
     Margins(m)
 }
 
@@ -420,11 +429,16 @@ pub fn unreachable_limit(gait: &Gait) -> Option<Field> {
 }
 
 /// The rules' groups in [`RULES`] order, each with the field that names
-/// it: the ZMP's, the feet's clearances and gaps, the legs' reach.
-pub const GROUPS: [(core::ops::Range<usize>, Field); 3] = [
+/// it: the ZMP's, the feet's clearances and gaps, the legs' reach, and
+/// the joints' speeds: the pitch joints' (named by the knee), the rolls'
+/// and the hip yaw's.
+pub const GROUPS: [(core::ops::Range<usize>, Field); 6] = [
     (0..16, Field::ZmpMargin),
     (16..24, Field::MinFootGap),
-    (24..RULES, Field::Thigh),
+    (24..30, Field::Thigh),
+    (30..31, Field::KneeSpeed),
+    (31..32, Field::AnkleRollSpeed),
+    (32..33, Field::HipYawSpeed),
 ];
 
 /// The field naming the first group of rules ([`GROUPS`]) that stepping

@@ -68,6 +68,10 @@ pub struct Body {
     /// [`Joint::ALL`] order (rad); the right leg's mirror it
     /// ([`Joint::mirrors`]).
     pub joint_range: [[I16F16; 2]; 6],
+    /// The fastest each joint may turn, in [`Joint::ALL`] order (rad/s;
+    /// [`Joint::speed_field`]), both legs: the walkability rule of
+    /// [`crate::joint_speed`].
+    pub max_joint_speed: [I16F16; 6],
     /// [`Field::ServoUnitsPerRad`].
     pub servo_units_per_rad: I16F16,
     /// Each servo's position at joint angle zero, in its units, in
@@ -104,12 +108,17 @@ impl Body {
                 [const { I16F16::lit("-1.2") }, const { I16F16::lit("1") }],
                 [const { I16F16::lit("-0.6") }, const { I16F16::lit("0.6") }],
             ],
+            max_joint_speed: [DEFAULT_JOINT_SPEED; 6],
             servo_units_per_rad: const { I16F16::lit("195.5696") },
             servo_zero: [512; 12],
             servo_direction: [Direction::Forward; 12],
         }
     }
 }
+
+/// Drake's speed limit of every joint (rad/s): a Dynamixel AX-12 or
+/// MX-28 turns at about 6 rad/s under load.
+pub const DEFAULT_JOINT_SPEED: I16F16 = I16F16::lit("6");
 
 impl Default for Config {
     fn default() -> Self {
@@ -127,12 +136,12 @@ impl Config {
             cycle_time: const { I16F16::lit("0.5") },
             tick: const { I16F16::lit("0.025") },
             foot_separation: const { I16F16::lit("0.09") },
-            step_height: const { I16F16::lit("0.03") },
+            step_height: const { I16F16::lit("0.018") },
             yaw_split: YawSplit::Quarter,
             foot_length: const { I16F16::lit("0.10") },
             foot_width: const { I16F16::lit("0.06") },
             min_foot_gap: const { I16F16::lit("0.01") },
-            max_forward: const { I16F16::lit("0.3") },
+            max_forward: const { I16F16::lit("0.2") },
             max_side: const { I16F16::lit("0.03") },
             max_turn: const { I16F16::lit("0.5") },
             max_forward_change: const { I16F16::lit("0.05") },
@@ -179,6 +188,12 @@ impl Config {
             Field::AnkleHeight => return &self.body.ankle_height,
             Field::TorsoPitch => return &self.body.torso_pitch,
             Field::ServoUnitsPerRad => return &self.body.servo_units_per_rad,
+            Field::HipYawSpeed => return &self.body.max_joint_speed[0],
+            Field::HipRollSpeed => return &self.body.max_joint_speed[1],
+            Field::HipPitchSpeed => return &self.body.max_joint_speed[2],
+            Field::KneeSpeed => return &self.body.max_joint_speed[3],
+            Field::AnklePitchSpeed => return &self.body.max_joint_speed[4],
+            Field::AnkleRollSpeed => return &self.body.max_joint_speed[5],
             Field::HipYawMin => (Joint::HipYaw, 0),
             Field::HipYawMax => (Joint::HipYaw, 1),
             Field::HipRollMin => (Joint::HipRoll, 0),
@@ -221,6 +236,12 @@ impl Config {
             Field::AnkleHeight => return &mut self.body.ankle_height,
             Field::TorsoPitch => return &mut self.body.torso_pitch,
             Field::ServoUnitsPerRad => return &mut self.body.servo_units_per_rad,
+            Field::HipYawSpeed => return &mut self.body.max_joint_speed[0],
+            Field::HipRollSpeed => return &mut self.body.max_joint_speed[1],
+            Field::HipPitchSpeed => return &mut self.body.max_joint_speed[2],
+            Field::KneeSpeed => return &mut self.body.max_joint_speed[3],
+            Field::AnklePitchSpeed => return &mut self.body.max_joint_speed[4],
+            Field::AnkleRollSpeed => return &mut self.body.max_joint_speed[5],
             Field::HipYawMin => (Joint::HipYaw, 0),
             Field::HipYawMax => (Joint::HipYaw, 1),
             Field::HipRollMin => (Joint::HipRoll, 0),

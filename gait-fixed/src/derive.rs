@@ -379,7 +379,17 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     let Some(reach) = crate::reach::Reach::of(&reach_wide) else {
         return Err(ConfigError::new(Thigh, Reason::Unrepresentable));
     };
-    let rules = steady::Rules::new(half_diagonal, &reach_wide, &tables, n as usize);
+    let rho = t!(max_w(reach_wide.ground, reach_wide.swing).sqrt(), Thigh);
+    let tick = t!(time(period, 1, 2 * n), Tick);
+    let speed_wide = match crate::joint_speed::Wide::of(&c, rho, tick) {
+        Some(Ok(wide)) => wide,
+        Some(Err(e)) => return Err(e),
+        None => return Err(ConfigError::new(KneeSpeed, Reason::Unrepresentable)),
+    };
+    let Some(joint_speed) = crate::joint_speed::Rule::of(&speed_wide) else {
+        return Err(ConfigError::new(KneeSpeed, Reason::Unrepresentable));
+    };
+    let rules = steady::Rules::new(half_diagonal, &reach_wide, &speed_wide, &tables, n as usize);
     match steady::unwalkable_in_place(&pendulum, &c, &rules) {
         Ok(None) => {}
         Ok(Some(field)) => return Err(ConfigError::new(field, Reason::InPlaceNotWalkable)),
@@ -427,5 +437,16 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         tables,
         body,
         reach,
+        joint_speed,
     })
+}
+
+/// The larger of two, at least zero.
+const fn max_w(a: W, b: W) -> W {
+    let m = if a.lt(b) { b } else { a };
+    if m.lt(W::ZERO) {
+        W::ZERO
+    } else {
+        m
+    }
 }

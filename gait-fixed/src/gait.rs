@@ -89,6 +89,8 @@ pub struct Gait {
     pub(crate) body: BodyConstants,
     /// The legs' reach, for the planner's margins.
     pub(crate) reach: Reach,
+    /// The joints' speed rule, for the planner's margins.
+    pub(crate) joint_speed: crate::joint_speed::Rule,
 }
 
 impl Gait {

@@ -96,6 +96,7 @@ pub mod foot_solve;
 #[doc(hidden)]
 pub mod gait;
 mod joint_room;
+pub mod joint_speed;
 pub mod leg;
 #[doc(hidden)]
 pub mod limits;

@@ -187,6 +187,7 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     };
     acted.flag(Limits::ZMP, !m.now.zmp_keeps());
     acted.flag(Limits::REACH, !m.now.reach_keeps());
+    acted.flag(Limits::JOINT_SPEED, !m.now.joint_speed_keeps());
     // The candidates were planned without the foot-gap clamp.
     let stop = closest.final_left.is_some();
     plan_command(

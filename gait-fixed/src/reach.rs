@@ -172,6 +172,13 @@ impl Reach {
         })
     }
 
+    /// dz, the hip's height above the ankle of a foot on the ground.
+    #[inline(always)]
+    pub fn drop(&self) -> I16F16 {
+        // 2 dz rounded, halved: within an LSB of dz.
+        self.two_drop >> 1
+    }
+
     /// The hips' positions, left then right, with the COM at `com` and
     /// heading `heading` (its yaw's unit vector).
     #[inline(always)]

@@ -236,6 +236,8 @@ pub(crate) struct Rules<'a> {
     half_diagonal: W,
     /// The legs' reach.
     reach: crate::reach::Wide,
+    /// The joints' speed rule.
+    speed: crate::joint_speed::Wide,
     /// The per-tick tables (the swings' COM and curves).
     tables: &'a Tables,
     /// Ticks a step.
@@ -244,17 +246,19 @@ pub(crate) struct Rules<'a> {
 
 impl<'a> Rules<'a> {
     /// The rules of a gait whose feet reach `half_diagonal`, whose legs
-    /// reach as `reach` and whose tables over `n` ticks a step are
-    /// `tables`.
+    /// reach as `reach`, whose joints' speed rule is `speed` and whose
+    /// tables over `n` ticks a step are `tables`.
     pub(crate) const fn new(
         half_diagonal: I16F16,
         reach: &crate::reach::Wide,
+        speed: &crate::joint_speed::Wide,
         tables: &'a Tables,
         n: usize,
     ) -> Rules<'a> {
         Rules {
             half_diagonal: W::from_q16(half_diagonal),
             reach: *reach,
+            speed: *speed,
             tables,
             n,
         }
@@ -313,6 +317,302 @@ const fn swing_reach(rules: &Rules, s: &Swing) -> Option<W> {
         return Some(least);
     }
     least.mul(r.scale)
+}
+
+/// One leg at one tick for the joint speed rule: the hip seen from the
+/// ankle, the foot's yaw and its left, the COM's yaw.
+#[derive(Clone, Copy)]
+struct Leg {
+    gap: [W; 3],
+    foot_yaw: W,
+    left: P,
+    com_yaw: W,
+}
+
+/// (sin, cos) of a small angle (|x| <= 1) by eight terms of each series
+/// (the next below 3e-15): the swing's share of a foot's turn.
+const fn small_sin_cos(x: W) -> Option<(W, W)> {
+    let x2 = q!(x.mul(x));
+    let (mut sin, mut cos) = (x, W::ONE);
+    let (mut s_term, mut c_term) = (x, W::ONE);
+    let mut n = 1;
+    while n <= 8 {
+        s_term = W(q!(s_term.mul(x2)).0 / ((2 * n) * (2 * n + 1))).neg();
+        c_term = W(q!(c_term.mul(x2)).0 / ((2 * n - 1) * (2 * n))).neg();
+        sin = q!(sin.add(s_term));
+        cos = q!(cos.add(c_term));
+        n += 1;
+    }
+    Some((sin, cos))
+}
+
+/// The unit vector of `base` (sin, cos) turned by a small `x`.
+const fn turned_by(base: (W, W), x: W) -> Option<(W, W)> {
+    if x.0 == 0 {
+        return Some(base);
+    }
+    let (s0, c0) = base;
+    let (s, c) = q!(small_sin_cos(x));
+    Some((
+        q!(q!(s0.mul(c)).add(q!(c0.mul(s)))),
+        q!(q!(c0.mul(c)).sub(q!(s0.mul(s)))),
+    ))
+}
+
+/// The leg on `side` (1 left, -1 right) with the COM at `com`, its yaw
+/// `yaw` with (sin, cos) `heading`, over its foot at `foot` (yaw
+/// `foot_yaw` with (sin, cos) `turn`, raised by `z`).
+#[allow(clippy::too_many_arguments)]
+const fn leg(
+    rules: &Rules,
+    com: P,
+    yaw: W,
+    heading: (W, W),
+    side: i128,
+    foot: P,
+    foot_yaw: W,
+    turn: (W, W),
+    z: W,
+) -> Option<Leg> {
+    let r = &rules.reach;
+    let offset = P {
+        x: r.forward,
+        y: W(r.half_width.0 * side),
+    };
+    let hip = q!(com.add(q!(offset.turned(heading))));
+    let d = q!(hip.sub(foot));
+    let (s, c) = turn;
+    Some(Leg {
+        gap: [d.x, d.y, q!(r.drop.sub(z))],
+        foot_yaw,
+        left: P { x: s.neg(), y: c },
+        com_yaw: yaw,
+    })
+}
+
+/// The joint speed tests from `a` to `b` a tick later (the reference
+/// engine's `JointSpeed::tests`): the pitch joints' and the roll's S^2 -
+/// X^2 in lengths over L, the yaw's margin (m).
+const fn speed_pair(rules: &Rules, a: &Leg, b: &Leg) -> Option<[W; 3]> {
+    let s = &rules.speed;
+    let il = s.inv_length;
+    let [ax, ay, az] = [
+        q!(a.gap[0].mul(il)),
+        q!(a.gap[1].mul(il)),
+        q!(a.gap[2].mul(il)),
+    ];
+    let [bx, by, bz] = [
+        q!(b.gap[0].mul(il)),
+        q!(b.gap[1].mul(il)),
+        q!(b.gap[2].mul(il)),
+    ];
+    let ca = q!(q!(q!(ax.mul(ax)).add(q!(ay.mul(ay)))).add(q!(az.mul(az))));
+    let cb = q!(q!(q!(bx.mul(bx)).add(q!(by.mul(by)))).add(q!(bz.mul(bz))));
+    let df = q!(b.foot_yaw.sub(a.foot_yaw)).abs();
+    let dy = q!(b.com_yaw.sub(a.com_yaw));
+    let dpsi = q!(q!(b.foot_yaw.sub(a.foot_yaw)).sub(dy)).abs();
+    let l2_inv = q!(il.mul(il));
+    let legs = q!(s.legs.mul(l2_inv));
+    let two_ts = q!(s.two_ts.mul(l2_inv));
+    let (xa, xb) = (q!(ca.sub(legs)), q!(cb.sub(legs)));
+    let (xa2, xb2) = (q!(xa.mul(xa)), q!(xb.mul(xb)));
+    let widest = if xa2.lt(xb2) { xb2 } else { xa2 };
+    let bent = q!(q!(two_ts.mul(two_ts)).sub(widest));
+    let dc = q!(cb.sub(ca));
+    let stretch = q!(dc.mul(dc));
+    let cx = q!(q!(ay.mul(bz)).sub(q!(az.mul(by))));
+    let cy = q!(q!(az.mul(bx)).sub(q!(ax.mul(bz))));
+    let cz = q!(q!(ax.mul(by)).sub(q!(ay.mul(bx))));
+    let turned_sq = q!(q!(q!(cx.mul(cx)).add(q!(cy.mul(cy)))).add(q!(cz.mul(cz))));
+    let lengths = q!(ca.mul(cb));
+    let dot = q!(q!(q!(ax.mul(bx)).add(q!(ay.mul(by)))).add(q!(az.mul(bz))));
+    let mut pitch = W(i128::MIN);
+    let mut k = 0;
+    while k < 3 {
+        if W::ZERO.lt(s.lean[k]) {
+            let kk = s.knee[k];
+            let knee_v = W(q!(q!(q!(kk.mul(kk)).mul(bent)).sub(stretch)).0 / 4);
+            let sl = q!(s.sin_lean[k].sub(df));
+            let lean_v = q!(q!(q!(sl.mul(sl.abs())).mul(lengths)).sub(turned_sq));
+            let m = if knee_v.lt(lean_v) { knee_v } else { lean_v };
+            if pitch.lt(m) {
+                pitch = m;
+            }
+        }
+        k += 1;
+    }
+    let (lx, ly) = (b.left.x, b.left.y);
+    let ua = q!(q!(ax.mul(lx)).add(q!(ay.mul(ly))));
+    let ub = q!(q!(bx.mul(lx)).add(q!(by.mul(ly))));
+    let turned = q!(q!(ua.mul(bz)).sub(q!(az.mul(ub))));
+    let (za, zb) = (az.abs(), bz.abs());
+    let high = if za.lt(zb) { zb } else { za };
+    let rho = q!(s.rho.mul(il));
+    let s_roll = q!(q!(q!(s.sin_roll.mul(za)).mul(zb)).sub(q!(q!(rho.mul(df)).mul(high))));
+    let roll_v = q!(q!(s_roll.mul(s_roll.abs())).sub(q!(turned.mul(turned))));
+    let level = q!(q!(ua.mul(ub)).add(q!(az.mul(bz))));
+    let ahead = if dot.lt(level) { dot } else { level };
+    let yaw_m = q!(q!(s.yaw.sub(dpsi)).mul(s.length));
+    Some([
+        if pitch.lt(ahead) { pitch } else { ahead },
+        if roll_v.lt(ahead) { roll_v } else { ahead },
+        yaw_m,
+    ])
+}
+
+/// L (S - sqrt(S^2 - V)), the reference engine's `JointSpeed::margins` of
+/// a squared test's least `v` with reference `s`.
+const fn linear(length: W, v: W, s: W) -> Option<W> {
+    let room = q!(q!(s.mul(s)).sub(v));
+    let room = if room.lt(W::ZERO) { W::ZERO } else { room };
+    length.mul(q!(s.sub(q!(room.sqrt()))))
+}
+
+/// `least` lowered to each of `m`.
+const fn lower(least: &mut [W; 3], m: [W; 3]) {
+    let mut k = 0;
+    while k < 3 {
+        if m[k].lt(least[k]) {
+            least[k] = m[k];
+        }
+        k += 1;
+    }
+}
+
+/// (sin, cos) of `x` turned by the angle of (sin, cos) `by`.
+const fn rotate((s, c): (W, W), (bs, bc): (W, W)) -> Option<(W, W)> {
+    Some((
+        q!(q!(s.mul(bc)).add(q!(c.mul(bs)))),
+        q!(q!(c.mul(bc)).sub(q!(s.mul(bs)))),
+    ))
+}
+
+/// The joint speed margins of a walking `cycle` over the ticks its plan
+/// owns (the reference engine's `joint_speed::plan_margins`): the left
+/// leg's swing to the new left stance in the cycle before's second half,
+/// both legs over the first half, the right leg over the second. The
+/// COM's heading turns tick by tick by a rotation, and a swinging foot's
+/// from its lift-off yaw by the small angle of its blend.
+const fn speed_margins(rules: &Rules, t: &Terms, cycle: &Cycle) -> Option<[W; 3]> {
+    let (tab, n) = (rules.tables, rules.n);
+    let f = &cycle.from;
+    let per_tick = q!(W::ONE.div(W::int(2 * n as i64)));
+    let mut least = [W(i128::MAX); 3];
+    // The cycle before's second half: the COM back from this start.
+    let rel = q!(f.x.sub(f.right));
+    let step_before = q!(q!(f.turn.mul(per_tick)).sin_cos());
+    let mut heading = q!(q!(f.yaw.sub(f.turn.half())).sin_cos());
+    let lift = q!(f.left_yaw.sin_cos());
+    let left_turn = q!(cycle.yl.sub(f.left_yaw));
+    let mut before: Option<Leg> = None;
+    let mut i = 0;
+    while i <= n {
+        let k = n - i;
+        let (c, w) = (
+            W::from_q16(tab.cosh[k]),
+            W::from_q16(tab.sinh_over_omega[k]),
+        );
+        let com = q!(q!(q!(rel.scale(c)).add(q!(f.v.scale(w.neg())))).add(f.right));
+        let yaw = q!(f
+            .yaw
+            .sub(q!(q!(f.turn.mul(W::int(k as i64))).mul(per_tick))));
+        let (b, z) = (W::from_q16(tab.blend[i]), W::from_q16(tab.height[i]));
+        let foot = q!(f.left.add(q!(q!(cycle.left.sub(f.left)).scale(b))));
+        let share = q!(left_turn.mul(b));
+        let foot_yaw = q!(f.left_yaw.add(share));
+        let now = q!(leg(
+            rules,
+            com,
+            yaw,
+            heading,
+            1,
+            foot,
+            foot_yaw,
+            q!(turned_by(lift, share)),
+            z
+        ));
+        if let Some(a) = &before {
+            lower(&mut least, q!(speed_pair(rules, a, &now)));
+        }
+        before = Some(now);
+        heading = q!(rotate(heading, step_before));
+        i += 1;
+    }
+    // This cycle: both legs over the first half, the right over the second.
+    let step = q!(q!(cycle.theta.mul(per_tick)).sin_cos());
+    let mut heading = q!(f.yaw.sin_cos());
+    let (on_left, on_right) = (q!(cycle.yl.sin_cos()), q!(cycle.yr.sin_cos()));
+    let lift = q!(f.right_yaw.sin_cos());
+    let right_turn = q!(cycle.yr.sub(f.right_yaw));
+    let (mut l0, mut r0): (Option<Leg>, Option<Leg>) = (None, None);
+    let mut j = 0;
+    while j <= 2 * n {
+        let (x, v, pivot, i) = if j <= n {
+            (f.x, f.v, cycle.left, j)
+        } else {
+            (cycle.mid, cycle.mid_v, cycle.right, j - n)
+        };
+        let (c, w) = (
+            W::from_q16(tab.cosh[i]),
+            W::from_q16(tab.sinh_over_omega[i]),
+        );
+        let com = q!(q!(q!(q!(x.sub(pivot)).scale(c)).add(q!(v.scale(w)))).add(pivot));
+        let yaw = q!(f
+            .yaw
+            .add(q!(q!(cycle.theta.mul(W::int(j as i64))).mul(per_tick))));
+        let right = if j <= n {
+            let (b, z) = (W::from_q16(tab.blend[j]), W::from_q16(tab.height[j]));
+            let foot = q!(f.right.add(q!(q!(cycle.right.sub(f.right)).scale(b))));
+            let share = q!(right_turn.mul(b));
+            let foot_yaw = q!(f.right_yaw.add(share));
+            let turn = q!(turned_by(lift, share));
+            q!(leg(rules, com, yaw, heading, -1, foot, foot_yaw, turn, z))
+        } else {
+            q!(leg(
+                rules,
+                com,
+                yaw,
+                heading,
+                -1,
+                cycle.right,
+                cycle.yr,
+                on_right,
+                W::ZERO
+            ))
+        };
+        if let Some(a) = &r0 {
+            lower(&mut least, q!(speed_pair(rules, a, &right)));
+        }
+        r0 = Some(right);
+        if j <= n {
+            let left = q!(leg(
+                rules,
+                com,
+                yaw,
+                heading,
+                1,
+                cycle.left,
+                cycle.yl,
+                on_left,
+                W::ZERO
+            ));
+            if let Some(a) = &l0 {
+                lower(&mut least, q!(speed_pair(rules, a, &left)));
+            }
+            l0 = Some(left);
+        }
+        heading = q!(rotate(heading, step));
+        j += 1;
+    }
+    let _ = t;
+    let sp = &rules.speed;
+    let pitch_ref =
+        q!(sp.knee[0].mul(q!(sp.two_ts.mul(q!(sp.inv_length.mul(sp.inv_length)))))).half();
+    Some([
+        q!(linear(sp.length, least[0], pitch_ref)),
+        q!(linear(sp.length, least[1], sp.sin_roll)),
+        least[2],
+    ])
 }
 
 /// The cycle terms and stepping in place's steady cycle, which every
@@ -450,21 +750,33 @@ const fn plan(p: &Pendulum, t: &Terms, c: &Config, from: &From, speeds: Speeds) 
 /// The smallest margin of `cycle`, the planner's rules
 /// ([`crate::walkability::margins`]) of a walking cycle.
 const fn least(p: &Pendulum, t: &Terms, c: &Config, cycle: &Cycle, rules: &Rules) -> Option<W> {
-    let [a, b, d] = q!(groups(p, t, c, cycle, rules));
-    let m = if a.lt(b) { a } else { b };
-    Some(if m.lt(d) { m } else { d })
+    let m = q!(groups(p, t, c, cycle, rules));
+    let mut least = m[0];
+    let mut g = 1;
+    while g < GROUPS {
+        if m[g].lt(least) {
+            least = m[g];
+        }
+        g += 1;
+    }
+    Some(least)
 }
+
+/// The groups of the planner's rules (the reference engine's
+/// `walkability::GROUPS`).
+const GROUPS: usize = 6;
 
 /// The smallest margin of each group of the planner's rules
 /// (the reference engine's `walkability::GROUPS`): the ZMP's, the
-/// clearances and gaps, the legs' reach.
+/// clearances and gaps, the legs' reach, and the joints' speeds (the
+/// pitch joints', the rolls', the hip yaw's).
 const fn groups(
     p: &Pendulum,
     t: &Terms,
     c: &Config,
     cycle: &Cycle,
     rules: &Rules,
-) -> Option<[W; 3]> {
+) -> Option<[W; GROUPS]> {
     let half_diagonal = rules.half_diagonal;
     let f = &cycle.from;
     let (left, right, yl, yr) = (cycle.left, cycle.right, cycle.yl, cycle.yr);
@@ -548,7 +860,7 @@ const fn groups(
     ];
     // The ZMP's four, the clearances' seven, the reach's five.
     let ends = [4, 11, 16];
-    let mut out = [W::ZERO; 3];
+    let mut out = [W::ZERO; GROUPS];
     let (mut i, mut g) = (0, 0);
     while g < 3 {
         let mut m = margins[i];
@@ -561,6 +873,10 @@ const fn groups(
         out[g] = m;
         g += 1;
     }
+    let speeds = q!(speed_margins(rules, t, cycle));
+    out[3] = speeds[0];
+    out[4] = speeds[1];
+    out[5] = speeds[2];
     Some(out)
 }
 
@@ -635,10 +951,17 @@ pub(crate) const fn unwalkable_in_place(
     let Some(m) = groups(p, &t, c, &cycle, rules) else {
         return Err(());
     };
-    let fields = [Field::ZmpMargin, Field::MinFootGap, Field::Thigh];
+    let fields = [
+        Field::ZmpMargin,
+        Field::MinFootGap,
+        Field::Thigh,
+        Field::KneeSpeed,
+        Field::AnkleRollSpeed,
+        Field::HipYawSpeed,
+    ];
     let edge = W::from_q16(I16F16::from_bits(-gait_types::WALKABLE_SLACK / 2));
     let mut g = 0;
-    while g < 3 {
+    while g < GROUPS {
         if m[g].lt(edge) {
             return Ok(Some(fields[g]));
         }

@@ -28,8 +28,9 @@ use fixed::types::I16F16;
 /// The number of margins of a plan, in the reference engine's order: the
 /// ZMP's 16, the clearances' 6, the gaps before the foot-gap clamp, the
 /// legs' reach over each stance and where the right foot lifts, and over
-/// the swings ([`crate::reach`]).
-pub const RULES: usize = 30;
+/// the swings ([`crate::reach`]), and the joints' speeds
+/// ([`crate::joint_speed`]).
+pub const RULES: usize = 33;
 
 /// Every rule's margin (m); a rule a plan does not have reads as the
 /// largest value.
@@ -57,10 +58,18 @@ impl Margins {
             .all(|m| m.to_bits() >= -gait_types::WALKABLE_SLACK)
     }
 
-    /// Whether the legs' reach rules (from the 25th on) hold within the
-    /// slack.
+    /// Whether the legs' reach rules (the 25th to the 30th) hold within
+    /// the slack.
     pub fn reach_keeps(&self) -> bool {
-        self.0[24..]
+        self.0[24..30]
+            .iter()
+            .all(|m| m.to_bits() >= -gait_types::WALKABLE_SLACK)
+    }
+
+    /// Whether the joint speed rules (from the 31st on) hold within the
+    /// slack.
+    pub fn joint_speed_keeps(&self) -> bool {
+        self.0[30..]
             .iter()
             .all(|m| m.to_bits() >= -gait_types::WALKABLE_SLACK)
     }
@@ -251,6 +260,7 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
             },
         );
     }
+    m[30..33].copy_from_slice(&crate::joint_speed::plan_margins(gait, from, plan));
     Margins(m)
 }
 

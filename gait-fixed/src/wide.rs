@@ -104,6 +104,11 @@ impl W {
     /// are split into their integer and fractional parts, so every partial
     /// product fits whenever the result does.
     pub const fn mul(self, o: W) -> Option<W> {
+        // The whole product when it fits (factors below 2^63 in bits,
+        // most of validation's): the same floor, in one product.
+        if let Some(p) = self.0.checked_mul(o.0) {
+            return Some(W(p >> F));
+        }
         let mask = (1 << F) - 1;
         let (ah, al) = (self.0 >> F, self.0 & mask);
         let (bh, bl) = (o.0 >> F, o.0 & mask);

@@ -278,6 +278,8 @@ fn saturation_at_the_edge_of_the_range_is_refused_or_reported() {
     for roll in [1, 5] {
         c.body.joint_range[roll] = [I16F16::from_num(-1.4), I16F16::from_num(1.4)];
     }
+    // Servos fast enough for it.
+    c.body.max_joint_speed = [I16F16::from_num(100); 6];
     let g = c.validate().unwrap();
     let edge = x::Vec2::new(I16F16::MAX - I16F16::from_num(0.2), I16F16::ZERO);
     let refused = x::Walker::standing_at(&g, edge, x::Angle(0)).unwrap_err();

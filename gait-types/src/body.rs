@@ -64,6 +64,18 @@ impl Joint {
         }
     }
 
+    /// The configuration field of its speed limit.
+    pub const fn speed_field(self) -> Field {
+        match self {
+            Joint::HipYaw => Field::HipYawSpeed,
+            Joint::HipRoll => Field::HipRollSpeed,
+            Joint::HipPitch => Field::HipPitchSpeed,
+            Joint::Knee => Field::KneeSpeed,
+            Joint::AnklePitch => Field::AnklePitchSpeed,
+            Joint::AnkleRoll => Field::AnkleRollSpeed,
+        }
+    }
+
     /// Whether the right leg's angle is the negative of the left's in the
     /// mirror-image pose: true for the joints about z and x (yaw and roll),
     /// whose axes the mirror in the body's x-z plane reverses. So the
@@ -170,6 +182,8 @@ mod tests {
             let (lo, hi) = joint.range_fields();
             assert_eq!(lo.name().strip_suffix("_min"), Some(joint.name()));
             assert_eq!(hi.name().strip_suffix("_max"), Some(joint.name()));
+            let speed = joint.speed_field().name();
+            assert_eq!(speed.strip_suffix("_speed"), Some(joint.name()));
         }
     }
 }

@@ -122,10 +122,23 @@ pub enum Field {
     /// Servo units per radian of joint angle (195.4 for a Dynamixel AX-12:
     /// 1024 units over 300 degrees).
     ServoUnitsPerRad,
+    /// The fastest the hip yaw may turn (rad/s): the servo's speed under
+    /// load (about 6 for a Dynamixel AX-12 or MX-28).
+    HipYawSpeed,
+    /// The fastest the hip roll may turn (rad/s).
+    HipRollSpeed,
+    /// The fastest the hip pitch may turn (rad/s).
+    HipPitchSpeed,
+    /// The fastest the knee may turn (rad/s).
+    KneeSpeed,
+    /// The fastest the ankle pitch may turn (rad/s).
+    AnklePitchSpeed,
+    /// The fastest the ankle roll may turn (rad/s).
+    AnkleRollSpeed,
 }
 
 /// (name, lowest, highest) of each field, in [`Field::ALL`] order.
-const TABLE: [(&str, I16F16, I16F16); 36] = [
+const TABLE: [(&str, I16F16, I16F16); 42] = [
     ("com_height", I16F16::lit("0.05"), I16F16::lit("2")),
     ("gravity", I16F16::lit("1"), I16F16::lit("30")),
     ("omega_factor", I16F16::lit("0.1"), I16F16::lit("1.5")),
@@ -162,7 +175,18 @@ const TABLE: [(&str, I16F16, I16F16); 36] = [
     ("ankle_roll_min", JOINT_LOWEST, JOINT_HIGHEST),
     ("ankle_roll_max", JOINT_LOWEST, JOINT_HIGHEST),
     ("servo_units_per_rad", I16F16::lit("1"), I16F16::lit("5000")),
+    ("hip_yaw_speed", JOINT_SLOWEST, JOINT_FASTEST),
+    ("hip_roll_speed", JOINT_SLOWEST, JOINT_FASTEST),
+    ("hip_pitch_speed", JOINT_SLOWEST, JOINT_FASTEST),
+    ("knee_speed", JOINT_SLOWEST, JOINT_FASTEST),
+    ("ankle_pitch_speed", JOINT_SLOWEST, JOINT_FASTEST),
+    ("ankle_roll_speed", JOINT_SLOWEST, JOINT_FASTEST),
 ];
+
+/// The slowest and fastest joint speed limit (rad/s): a servo slower
+/// than half a radian a second cannot walk, and 100 is past any servo.
+const JOINT_SLOWEST: I16F16 = I16F16::lit("0.5");
+const JOINT_FASTEST: I16F16 = I16F16::lit("100");
 
 /// The lowest and highest end of a joint range (rad): just inside half a
 /// turn, so that every angle in range is a signed binary angle.
@@ -171,7 +195,7 @@ const JOINT_HIGHEST: I16F16 = I16F16::lit("3.14");
 
 impl Field {
     /// Every field, in the order validation checks them.
-    pub const ALL: [Field; 36] = [
+    pub const ALL: [Field; 42] = [
         Field::ComHeight,
         Field::Gravity,
         Field::OmegaFactor,
@@ -208,6 +232,12 @@ impl Field {
         Field::AnkleRollMin,
         Field::AnkleRollMax,
         Field::ServoUnitsPerRad,
+        Field::HipYawSpeed,
+        Field::HipRollSpeed,
+        Field::HipPitchSpeed,
+        Field::KneeSpeed,
+        Field::AnklePitchSpeed,
+        Field::AnkleRollSpeed,
     ];
 
     /// The field's place in [`Field::ALL`].
@@ -284,6 +314,11 @@ pub enum Reason {
     InPlaceNotWalkable,
     /// A joint's lowest angle is above its highest.
     JointRangeEmpty,
+    /// The joint speed limits leave the pitch joints no change of angle a
+    /// tick: a pitched torso (named then) gives part of the hip pitch's
+    /// limit to its yaw and roll, all of it when the ankle roll's widest
+    /// range end or a cycle's largest turn comes near a quarter turn.
+    NoJointSpeedBudget,
     /// At the nominal stance (the feet flat, foot_separation apart, the
     /// COM midway at com_height, the torso pitched by torso_pitch) the
     /// ankle is farther from its hip than thigh + shank, or nearer than
@@ -333,6 +368,9 @@ impl Reason {
                 "is passed by a joint at the swing's peak when stepping in place"
             }
             Reason::JointRangeEmpty => "is above the joint's highest angle",
+            Reason::NoJointSpeedBudget => {
+                "leaves the pitch joints no speed (a pitched torso gives the hip's yaw and roll their share)"
+            }
             Reason::StanceBeyondReach => "does not let the leg reach the nominal stance",
             Reason::StanceOutOfJointRange => "leaves out the joint's angle at the nominal stance",
             Reason::NoJointRoom => {

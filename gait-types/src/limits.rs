@@ -62,9 +62,13 @@ impl Limits {
     /// hip within which every joint is in range): only in an
     /// [`Limits::UNWALKABLE`] plan.
     pub const REACH: Limits = Limits(1 << 11);
+    /// A joint would turn faster than its speed limit from one tick to
+    /// the next, by more than [`WALKABLE_SLACK`]: only in an
+    /// [`Limits::UNWALKABLE`] plan.
+    pub const JOINT_SPEED: Limits = Limits(1 << 12);
 
     /// Every limit with its name, in reporting order (bit i is `ALL[i]`).
-    pub const ALL: [(Limits, &'static str); 12] = [
+    pub const ALL: [(Limits, &'static str); 13] = [
         (Limits::FORWARD_SPEED, "forward_speed"),
         (Limits::SIDE_SPEED, "side_speed"),
         (Limits::TURN_SPEED, "turn_speed"),
@@ -77,6 +81,7 @@ impl Limits {
         (Limits::WALKABILITY, "walkability"),
         (Limits::UNWALKABLE, "unwalkable"),
         (Limits::REACH, "reach"),
+        (Limits::JOINT_SPEED, "joint_speed"),
     ];
 
     /// The limits on the command: speeds and their changes.
@@ -121,7 +126,7 @@ impl Limits {
 
     /// The set with these raw bits (unknown bits are dropped).
     pub const fn from_bits(bits: u16) -> Limits {
-        Limits(bits & 0xFFF)
+        Limits(bits & ((1 << Limits::ALL.len()) - 1))
     }
 
     /// The names of the limits that acted.
