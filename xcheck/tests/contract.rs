@@ -141,6 +141,8 @@ fn ticks_are_judged_on_the_grid() {
     let mut c = r::Config::drake();
     c.cycle_time = 0.1922;
     c.tick = 0.003;
+    // Steps that fast need servos faster than Drake's.
+    c.body.max_joint_speed = [30.0; 6];
     let gr = c.validate().unwrap();
     let gx = xcheck::crosscheck::convert::config_q(&c)
         .validate()

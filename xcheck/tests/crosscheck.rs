@@ -320,7 +320,18 @@ proptest! {
     #[test]
     fn the_reach_margins_agree(seed in any::<u32>(), far in 1u32..=10, drake in any::<bool>()) {
         let case = cases::stream_case((!drake).then_some(u64::from(seed)), seed, far);
-        let d = margin_difference(&case, 24..gait_fixed::walkability::RULES);
+        let d = margin_difference(&case, 24..30);
+        prop_assert!(d <= 2.0 / 65536.0, "{} LSB in {}", d * 65536.0, case.describe());
+    }
+
+    /// The joints' speed margins (`gait_fixed::joint_speed`) of the fixed
+    /// engine's plans are within JOINT_SPEED_LSB of the reference
+    /// engine's for the same plans, on Drake and on all that validation
+    /// accepts, under the chips' random streams.
+    #[test]
+    fn the_joint_speed_margins_agree(seed in any::<u32>(), far in 1u32..=10, drake in any::<bool>()) {
+        let case = cases::stream_case((!drake).then_some(u64::from(seed)), seed, far);
+        let d = margin_difference(&case, 30..gait_fixed::walkability::RULES);
         prop_assert!(d <= 2.0 / 65536.0, "{} LSB in {}", d * 65536.0, case.describe());
     }
 }

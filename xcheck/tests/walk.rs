@@ -324,7 +324,8 @@ fn walk_writes_its_files_with_their_headers() {
     let header: Vec<&str> = joints.lines().next().unwrap().split(',').collect();
     // joints.csv's angles have 9 decimals: 1e-9 rad a tick is 4e-8 rad/s.
     assert!((speed - fastest.0).abs() < 1e-6, "{speed} vs {fastest:?}");
-    assert_eq!((joint, at), (header[fastest.1], fastest.2));
+    assert_eq!(joint, header[fastest.1]);
+    assert!((at - fastest.2).abs() < 1e-9, "{at} vs {}", fastest.2);
     for n in ["walk.svg", "timeline.svg", "joints.svg"] {
         let svg = read(n);
         assert!(svg.starts_with("<svg") && svg.contains("polyline"), "{n}");

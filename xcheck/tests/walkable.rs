@@ -12,7 +12,10 @@
 //! kinematics of its own samples: every foot, on the ground and swinging,
 //! within reach and every joint within range, on Drake, on the chips'
 //! stream configurations and on configurations from all that validation
-//! accepts (what the planner's reach and joint-range rules promise).
+//! accepts (what the planner's reach and joint-range rules promise); and
+//! from each tick to the next no joint turns faster than its speed limit
+//! (`too_fast`, what the joint speed rule promises), the bodies' limits
+//! drawn at random with the configurations.
 //!
 //! The step events of every tick follow the feet (`events_off_the_feet`),
 //! in both engines (the cross-check compares their supports, from which
@@ -108,6 +111,39 @@ fn beyond_the_legs(
     None
 }
 
+/// The first tick at which a joint turns faster than its speed limit
+/// since the tick before, on either engine: the change of each engine's
+/// own inverse kinematics of its own samples over the tick (joints.csv's
+/// finite difference), against the configured limit, with no tolerance
+/// (the planners keep 1/64 of each limit back for rounding).
+fn too_fast(pair: &Pair, r: &[gait_f64::Sample], fixed: &[gait_fixed::BodyPose]) -> Option<String> {
+    let c = pair.reference.config();
+    let tick = pair.reference.tick();
+    let names = gait_types::JOINT_COLUMNS;
+    let limit = |k: usize| c.body.max_joint_speed[k % 6];
+    let f64_angles: Vec<[f64; 12]> = r.iter().map(|s| pair.reference.pose(s).angles()).collect();
+    let fixed_angles: Vec<[f64; 12]> = fixed
+        .iter()
+        .map(|p| p.angles().map(|a| a.to_radians().to_num::<f64>()))
+        .collect();
+    for (engine, run) in [("f64", &f64_angles), ("fixed", &fixed_angles)] {
+        for (k, pair) in run.windows(2).enumerate() {
+            for j in 0..12 {
+                let speed = gait_f64::yaw::difference(pair[0][j], pair[1][j]).abs() / tick;
+                if speed > limit(j) {
+                    return Some(format!(
+                        "{engine}: tick {}: {} turns at {speed} rad/s, over its {}",
+                        r[k + 1].tick,
+                        names[j],
+                        limit(j)
+                    ));
+                }
+            }
+        }
+    }
+    None
+}
+
 /// The first tick of `run` that breaks a promise, described.
 fn broken(run: &[gait_f64::Sample], c: &gait_f64::Config) -> Option<String> {
     run.iter().find_map(|s| walkable::broken(s, c))
@@ -172,6 +208,9 @@ fn check(case: &Case) -> Result<(), TestCaseError> {
     }
     if let Some(b) = broken(&x, &c) {
         prop_assert!(false, "fixed: {b} in {}", case.describe());
+    }
+    if let Some(b) = too_fast(&pair, &r, &poses) {
+        prop_assert!(false, "{b} in {}", case.describe());
     }
     for (engine, run) in [("f64", &r), ("fixed", &x)] {
         if let Some(b) = events_off_the_feet(run, &c) {

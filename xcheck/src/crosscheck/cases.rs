@@ -545,7 +545,8 @@ pub fn config(rng: &mut Rng) -> x::Config {
 /// 0.05-2 m and cycle time 0.1-4 s drawn log-uniformly, gravity 1-30
 /// m/s^2, omega factor 0.1-1.5, 2-32 ticks a step, feet 0.02-0.5 m apart,
 /// both yaw splits, speed and change limits from nothing to the largest
-/// accepted. Retries until both engines accept it.
+/// accepted, joint speed limits 2-30 rad/s (log-uniform, each joint its
+/// own). Retries until both engines accept it.
 pub fn config_validated(rng: &mut Rng) -> x::Config {
     let log = |rng: &mut Rng, lo: f64, hi: f64| rng.range(f64::ln(lo), f64::ln(hi)).exp();
     loop {
@@ -586,6 +587,11 @@ pub fn config_validated(rng: &mut Rng) -> x::Config {
             (ZmpMargin, rng.range(0.0, 0.01)),
         ] {
             c.set(field, q(value));
+        }
+        // Servos from slow to fast, each joint its own: drawn last, so the
+        // seeds of the regressions name the same walks but for them.
+        for joint in gait_types::Joint::ALL {
+            c.set(joint.speed_field(), q(log(rng, 2.0, 30.0)));
         }
         let c = reachable(with_body(c), 1);
         if Pair::new(c).is_ok() {
@@ -787,17 +793,18 @@ pub fn steps_beyond(
 }
 
 /// The seed of the drift walk the report and the tests measure.
-pub const DRIFT_SEED: u64 = 1;
+pub const DRIFT_SEED: u64 = 0;
 
 /// The free-running drift over a long walk: the largest distance between
 /// the two engines' COM over `cycles` cycles of the Drake robot walking
-/// random commands that change every few cycles (forward up to 0.2 m/s,
-/// side 0.01 m/s, turn 0.2 rad/s: mostly inside what its feet can walk),
+/// random commands that change every few cycles (forward up to 0.1 m/s,
+/// side 0.01 m/s, turn 0.2 rad/s: mostly inside what its feet and its
+/// joints' speeds can walk),
 /// compared over the whole walk, the plans in which the foot-gap limit
 /// acts included (unlike [`run`]'s cases; the count is the third value),
 /// up to the first edge decision of the walkability rules, where the two
 /// engines take different commands and the walks part ([`Outcome::parted`]:
-/// in 2 of seeds 0-9, at ticks 2,040 and 17,820; [`DRIFT_SEED`] has
+/// in 1 of seeds 0-3, at tick 16,580 of seed 1; [`DRIFT_SEED`] has
 /// none).
 pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), Error> {
     let config = x::Config::drake();
@@ -822,7 +829,7 @@ pub fn drift(cycles: u32, seed: u64) -> Result<(f64, Errors, usize), Error> {
         let c = |rng: &mut Rng, m: f64| convert::q(rng.range(-m, m)).to_bits();
         steps.push(Segment {
             action: Action::Walk,
-            command: [c(&mut rng, 0.2), c(&mut rng, 0.01), c(&mut rng, 0.2)],
+            command: [c(&mut rng, 0.1), c(&mut rng, 0.01), c(&mut rng, 0.2)],
             ticks: (n * per) as u16,
         });
         left -= n;
