@@ -1,6 +1,6 @@
 //! How fast the joints turn from one tick to the next: the servos' speed
 //! limits as a walkability rule, from the legs' geometry at two ticks,
-//! with products only.
+//! with products only (and one square root a test a plan).
 //!
 //! A joint's speed is the change of its angle from one tick to the next
 //! over the tick (the finite difference of the inverse kinematics,
@@ -44,13 +44,22 @@
 //! the yaw and the roll into all three hip joints; their rates are
 //! bounded by those of f - y and a ([`Budget::of`]).
 //!
-//! Each of the four tests is a margin (m), positive when it holds: the
-//! knee's (K^2 ((2ts)^2 - (c^2 - t^2 - s^2)^2) - (dc^2)^2) / (8 K t s L),
-//! the lean's and roll's (S |S| - |cross|^2) / (2 sin B L^3) with S their
-//! bound's right side and B their budget (and at most the dot product
-//! over L), and the yaw's (Y - |d(f - y)|) L, L = t + s: each near its
-//! edge about the distance the leg's end has left, as the other rules'
-//! margins, give or take the leg's proportions.
+//! The tests ([`JointSpeed::tests`]), lengths over L = t + s: the pitch
+//! joints' S^2 - X^2, the knee's (K^2 ((2ts)^2 - (c^2 - t^2 - s^2)^2) -
+//! (dc^2)^2) / 4 and the lean's S |S| - |cross|^2 (S its bound's right
+//! side), in the split that leaves the most; the roll's S |S| - |cross|^2;
+//! both at most the gaps' dot products (a quarter turn); and the yaw's
+//! margin (Y - |d(f - y)|) L. A plan keeps the least of each over its
+//! ticks and turns the squared ones into margins (m), L (S - sqrt(S^2 -
+//! V)) for the test's reference S ([`JointSpeed::margins`]): L (S - X)
+//! where the bound's side is S, linear in the displacement as the
+//! planner's scaling of a change reads its margins (squares would make
+//! a change far over the limit look farther than it is, and the planner
+//! creep towards it), and near the edge about the distance the leg's
+//! end has left, as the other rules' margins.
+//!
+//! The cost (products a plan) is in `xcheck/budget.toml`'s `[cost]`: the
+//! rule is most of a plan's products.
 //!
 //! Method: direct evaluation. Error: a few ulp.
 
@@ -99,7 +108,7 @@ impl Budget {
     /// yaw and roll take their joints' limits; pitched, each takes half of
     /// what the hip's yaw and roll allow their sum (less, if they would
     /// move the hip pitch by more than a quarter of its limit), and the
-    /// hip pitch gives up what they move it by ([`Pitched`]). Each at most a radian.
+    /// hip pitch gives up what they move it by (`Pitched`). Each at most a radian.
     /// None when a budget is not positive.
     pub fn of(c: &Config, tick: f64) -> Option<Budget> {
         let b = &c.body;

@@ -8,7 +8,7 @@
 //! ticks, the yaw's from the binary angles. The budgets (radians a tick,
 //! their sines and squares, and the scales that turn each test into
 //! metres) are derived at validation in the Q67.60 arithmetic of
-//! [`crate::wide`] ([`Wide`]), rounded once.
+//! [`crate::wide`] (`Wide`), rounded once.
 //!
 //! The planner's ticks are the walker's: the COM from the pendulum's
 //! tables ([`crate::pendulum::at`]) or the start curve's, the COM's yaw
@@ -459,7 +459,7 @@ impl Rule {
 
     /// The margins (m) of the least of each test over a plan's ticks (the
     /// reference engine's `JointSpeed::margins`): L (S - sqrt(S^2 - V))
-    /// for the squared tests, the root floored ([`crate::arc::isqrt`]).
+    /// for the squared tests, the root floored (`arc::isqrt`).
     pub fn margins(&self, least: [i64; TESTS]) -> [I16F16; TESTS] {
         let linear = |v: i64, s: i32| {
             if v == i64::MAX {

@@ -326,6 +326,11 @@ fn walk_writes_its_files_with_their_headers() {
     assert!((speed - fastest.0).abs() < 1e-6, "{speed} vs {fastest:?}");
     assert_eq!(joint, header[fastest.1]);
     assert!((at - fastest.2).abs() < 1e-9, "{at} vs {}", fastest.2);
+    // Over Drake's joint speed limit (6 rad/s every joint), which the
+    // planner keeps: the same fastest speed as a share of it, at most 1.
+    let limit = gait_f64::config::DEFAULT_JOINT_SPEED;
+    assert!((summary.fastest_share - fastest.0 / limit).abs() < 1e-6);
+    assert!(summary.fastest_share <= 1.0, "{}", summary.fastest_share);
     for n in ["walk.svg", "timeline.svg", "joints.svg"] {
         let svg = read(n);
         assert!(svg.starts_with("<svg") && svg.contains("polyline"), "{n}");

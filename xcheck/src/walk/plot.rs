@@ -302,7 +302,8 @@ const JOINT_COLOURS: [RGBColor; 6] = [
 ];
 
 /// The twelve joint angles of `Gait::pose` against time, one panel a leg,
-/// as SVG text.
+/// and below them each joint's speed over its limit (the faster leg's,
+/// tick to tick) with the limit's line at 1, as SVG text.
 pub fn joints(rec: &Record, title: &str) -> Result<String, Err> {
     let mut svg = String::new();
     joints_into(rec, title, &mut svg)?;
@@ -310,11 +311,11 @@ pub fn joints(rec: &Record, title: &str) -> Result<String, Err> {
 }
 
 fn joints_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err> {
-    let root = SVGBackend::with_string(svg, (1400, 900)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (1400, 1250)).into_drawing_area();
     root.fill(&WHITE)?;
     let (head, body) = root.split_vertically(40);
     head.titled(title, ("sans-serif", 22))?;
-    let areas = body.split_evenly((2, 1));
+    let areas = body.split_evenly((3, 1));
     for (leg, (area, side)) in areas.iter().zip(["left", "right"]).enumerate() {
         let angle = |k: usize| move |s: &gait_f64::Sample| rec.pose(s).angles()[6 * leg + k];
         let curves: Vec<_> = (0..6).map(angle).collect();
@@ -330,6 +331,28 @@ fn joints_into(rec: &Record, title: &str, svg: &mut String) -> Result<(), Err> {
             .collect();
         panel(area, rec, &format!("{side} leg"), "rad", &series)?;
     }
+    let share =
+        |k: usize| move |s: &gait_f64::Sample| rec.speed_share(s, k).max(rec.speed_share(s, k + 6));
+    let shares: Vec<_> = (0..6).map(share).collect();
+    let limit = |_: &gait_f64::Sample| 1.0;
+    let names = gait_types::Joint::ALL.map(|j| j.name());
+    let mut series: Vec<Curve> = (0..6)
+        .map(|k| {
+            (
+                names[k],
+                JOINT_COLOURS[k],
+                &shares[k] as &dyn Fn(&gait_f64::Sample) -> f64,
+            )
+        })
+        .collect();
+    series.push(("limit", BLACK, &limit));
+    panel(
+        &areas[2],
+        rec,
+        "joint speed over its limit (the faster leg)",
+        "share",
+        &series,
+    )?;
     root.present()?;
     Ok(())
 }

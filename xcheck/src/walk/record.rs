@@ -21,6 +21,8 @@ pub struct Record {
     pub foot: (f64, f64),
     /// How far inside the support polygon the point-mass ZMP is to stay (m).
     pub zmp_margin: f64,
+    /// Each joint's speed limit, in `gait_types::Joint::ALL` order (rad/s).
+    pub joint_limits: [f64; 6],
 }
 
 impl Record {
@@ -33,6 +35,19 @@ impl Record {
     pub fn pose(&self, s: &Sample) -> &BodyPose {
         let first = self.samples.first().map_or(0, |f| f.tick);
         &self.poses[(s.tick - first) as usize]
+    }
+
+    /// The speed of joint column `k` (`gait_types::JOINT_COLUMNS`) from
+    /// the sample before `s` to `s`, over its limit: the change of its
+    /// angle over the tick (0 at the first sample).
+    pub fn speed_share(&self, s: &Sample, k: usize) -> f64 {
+        let first = self.samples.first().map_or(0, |f| f.tick);
+        let i = (s.tick - first) as usize;
+        if i == 0 {
+            return 0.0;
+        }
+        let (a, b) = (self.poses[i - 1].angles()[k], self.poses[i].angles()[k]);
+        gait_f64::yaw::difference(a, b).abs() / self.tick / self.joint_limits[k % 6]
     }
 
     /// Time of a tick index (s).
@@ -56,6 +71,7 @@ pub fn run(
         cycle_time: gait.config().cycle_time,
         foot: (gait.config().foot_length, gait.config().foot_width),
         zmp_margin: gait.config().zmp_margin,
+        joint_limits: gait.config().body.max_joint_speed,
         ..Record::default()
     };
     let tick = |engine: &mut dyn Engine, rec: &mut Record| {

@@ -49,6 +49,8 @@ pub struct Summary {
     /// `joints.csv` column) and the later tick's time (s); none for a
     /// single tick.
     pub fastest_joint: Option<(f64, &'static str, f64)>,
+    /// The largest speed of any joint over its limit, tick to tick.
+    pub fastest_share: f64,
 }
 
 impl Summary {
@@ -128,6 +130,11 @@ impl Summary {
             })
             .map(|(t, d)| (t, d, stops.len()));
         let mut fastest_joint: Option<(f64, &'static str, f64)> = None;
+        let fastest_share = rec
+            .samples
+            .iter()
+            .flat_map(|s| (0..12).map(move |k| rec.speed_share(s, k)))
+            .fold(0.0, f64::max);
         for (k, pair) in rec.poses.windows(2).enumerate() {
             let (before, after) = (pair[0].angles(), pair[1].angles());
             let t = rec.time(rec.samples[k + 1].tick);
@@ -168,6 +175,7 @@ impl Summary {
             clamped_poses,
             deepest_knee,
             fastest_joint,
+            fastest_share,
         }
     }
 }
@@ -244,7 +252,9 @@ impl fmt::Display for Summary {
         if let Some((speed, joint, at)) = self.fastest_joint {
             write!(
                 f,
-                "\njoint speed   {speed:.2} rad/s at most ({joint} at {at:.3} s, tick to tick)"
+                "\njoint speed   {speed:.2} rad/s at most ({joint} at {at:.3} s, tick to tick); \
+                 {:.0} % of its limit at most",
+                100.0 * self.fastest_share
             )?;
         }
         if let Some((t, d, n)) = self.longest_stop {
