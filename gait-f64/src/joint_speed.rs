@@ -672,6 +672,5 @@ mod tests {
         let speed = (knee(from - lo) - knee(from)) / c.tick;
         let limit = c.body.max_joint_speed[Joint::Knee.index()];
         assert!(speed <= limit && speed > 0.93 * limit, "{speed} of {limit}");
-        let _ = Vec2::ZERO;
     }
 }

@@ -493,7 +493,7 @@ const fn rotate((s, c): (W, W), (bs, bc): (W, W)) -> Option<(W, W)> {
 /// both legs over the first half, the right leg over the second. The
 /// COM's heading turns tick by tick by a rotation, and a swinging foot's
 /// from its lift-off yaw by the small angle of its blend.
-const fn speed_margins(rules: &Rules, t: &Terms, cycle: &Cycle) -> Option<[W; 3]> {
+const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
     let (tab, n) = (rules.tables, rules.n);
     let f = &cycle.from;
     let per_tick = q!(W::ONE.div(W::int(2 * n as i64)));
@@ -604,7 +604,6 @@ const fn speed_margins(rules: &Rules, t: &Terms, cycle: &Cycle) -> Option<[W; 3]
         heading = q!(rotate(heading, step));
         j += 1;
     }
-    let _ = t;
     let sp = &rules.speed;
     let pitch_ref =
         q!(sp.knee[0].mul(q!(sp.two_ts.mul(q!(sp.inv_length.mul(sp.inv_length)))))).half();
@@ -873,7 +872,7 @@ const fn groups(
         out[g] = m;
         g += 1;
     }
-    let speeds = q!(speed_margins(rules, t, cycle));
+    let speeds = q!(speed_margins(rules, cycle));
     out[3] = speeds[0];
     out[4] = speeds[1];
     out[5] = speeds[2];

@@ -256,6 +256,10 @@ pub fn plan(
 #[macro_export]
 macro_rules! stream_firmware {
     ($k:expr, $seed:expr, $plans:expr) => {
+        // A gait of 32 ticks a step validates in more steps than the
+        // compiler's default count (the joints' speeds over its steady
+        // walks): the lint says it may be allowed.
+        #[allow(long_running_const_eval)]
         static GAIT: gait_fixed::Gait = match gait_golden::stream::CONFIGS[$k].1.validate() {
             Ok(g) => g,
             Err(_) => panic!("invalid stream configuration"),

@@ -18,10 +18,13 @@ const fn valid(k: usize) -> Gait {
 }
 
 // One static each: a configuration's validation is one constant
-// evaluation, within the compiler's step count; four in one are not.
+// evaluation, within the compiler's step count; four in one are not, and
+// the fine one's 32 ticks a step are not either (the joints' speeds over
+// its steady walks): the lint says it may be allowed.
 static DRAKE: Gait = valid(0);
 static FAST: Gait = valid(1);
 static SLOW: Gait = valid(2);
+#[allow(long_running_const_eval)]
 static FINE: Gait = valid(3);
 static GAITS: [&Gait; 4] = [&DRAKE, &FAST, &SLOW, &FINE];
 
