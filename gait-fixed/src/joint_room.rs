@@ -62,22 +62,6 @@ const fn asin(x: W) -> Option<W> {
     Some(angle(x, side))
 }
 
-const fn min(a: W, b: W) -> W {
-    if a.lt(b) {
-        a
-    } else {
-        b
-    }
-}
-
-const fn max(a: W, b: W) -> W {
-    if a.lt(b) {
-        b
-    } else {
-        a
-    }
-}
-
 /// The smaller magnitude of a range's ends about zero, and its field.
 const fn symmetric(c: &Config, joint: Joint) -> (W, Field) {
     let [lo, hi] = c.body.joint_range[joint.index()];
@@ -101,10 +85,10 @@ const fn opposite(a: W, b: W, c: W) -> Option<W> {
 /// (see the reference engine).
 const fn angle_range(a: W, b: W, lo: W, hi: W) -> Option<(W, W)> {
     let (x, y) = (q!(opposite(a, b, lo)), q!(opposite(a, b, hi)));
-    let (least, mut most) = (min(x, y), max(x, y));
+    let (least, mut most) = (W::min(x, y), W::max(x, y));
     let turning = q!(q!(b.mul(b)).sub(q!(a.mul(a))));
     if W::ZERO.lt(turning) && q!(lo.mul(lo)).lt(turning) && turning.lt(q!(hi.mul(hi))) {
-        most = max(most, q!(asin(q!(a.div(b)))));
+        most = W::max(most, q!(asin(q!(a.div(b)))));
     }
     Some((least, most))
 }
@@ -168,10 +152,10 @@ const fn radius(c: &Config, low: W, reach: W) -> Option<Result<W, ConfigError>> 
     bounds[2] = (q!(w(pitch[1]).add(lean_lo)), pitch_hi_field);
     // The hip roll: cos p sin theta + sin p sin D within sin of its end.
     let (roll, roll_field) = symmetric(c, Joint::HipRoll);
-    let (roll_sin, _) = q!(min(roll, HALF_PI).sin_cos());
+    let (roll_sin, _) = q!(W::min(roll, HALF_PI).sin_cos());
     let room = q!(q!(roll_sin.sub(q!(sp.mul(sd)))).div(cp));
     let roll_bound = if room.lt(W::ONE) {
-        q!(asin(max(room, W::ONE.neg())))
+        q!(asin(W::max(room, W::ONE.neg())))
     } else {
         OPEN
     };
@@ -200,7 +184,7 @@ const fn radius(c: &Config, low: W, reach: W) -> Option<Result<W, ConfigError>> 
     let a = if bounds[0].0.lt(W::ZERO) {
         W::ZERO
     } else {
-        min(bounds[0].0, OPEN)
+        W::min(bounds[0].0, OPEN)
     };
     let (sa, ca) = q!(a.sin_cos());
     let across = q!(q!(sp.mul(sd)).mul(sa));

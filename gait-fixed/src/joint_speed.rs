@@ -78,24 +78,6 @@ pub(crate) struct Wide {
     pub inv_length: W,
 }
 
-/// The smaller of two.
-const fn min(a: W, b: W) -> W {
-    if a.lt(b) {
-        a
-    } else {
-        b
-    }
-}
-
-/// The larger of two.
-const fn max(a: W, b: W) -> W {
-    if a.lt(b) {
-        b
-    } else {
-        a
-    }
-}
-
 impl Wide {
     /// The rule of `c` ticking at `tick` (T / (2n)), whose walkable feet
     /// stray at most `rho` from below their hips: the reference engine's
@@ -122,42 +104,42 @@ impl Wide {
             Reason::NoJointSpeedBudget,
         )));
         let (yaw, roll, hp) = if b.torso_pitch.to_bits() == 0 {
-            (hy, min(ar, hr), hp)
+            (hy, W::min(ar, hr), hp)
         } else {
             let Some((yaw_scale, from_yaw, from_roll)) = q!(pitched(c)) else {
                 return none;
             };
             let mixing = q!(from_yaw.add(from_roll));
-            let share = min(
-                min(
-                    min(hr, q!(yaw_scale.mul(hy))).half(),
+            let share = W::min(
+                W::min(
+                    W::min(hr, q!(yaw_scale.mul(hy))).half(),
                     q!(hp.div(q!(W::int(4).mul(mixing)))),
                 ),
                 q!(pitched_most()),
             );
-            let (yaw, roll) = (share, min(share, ar));
+            let (yaw, roll) = (share, W::min(share, ar));
             let moved = q!(q!(from_yaw.mul(yaw)).add(q!(from_roll.mul(roll))));
             (yaw, roll, q!(hp.sub(moved)))
         };
-        let most = min(min(kn, q!(ap.div(la))), q!(hp.div(lh)));
+        let most = W::min(W::min(kn, q!(ap.div(la))), q!(hp.div(lh)));
         let mut knee = [W::ZERO; 3];
         let mut lean = [W::ZERO; 3];
         let mut some = false;
         let mut k = 0;
         while k < 3 {
             let share = q!(W::int(SPLITS[k] as i64).div(W::int(4)));
-            knee[k] = min(q!(share.mul(most)), W::ONE);
-            let f = min(
+            knee[k] = W::min(q!(share.mul(most)), W::ONE);
+            let f = W::min(
                 q!(ap.sub(q!(la.mul(knee[k])))),
                 q!(hp.sub(q!(lh.mul(knee[k])))),
             );
-            lean[k] = min(max(f, W::ZERO), W::ONE);
+            lean[k] = W::min(W::max(f, W::ZERO), W::ONE);
             if W::ZERO.lt(lean[k]) {
                 some = true;
             }
             k += 1;
         }
-        let (roll, yaw) = (min(roll, W::ONE), min(yaw, W::ONE));
+        let (roll, yaw) = (W::min(roll, W::ONE), W::min(yaw, W::ONE));
         if !some || !W::ZERO.lt(roll) || !W::ZERO.lt(yaw) {
             return none;
         }
@@ -196,11 +178,11 @@ const fn lambdas(c: &Config, t: W, s: W) -> Option<(W, W)> {
     } else {
         W::ZERO
     };
-    let hi = min(W::from_q16(hi), crate::wide::PI);
+    let hi = W::min(W::from_q16(hi), crate::wide::PI);
     let (_, u0) = q!(lo.sin_cos());
     let (_, u1) = q!(hi.sin_cos());
-    let la = max(q!(rate(t, s, u0)), q!(rate(t, s, u1)));
-    let lh = max(q!(rate(s, t, u0)), q!(rate(s, t, u1)));
+    let la = W::max(q!(rate(t, s, u0)), q!(rate(t, s, u1)));
+    let lh = W::max(q!(rate(s, t, u0)), q!(rate(s, t, u1)));
     Some((la, lh))
 }
 
@@ -220,7 +202,7 @@ const fn pitched(c: &Config) -> Option<Option<(W, W, W)>> {
     let b = &c.body;
     let most = q!(pitched_most());
     let [lo, hi] = b.joint_range[Joint::AnkleRoll.index()];
-    let widest = q!(max(W::from_q16(lo).abs(), W::from_q16(hi).abs()).add(most));
+    let widest = q!(W::max(W::from_q16(lo).abs(), W::from_q16(hi).abs()).add(most));
     let turn = q!(q!(W::from_q16(c.max_turn).mul(W::from_q16(c.cycle_time))).add(most));
     let quarter = crate::wide::PI.half();
     if !widest.lt(quarter) || !turn.lt(quarter) {

@@ -329,30 +329,15 @@ struct Leg {
     com_yaw: W,
 }
 
-/// (sin, cos) of a small angle (|x| <= 1) by eight terms of each series
-/// (the next below 3e-15): the swing's share of a foot's turn.
-const fn small_sin_cos(x: W) -> Option<(W, W)> {
-    let x2 = q!(x.mul(x));
-    let (mut sin, mut cos) = (x, W::ONE);
-    let (mut s_term, mut c_term) = (x, W::ONE);
-    let mut n = 1;
-    while n <= 8 {
-        s_term = W(q!(s_term.mul(x2)).0 / ((2 * n) * (2 * n + 1))).neg();
-        c_term = W(q!(c_term.mul(x2)).0 / ((2 * n - 1) * (2 * n))).neg();
-        sin = q!(sin.add(s_term));
-        cos = q!(cos.add(c_term));
-        n += 1;
-    }
-    Some((sin, cos))
-}
-
 /// The unit vector of `base` (sin, cos) turned by a small `x`.
 const fn turned_by(base: (W, W), x: W) -> Option<(W, W)> {
     if x.0 == 0 {
         return Some(base);
     }
     let (s0, c0) = base;
-    let (s, c) = q!(small_sin_cos(x));
+    // A swing's share of a foot's turn, below a quarter turn: eight
+    // terms of each series (the next below 3e-15).
+    let (s, c) = q!(x.sin_cos_series(8));
     Some((
         q!(q!(s0.mul(c)).add(q!(c0.mul(s)))),
         q!(q!(c0.mul(c)).sub(q!(s0.mul(s)))),

@@ -200,11 +200,18 @@ impl W {
         }
         let tau = 2 * PI.0;
         let r = W((self.0 + PI.0).rem_euclid(tau) - PI.0);
-        let x2 = q!(r.mul(r));
-        let (mut sin, mut cos) = (r, W::ONE);
-        let (mut s_term, mut c_term) = (r, W::ONE);
+        r.sin_cos_series(15)
+    }
+
+    /// (sin self, cos self) by `terms` terms of each Taylor series beyond
+    /// the first, for |self| <= pi (the last term x^(2 terms + 1) / (2
+    /// terms + 1)!).
+    pub const fn sin_cos_series(self, terms: i128) -> Option<(W, W)> {
+        let x2 = q!(self.mul(self));
+        let (mut sin, mut cos) = (self, W::ONE);
+        let (mut s_term, mut c_term) = (self, W::ONE);
         let mut n = 1;
-        while n <= 15 {
+        while n <= terms {
             // x^(2n+1)/(2n+1)! and x^(2n)/(2n)! from the terms before.
             s_term = W(q!(s_term.mul(x2)).0 / ((2 * n) * (2 * n + 1))).neg();
             c_term = W(q!(c_term.mul(x2)).0 / ((2 * n - 1) * (2 * n))).neg();
@@ -213,6 +220,24 @@ impl W {
             n += 1;
         }
         Some((sin, cos))
+    }
+
+    /// The smaller of `self` and `o`.
+    pub const fn min(self, o: W) -> W {
+        if self.lt(o) {
+            self
+        } else {
+            o
+        }
+    }
+
+    /// The larger of `self` and `o`.
+    pub const fn max(self, o: W) -> W {
+        if self.lt(o) {
+            o
+        } else {
+            self
+        }
     }
 
     /// sqrt(self), for self >= 0, floored to 2^-60 below 2^6 and to
