@@ -165,7 +165,7 @@ impl Config {
             cycle_time: 0.5,
             tick: 0.025,
             foot_separation: 0.09,
-            step_height: 0.018,
+            step_height: 0.016,
             yaw_split: YawSplit::Quarter,
             foot_length: 0.10,
             foot_width: 0.06,

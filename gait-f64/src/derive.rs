@@ -77,7 +77,7 @@ impl Config {
         let reach = crate::reach::Reach::of(&c)?;
         let rho = libm::sqrt(reach.ground.max(reach.swing).max(0.0));
         let tick = c.cycle_time / (2 * n) as f64;
-        let joint_speed = crate::joint_speed::JointSpeed::of(&c, rho, tick).ok_or({
+        let joint_speed = crate::joint_speed::JointSpeed::of(&c, rho, tick, reach.drop).ok_or({
             let field = if c.body.torso_pitch == 0.0 {
                 HipPitchSpeed
             } else {

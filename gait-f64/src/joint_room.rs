@@ -65,7 +65,7 @@ pub struct Rooms {
 /// and `drop` the hip's height above the ankle of a foot on the ground,
 /// or the range end that leaves none.
 ///
-/// Drake's: a disc of 12.7 cm on the ground; 11.4 cm in the air, where
+/// Drake's: a disc of 12.7 cm on the ground; 11.6 cm in the air, where
 /// the ankle's pitch binds with the knee bent at the swing's peak.
 ///
 /// ```
@@ -76,7 +76,7 @@ pub struct Rooms {
 /// let drop = c.com_height - c.body.hip_drop - c.body.ankle_height;
 /// let r = rooms(&c, reach, drop).unwrap();
 /// assert!((libm::sqrt(r.ground) - 0.127).abs() < 5e-4);
-/// assert!((libm::sqrt(r.swing) - 0.114).abs() < 5e-4);
+/// assert!((libm::sqrt(r.swing) - 0.1156).abs() < 5e-4);
 /// ```
 pub fn rooms(c: &Config, reach: f64, drop: f64) -> Result<Rooms, ConfigError> {
     if drop - c.step_height <= 0.0 {

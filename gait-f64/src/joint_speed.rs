@@ -58,6 +58,12 @@
 //! creep towards it), and near the edge about the distance the leg's
 //! end has left, as the other rules' margins.
 //!
+//! Each margin keeps [`gait_types::REACH_MARGIN`] (0.24 mm) back, twice
+//! the slack a kept plan may lose: a tick's budget is a leg's end moving
+//! a few millimetres (Drake's 7.5 mm; a 3 ms tick's a fraction of one), so
+//! the slack of the other rules (0.12 mm) would be a share of it, and the
+//! margin kept covers the fixed engine's rounding of its samples too.
+//!
 //! The cost (products a plan) is in `xcheck/budget.toml`'s `[cost]`: the
 //! rule is most of a plan's products.
 //!
@@ -260,13 +266,15 @@ pub struct JointSpeed {
     rho: f64,
     /// t + s (m).
     length: f64,
+    /// dz, the hip's height above the ankle of a foot on the ground (m).
+    drop: f64,
 }
 
 impl JointSpeed {
     /// The rule for `c` ticking at `tick`, whose walkable feet stray at
-    /// most `rho` from below their hips; None when a budget is not
-    /// positive.
-    pub fn of(c: &Config, rho: f64, tick: f64) -> Option<JointSpeed> {
+    /// most `rho` from below their hips, which stand `drop` above the
+    /// ankles; None when a budget is not positive.
+    pub fn of(c: &Config, rho: f64, tick: f64, drop: f64) -> Option<JointSpeed> {
         let (t, s) = (c.body.thigh, c.body.shank);
         Some(JointSpeed {
             budget: Budget::of(c, tick)?,
@@ -274,6 +282,7 @@ impl JointSpeed {
             two_ts: 2.0 * t * s,
             rho,
             length: t + s,
+            drop,
         })
     }
 
@@ -339,14 +348,18 @@ impl JointSpeed {
         [pitch.min(ahead), roll_v.min(ahead), (yaw - dpsi) * l]
     }
 
-    /// The reference S of the pitch joints' and the roll's tests, the
-    /// most their S reaches: the knee's K 2 t s / (2 L^2) in the widest
-    /// split, sin R.
+    /// The reference S of the pitch joints' and the roll's tests, their
+    /// S with a foot on the ground below its hip (dz below it): the
+    /// knee's K t s sin k / L^2 in the widest split there, and sin R (dz /
+    /// L)^2. Where a test's S exceeds it, its margin is capped at L S
+    /// ([`JointSpeed::margins`]), far from the edge.
     pub fn reference(&self) -> [f64; 2] {
         let l2 = self.length * self.length;
+        let x = (self.drop * self.drop - self.legs) / self.two_ts;
+        let sin_k = libm::sqrt((1.0 - x * x).max(0.0));
         [
-            self.budget.knee[0] * self.two_ts / (2.0 * l2),
-            libm::sin(self.budget.roll),
+            self.budget.knee[0] * self.two_ts * sin_k / (2.0 * l2),
+            libm::sin(self.budget.roll) * self.drop * self.drop / l2,
         ]
     }
 
@@ -355,18 +368,25 @@ impl JointSpeed {
     /// joints' and the roll's squared tests V = S'^2 - X^2 (S their
     /// reference), which is L (S - X) where S' = S: linear in the
     /// displacement, as the planner's scaling of a change reads its
-    /// margins; the yaw's as it is.
+    /// margins; the yaw's as it is; each less [`gait_types::REACH_MARGIN`]
+    /// (see the module docs).
     pub fn margins(&self, least: [f64; TESTS]) -> [f64; TESTS] {
         let l = self.length;
+        let keep = f64::from(gait_types::REACH_MARGIN) / 65536.0;
         let linear = |v: f64, s: f64| {
             if v == f64::INFINITY {
                 v
             } else {
-                l * (s - libm::sqrt((s * s - v).max(0.0)))
+                l * (s - libm::sqrt((s * s - v).max(0.0))) - keep
             }
         };
         let [pitch, roll] = self.reference();
-        [linear(least[0], pitch), linear(least[1], roll), least[2]]
+        let yaw = if least[2] == f64::INFINITY {
+            least[2]
+        } else {
+            least[2] - keep
+        };
+        [linear(least[0], pitch), linear(least[1], roll), yaw]
     }
 }
 
@@ -587,7 +607,7 @@ mod tests {
             let rho = libm::sqrt(ax * ax + ay * ay).max(libm::sqrt(d1.x * d1.x + d1.y * d1.y));
             // Limits far apart may leave a pitched hip none: validation's
             // error, nothing to test.
-            let Some(rule) = JointSpeed::of(&c, rho, c.tick) else {
+            let Some(rule) = JointSpeed::of(&c, rho, c.tick, h) else {
                 return Ok(());
             };
             // The roll's reference: the first pose's yaw.
@@ -646,7 +666,7 @@ mod tests {
     #[test]
     fn a_lift_to_the_edge_turns_the_knee_near_its_limit() {
         let c = *Config::drake().validate().unwrap().config();
-        let rule = JointSpeed::of(&c, 0.1, c.tick).unwrap();
+        let rule = JointSpeed::of(&c, 0.1, c.tick, 0.185).unwrap();
         let leg = c.body.leg();
         let hip = Vec3::new(0.0, 0.04, -0.01);
         let at = |z: f64| LegTick {

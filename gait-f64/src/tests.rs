@@ -582,7 +582,12 @@ fn swing_foot_seen_from_the_body_moves_back_before_landing() {
 /// and walked one cycle more).
 #[test]
 fn a_decimal_stop_ramp_lands_on_zero() {
-    let gait = Config::drake().validate().unwrap();
+    // Drake's feet at 0.3 m/s (six changes of 0.05), on servos that walk
+    // it.
+    let mut c = Config::drake();
+    c.max_forward = 0.3;
+    c.body.max_joint_speed = [12.0; 6];
+    let gait = c.validate().unwrap();
     let per = u32::from(gait.ticks_per_cycle());
     let run = drive(
         &gait,

@@ -136,7 +136,7 @@ impl Config {
             cycle_time: const { I16F16::lit("0.5") },
             tick: const { I16F16::lit("0.025") },
             foot_separation: const { I16F16::lit("0.09") },
-            step_height: const { I16F16::lit("0.018") },
+            step_height: const { I16F16::lit("0.016") },
             yaw_split: YawSplit::Quarter,
             foot_length: const { I16F16::lit("0.10") },
             foot_width: const { I16F16::lit("0.06") },

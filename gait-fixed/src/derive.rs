@@ -381,7 +381,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     };
     let rho = t!(max_w(reach_wide.ground, reach_wide.swing).sqrt(), Thigh);
     let tick = t!(time(period, 1, 2 * n), Tick);
-    let speed_wide = match crate::joint_speed::Wide::of(&c, rho, tick) {
+    let speed_wide = match crate::joint_speed::Wide::of(&c, rho, tick, reach_wide.drop) {
         Some(Ok(wide)) => wide,
         Some(Err(e)) => return Err(e),
         None => return Err(ConfigError::new(KneeSpeed, Reason::Unrepresentable)),

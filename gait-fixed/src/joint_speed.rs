@@ -76,6 +76,9 @@ pub(crate) struct Wide {
     pub sin_roll: W,
     /// 1 / L.
     pub inv_length: W,
+    /// The tests' references S (the reference engine's
+    /// `JointSpeed::reference`).
+    pub reference: [W; 2],
 }
 
 impl Wide {
@@ -83,7 +86,12 @@ impl Wide {
     /// stray at most `rho` from below their hips: the reference engine's
     /// `Budget::of`. The error when a
     /// budget is not positive; `None` past the arithmetic's range.
-    pub(crate) const fn of(c: &Config, rho: W, tick: W) -> Option<Result<Wide, ConfigError>> {
+    pub(crate) const fn of(
+        c: &Config,
+        rho: W,
+        tick: W,
+        drop: W,
+    ) -> Option<Result<Wide, ConfigError>> {
         let b = &c.body;
         let keep = q!(W::int(63).div(W::int(64)));
         let mut per = [W::ZERO; 6];
@@ -155,6 +163,14 @@ impl Wide {
             k += 1;
         }
         let (sin_roll, _) = q!(roll.sin_cos());
+        let legs = q!(q!(t.mul(t)).add(q!(s.mul(s))));
+        let l2 = q!(length.mul(length));
+        let x = q!(q!(q!(drop.mul(drop)).sub(legs)).div(two_ts));
+        let rest = q!(W::ONE.sub(q!(x.mul(x))));
+        let sin_k = q!(W::max(rest, W::ZERO).sqrt());
+        let drop_sq = q!(q!(drop.mul(drop)).div(l2));
+        let pitch = q!(q!(q!(knee[0].mul(two_ts)).mul(sin_k)).div(q!(l2.add(l2))));
+        let reference = [pitch, q!(sin_roll.mul(drop_sq))];
         Some(Ok(Wide {
             knee,
             lean,
@@ -166,6 +182,7 @@ impl Wide {
             sin_lean,
             sin_roll,
             inv_length: q!(W::ONE.div(length)),
+            reference,
         }))
     }
 }
@@ -305,7 +322,7 @@ impl Rule {
             q!(q!(q!(l.mul(crate::wide::PI)).add(q!(l.mul(crate::wide::PI)))).mul(W::int(1 << 16)));
         let inv = q!(W::ONE.div(l));
         let two_ts_sq = q!(two_ts.mul(two_ts));
-        let pitch = q!(wide.knee[0].mul(two_ts)).half();
+
         Some(Rule {
             inv_length: q!(inv.to_q24()),
             legs: q!(q30(q!(wide.legs.div(l2)))),
@@ -318,7 +335,7 @@ impl Rule {
             yaw_units: q!(int(units)),
             arc: q!(int(arc)),
             length: q!(q16(l)),
-            reference: [q!(q30(pitch)), q!(q30(wide.sin_roll))],
+            reference: [q!(q30(wide.reference[0])), q!(q30(wide.reference[1]))],
         })
     }
 }
@@ -441,18 +458,24 @@ impl Rule {
 
     /// The margins (m) of the least of each test over a plan's ticks (the
     /// reference engine's `JointSpeed::margins`): L (S - sqrt(S^2 - V))
-    /// for the squared tests, the root floored (`arc::isqrt`).
+    /// for the squared tests, the root floored (`arc::isqrt`), each less
+    /// [`gait_types::REACH_MARGIN`].
     pub fn margins(&self, least: [i64; TESTS]) -> [I16F16; TESTS] {
+        let keep = gait_types::REACH_MARGIN;
         let linear = |v: i64, s: i32| {
             if v == i64::MAX {
                 return I16F16::MAX;
             }
             let room = sq(s).saturating_sub(v).max(0);
             let root = crate::arc::isqrt(room as u64) as i32;
-            q(narrow::<30>(mac(1 << 29, s.saturating_sub(root), self.length)).to_bits())
+            let m = narrow::<30>(mac(1 << 29, s.saturating_sub(root), self.length)).to_bits();
+            q(m.saturating_sub(keep))
         };
         let [pitch, roll] = self.reference;
-        let yaw = least[2].clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
+        let yaw = match least[2] {
+            i64::MAX => i32::MAX,
+            v => (v.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32).saturating_sub(keep),
+        };
         [linear(least[0], pitch), linear(least[1], roll), q(yaw)]
     }
 }

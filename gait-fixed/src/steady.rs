@@ -590,12 +590,11 @@ const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
         j += 1;
     }
     let sp = &rules.speed;
-    let pitch_ref =
-        q!(sp.knee[0].mul(q!(sp.two_ts.mul(q!(sp.inv_length.mul(sp.inv_length)))))).half();
+    let keep = W::from_q16(I16F16::from_bits(gait_types::REACH_MARGIN));
     Some([
-        q!(linear(sp.length, least[0], pitch_ref)),
-        q!(linear(sp.length, least[1], sp.sin_roll)),
-        least[2],
+        q!(q!(linear(sp.length, least[0], sp.reference[0])).sub(keep)),
+        q!(q!(linear(sp.length, least[1], sp.reference[1])).sub(keep)),
+        q!(least[2].sub(keep)),
     ])
 }
 

@@ -124,9 +124,9 @@ const fn fast() -> Config {
     c.max_forward_change = I16F16::lit("0.15");
     c.max_side_change = I16F16::lit("1");
     c.max_turn_change = I16F16::lit("4");
-    // Its 9 cm legs step these limits at 9.3 rad/s (validation refuses
-    // slower servos): servos of 10.
-    c.body.max_joint_speed = [I16F16::lit("10"); 6];
+    // Its 9 cm legs step these limits at 10.7 rad/s (validation refuses
+    // slower servos): servos of 12.
+    c.body.max_joint_speed = [I16F16::lit("12"); 6];
     c
 }
 

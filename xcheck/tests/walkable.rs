@@ -263,6 +263,28 @@ proptest! {
     fn validated_walks_are_walkable(seed in any::<u64>(), far in 1u32..=10) {
         check(&cases::stream_case(Some(seed), seed as u32, far))?;
     }
+
+    /// Bodies of other proportions: a validated configuration's legs
+    /// split unevenly between thigh and shank (the same length in all)
+    /// and its torso pitched, walked over a random stream; every tick
+    /// within reach, range and each joint's speed (what `check` holds),
+    /// where validation accepts the body.
+    #[test]
+    fn other_bodies_walk_within_their_joints(
+        seed in any::<u64>(),
+        far in 1u32..=10,
+        thigh_share in 0.4f64..0.6,
+        pitch in prop::sample::select(&[0.0, 0.1, -0.1, 0.2][..]),
+    ) {
+        let mut case = cases::stream_case(Some(seed), seed as u32, far);
+        let c = &mut case.config;
+        let leg = c.body.thigh.to_num::<f64>() + c.body.shank.to_num::<f64>();
+        c.body.thigh = convert::q(leg * thigh_share);
+        c.body.shank = convert::q(leg * (1.0 - thigh_share));
+        c.body.torso_pitch = convert::q(pitch);
+        prop_assume!(Pair::new(case.config).is_ok());
+        check(&case)?;
+    }
 }
 
 /// Each speed limit validation accepts, forward, side and turn, at either
