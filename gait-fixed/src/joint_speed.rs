@@ -364,8 +364,8 @@ fn sq(x: i32) -> i64 {
 pub struct LegTick {
     /// The hip seen from the ankle over L, Q2.30 (saturated at 1.5).
     g: [i32; 3],
-    /// Its squared length, Q4.60.
-    c2: i64,
+    /// Its squared length, Q2.30.
+    c2: i32,
     /// The foot's yaw.
     foot_yaw: Angle,
     /// The COM's yaw.
@@ -393,7 +393,7 @@ impl Rule {
             p.clamp(-i64::from(MOST), i64::from(MOST)) as i32
         };
         let g = [norm(gap.x), norm(gap.y), norm(height)];
-        let c2 = sq(g[0]).saturating_add(sq(g[1])).saturating_add(sq(g[2]));
+        let c2 = n30(sq(g[0]).saturating_add(sq(g[1])).saturating_add(sq(g[2])));
         LegTick {
             g,
             c2,
@@ -407,7 +407,7 @@ impl Rule {
     /// `JointSpeed::tests`): the pitch joints' and the roll's S^2 - X^2
     /// in Q4.60, the yaw's margin in Q16.16 bits.
     pub fn tests(&self, a: &LegTick, b: &LegTick) -> [i64; TESTS] {
-        let (ca, cb) = (n30(a.c2), n30(b.c2));
+        let (ca, cb) = (a.c2, b.c2);
         let turn = b.foot_yaw.minus(a.foot_yaw);
         let df = n30(mac(0, turn.saturating_abs(), HALF_PI_Q30));
         let dpsi = turn
@@ -543,10 +543,8 @@ impl Headings {
         next
     }
 
-    /// Starts the COM's heading at `angle`, turning by `turn` units a
-    /// tick.
-    fn start(&mut self, angle: Angle, turn: i32) {
-        self.cached[0] = (angle, Unit::of(angle));
+    /// Turns the COM's heading by `turn` units a tick from here on.
+    fn turning(&mut self, turn: i32) {
         self.step = (turn != 0).then(|| (turn, Unit::of(Angle(turn as u32))));
     }
 }
@@ -578,17 +576,19 @@ fn over(
     at: impl Fn(u16) -> Tick,
     least: &mut [i64; TESTS],
 ) {
+    // One tick at a time: on AVR the planner's stack and the statics
+    // share 8 KB.
     let mut headings = Headings::new();
-    let first = at(0);
-    let mut then = at(1.min(count));
-    headings.start(first.yaw, then.yaw.minus(first.yaw));
-    let mut before = legs(g, &first, sides, &mut headings);
+    let mut then = at(0);
+    let yaw = then.yaw;
+    let mut before = legs(g, &then, sides, &mut headings);
+    then = at(1.min(count));
+    headings.turning(then.yaw.minus(yaw));
     for k in 1..=count {
-        let tick = then;
+        let now = legs(g, &then, sides, &mut headings);
         if k < count {
             then = at(k + 1);
         }
-        let now = legs(g, &tick, sides, &mut headings);
         for side in 0..2 {
             if let (Some(a), Some(b)) = (&before[side], &now[side]) {
                 let m = g.joint_speed.tests(a, b);
