@@ -454,6 +454,9 @@ pub struct Peer {
     /// Why the reference firmware was not run: it does not fit the chip's
     /// flash (the linker's words), or `None` when it ran.
     pub f64_does_not_fit: Option<String>,
+    /// Why gait-fixed's firmware was not run there, as for the reference
+    /// (since the joints' speeds it outgrows 128 KB too).
+    pub fixed_does_not_fit: Option<String>,
 }
 
 impl Peer {
@@ -892,26 +895,29 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
         .arg(&fixed))?;
     let stack_args = stack_arg_readers(&String::from_utf8_lossy(&dis.stdout));
     let labels = schedule();
-    let peer_fixed = build(PEER_CHIP, "peer")?;
-    let (peer_text, peer_cycles) = simulate(&peer_fixed, PEER_CHIP)?;
-    // The reference (soft-float, libm, and since the walkability rules a
-    // plan of up to fifteen candidates) may outgrow the chip's 128 KB, the
-    // most a 2-byte-PC AVR has: then it is reported, not run.
-    let (ref_text, ref_cycles, f64_does_not_fit) = match build(PEER_CHIP, "f64") {
-        Ok(reference) => {
-            let (text, cycles) = simulate(&reference, PEER_CHIP)?;
-            (text, cycles, None)
+    // Either engine (the reference soft-float and libm, both a plan of up
+    // to eighteen candidates with their walkability rules) may outgrow
+    // the chip's 128 KB, the most a 2-byte-PC AVR has: then it is
+    // reported, not run.
+    let on_peer = |bin: &str| -> Result<(String, Cycles, Option<String>), Error> {
+        match build(PEER_CHIP, bin) {
+            Ok(elf) => {
+                let (text, cycles) = simulate(&elf, PEER_CHIP)?;
+                Ok((text, cycles, None))
+            }
+            Err(Error::Build { output, .. }) if output.contains("overflowed by") => {
+                let line = output
+                    .lines()
+                    .find(|l| l.contains("overflowed by"))
+                    .map(|l| l.rsplit("ld: ").next().unwrap_or(l).trim().to_string())
+                    .unwrap_or_default();
+                Ok((String::new(), Cycles::default(), Some(line)))
+            }
+            Err(e) => Err(e),
         }
-        Err(Error::Build { output, .. }) if output.contains("overflowed by") => {
-            let line = output
-                .lines()
-                .find(|l| l.contains("overflowed by"))
-                .map(|l| l.rsplit("ld: ").next().unwrap_or(l).trim().to_string())
-                .unwrap_or_default();
-            (String::new(), Cycles::default(), Some(line))
-        }
-        Err(e) => return Err(e),
     };
+    let (peer_text, peer_cycles, fixed_does_not_fit) = on_peer("peer")?;
+    let (ref_text, ref_cycles, f64_does_not_fit) = on_peer("f64")?;
     let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &REFERENCE_LINES);
     let streams = streams()?;
     let plan_bound = crate::ci::bound::of_chip(counts, &cycles.plans, &streams, max_products);
@@ -945,6 +951,7 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
             f64_tick_cycles: Spread::of(ref_cycles.ticks),
             f64_walker_bytes,
             f64_does_not_fit,
+            fixed_does_not_fit,
         },
         streams,
         plan_bound,

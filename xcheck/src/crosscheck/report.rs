@@ -476,6 +476,7 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         "f64_does_not_fit": p.f64_does_not_fit,
         "f64_walker_bytes": p.f64_walker_bytes,
         "fixed_on_f64_chip": {
+            "does_not_fit": p.fixed_does_not_fit,
             "bit_exact": p.fixed_bit_exact,
             "plan_cycles": spread(&p.fixed_plan_cycles),
             "tick_cycles": spread(&p.fixed_tick_cycles),
@@ -505,13 +506,22 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         &o.plan_cycles,
         &o.tick_cycles,
     ));
-    md.push_str(&row(
-        crate::ci::avr::PEER_CHIP,
-        "gait-fixed",
-        p.fixed_bit_exact,
-        &p.fixed_plan_cycles,
-        &p.fixed_tick_cycles,
-    ));
+    match &p.fixed_does_not_fit {
+        None => md.push_str(&row(
+            crate::ci::avr::PEER_CHIP,
+            "gait-fixed",
+            p.fixed_bit_exact,
+            &p.fixed_plan_cycles,
+            &p.fixed_tick_cycles,
+        )),
+        Some(why) => {
+            let _ = writeln!(
+                md,
+                "| {} | gait-fixed | does not fit: {why} | | |",
+                crate::ci::avr::PEER_CHIP
+            );
+        }
+    }
     match &p.f64_does_not_fit {
         None => md.push_str(&row(
             crate::ci::avr::PEER_CHIP,
@@ -621,7 +631,7 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
         chips_ok &= avr.bit_exact
             && avr.plan_bound.holds()
             && avr.stack_args.is_empty()
-            && avr.peer.fixed_bit_exact
+            && (avr.peer.fixed_bit_exact || avr.peer.fixed_does_not_fit.is_some())
             && (avr.peer.f64_matches_host || avr.peer.f64_does_not_fit.is_some());
         let (v, table) = avr_section(&avr);
         doc["targets"]["avr"] = v;
