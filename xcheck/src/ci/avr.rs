@@ -538,11 +538,13 @@ fn runner() -> Result<PathBuf, Error> {
     Ok(bin)
 }
 
-/// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers).
+/// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers),
+/// within half an hour (the random streams' plans, most of them the
+/// joints' speeds tick by tick, take Drake's 4,001 about 15 minutes).
 fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
     let log = elf.with_extension("markers.txt");
     let out = run(Command::new("timeout")
-        .arg("900")
+        .arg("1800")
         .arg(runner()?)
         .arg(elf)
         .arg(&log)
