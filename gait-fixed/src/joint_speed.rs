@@ -462,21 +462,23 @@ impl Rule {
     /// [`gait_types::REACH_MARGIN`].
     pub fn margins(&self, least: [i64; TESTS]) -> [I16F16; TESTS] {
         let keep = gait_types::REACH_MARGIN;
-        let linear = |v: i64, s: i32| {
-            if v == i64::MAX {
-                return I16F16::MAX;
+        let mut margins = [I16F16::MAX; TESTS];
+        // A loop, not a closure: a closure of these arguments reads some
+        // of them from the stack on AVR (docs/AVR-TOOLCHAIN.md).
+        for k in 0..2 {
+            let (v, s) = (least[k], self.reference[k]);
+            if v != i64::MAX {
+                let room = sq(s).saturating_sub(v).max(0);
+                let root = crate::arc::isqrt(room as u64) as i32;
+                let m = narrow::<30>(mac(1 << 29, s.saturating_sub(root), self.length)).to_bits();
+                margins[k] = q(m.saturating_sub(keep));
             }
-            let room = sq(s).saturating_sub(v).max(0);
-            let root = crate::arc::isqrt(room as u64) as i32;
-            let m = narrow::<30>(mac(1 << 29, s.saturating_sub(root), self.length)).to_bits();
-            q(m.saturating_sub(keep))
-        };
-        let [pitch, roll] = self.reference;
-        let yaw = match least[2] {
-            i64::MAX => i32::MAX,
-            v => (v.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32).saturating_sub(keep),
-        };
-        [linear(least[0], pitch), linear(least[1], roll), q(yaw)]
+        }
+        if least[2] != i64::MAX {
+            let yaw = least[2].clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
+            margins[2] = q(yaw.saturating_sub(keep));
+        }
+        margins
     }
 }
 
@@ -630,26 +632,10 @@ pub fn plan_margins(g: &Gait, from: &CycleStart, plan: &Plan) -> [I16F16; TESTS]
         let before = crate::trig::turn_units(from.command.turn, g.turn_units_per_rate);
         let yaw_start = from.yaw.offset(before.wrapping_neg());
         let offset = from.state.position - from.right.position;
-        let velocity = from.state.velocity;
+        let velocity = -from.state.velocity;
         let at = |i: u16| {
             let k = usize::from(n - i);
-            let (c, w) = (
-                crate::count::read(&t.cosh, k),
-                crate::count::read(&t.sinh_over_omega, k),
-            );
-            let axis = |o: I16F16, v: I16F16, p: I16F16| {
-                crate::math::add(
-                    p,
-                    crate::math::Acc::ZERO
-                        .mul(o, c)
-                        .mul(v.saturating_neg(), w)
-                        .round(),
-                )
-            };
-            let com = Vec2::new(
-                axis(offset.x, velocity.x, from.right.position.x),
-                axis(offset.y, velocity.y, from.right.position.y),
-            );
+            let com = crate::pendulum::on_pivot(g, k, &from.right.position, &offset, &velocity);
             let i = usize::from(i);
             let (b, z) = (
                 crate::count::read(&t.blend, i),
