@@ -310,12 +310,32 @@ pub struct StreamRun {
     pub worst_tick: String,
 }
 
-/// Builds and runs the stream firmwares.
+/// The stream firmwares, the longest run first (fine, Drake, fast, slow:
+/// about 14, 12, 6 and 2 minutes in simavr), as indices into
+/// `gait_golden::stream::CONFIGS`: two lanes take them in this order.
+const STREAM_ORDER: [usize; 4] = [3, 0, 1, 2];
+
+/// Builds and runs the stream firmwares, two at a time.
 pub fn streams() -> Result<Vec<StreamRun>, Error> {
+    let configs = &gait_golden::stream::CONFIGS;
+    let elfs = STREAM_ORDER
+        .iter()
+        .map(|&k| build(CHIP, &format!("stream-{}", configs[k].0)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut runs: Vec<Option<(String, Cycles)>> = configs.iter().map(|_| None).collect();
+    let simulated = each_in_parallel(&elfs, |elf| simulate(elf, CHIP))?;
+    for (&k, run) in STREAM_ORDER.iter().zip(simulated) {
+        if let Some(slot) = runs.get_mut(k) {
+            *slot = Some(run);
+        }
+    }
     let mut out = Vec::new();
-    for (k, (name, _)) in gait_golden::stream::CONFIGS.iter().enumerate() {
-        let elf = build(CHIP, &format!("stream-{name}"))?;
-        let (text, cycles) = simulate(&elf, CHIP)?;
+    for (k, ((name, _), run)) in configs.iter().zip(runs).enumerate() {
+        let Some((text, cycles)) = run else {
+            return Err(Error::Check(format!(
+                "stream-{name}: the firmware did not run"
+            )));
+        };
         if !text.contains(gait_golden::protocol::END) {
             return Err(Error::Check(format!(
                 "stream-{name}: the firmware did not finish"
@@ -580,6 +600,45 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
         )));
     }
     Ok((text, cycles))
+}
+
+/// `run` of each of `jobs`, as many at a time as the machine has cores
+/// (a simavr run keeps one busy); the results in `jobs`' order.
+fn each_in_parallel<J: Sync, T: Send>(
+    jobs: &[J],
+    run: impl Fn(&J) -> Result<T, Error> + Sync,
+) -> Result<Vec<T>, Error> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
+    let next = AtomicUsize::new(0);
+    let done: Vec<Mutex<Option<Result<T, Error>>>> =
+        jobs.iter().map(|_| Mutex::new(None)).collect();
+    let lanes = std::thread::available_parallelism().map_or(1, |n| n.get());
+    std::thread::scope(|scope| {
+        for _ in 0..lanes.min(jobs.len()) {
+            scope.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let (Some(job), Some(slot)) = (jobs.get(i), done.get(i)) else {
+                    break;
+                };
+                let result = run(job);
+                if let Ok(mut slot) = slot.lock() {
+                    *slot = Some(result);
+                }
+            });
+        }
+    });
+    done.into_iter()
+        .enumerate()
+        .map(|(i, slot)| {
+            slot.into_inner().ok().flatten().unwrap_or_else(|| {
+                Err(Error::Check(format!(
+                    "job {i} of {} did not finish",
+                    jobs.len()
+                )))
+            })
+        })
+        .collect()
 }
 
 /// The first SRAM address of the ATmega2560 and ATmega1280 (after the
@@ -963,6 +1022,30 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every stream is run once, and the parallel runs come back in the
+    /// jobs' order with their errors, whichever finishes first.
+    #[test]
+    fn each_stream_runs_once_and_in_parallel_runs_keep_their_order() {
+        let mut order = STREAM_ORDER.to_vec();
+        order.sort_unstable();
+        assert_eq!(
+            order,
+            (0..gait_golden::stream::CONFIGS.len()).collect::<Vec<_>>()
+        );
+        let jobs: Vec<u64> = (0..7).collect();
+        let slow_first = |&j: &u64| {
+            std::thread::sleep(std::time::Duration::from_millis(30 * (7 - j)));
+            if j == 4 {
+                Err(Error::Check("four".into()))
+            } else {
+                Ok(j * 10)
+            }
+        };
+        assert!(matches!(each_in_parallel(&jobs, slow_first), Err(Error::Check(m)) if m == "four"));
+        let ok = each_in_parallel(&jobs, |&j| slow_first(&(j + u64::from(j >= 4)))).unwrap();
+        assert_eq!(ok, [0, 10, 20, 30, 50, 60, 70]);
+    }
 
     /// The peer walks the same scenarios: its plans fall on the same ticks
     /// as the fixed engine's golden plans, so the two are timed on the
