@@ -569,92 +569,159 @@ mod tests {
         Ok(())
     }
 
+    /// The largest k in [0, 1] for which `holds` (bisected; `holds(0)`
+    /// is taken to hold).
+    fn edge(holds: impl Fn(f64) -> bool) -> f64 {
+        if holds(1.0) {
+            return 1.0;
+        }
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..40 {
+            let mid = (lo + hi) / 2.0;
+            if holds(mid) {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        lo
+    }
+
+    /// A leg's pose a tick apart from another, as the property tests draw
+    /// them: the body, the first gap and foot and COM yaws, and the move
+    /// (the gap's change, the foot's turn and the COM's).
+    struct Case {
+        c: Config,
+        side: gait_types::Side,
+        gap: Vec3,
+        foot_yaw: f64,
+        com_yaw: f64,
+        shift: Vec3,
+        turn: f64,
+        com_turn: f64,
+    }
+
+    /// Drake's body with other legs, limits and torso pitch, and joint
+    /// ranges the poses keep within (the ankle roll's range and a cycle's
+    /// turn bound a pitched hip's mixing).
+    fn body(thigh: f64, shank: f64, pitch: f64, limits: [f64; 6]) -> Config {
+        let mut c = Config::drake();
+        c.body.thigh = thigh;
+        c.body.shank = shank;
+        c.body.torso_pitch = pitch;
+        c.body.max_joint_speed = limits;
+        c.body.joint_range = [[-3.0, 3.0]; 6];
+        c.body.joint_range[Joint::Knee.index()] = [0.0, 2.6];
+        c.body.joint_range[Joint::AnkleRoll.index()] = [-0.7, 0.7];
+        c
+    }
+
+    /// The move of `case` scaled to the edge of the rule's tests, where
+    /// the rule is put to the test: all of it at once (bisected), or
+    /// (`staged`) the turns first and then the gap's shift with the turns
+    /// at their edge, so that the yaw and the pitch joints bind together
+    /// (such poses reach over 90 % of a limit about twice as often). Then
+    /// the leg's own inverse kinematics of both poses: every joint within
+    /// its speed limit.
+    fn within_at_the_edge(case: &Case, staged: bool) -> Result<(), TestCaseError> {
+        let c = &case.c;
+        let leg = c.body.leg();
+        let reach = c.body.thigh + c.body.shank;
+        let d0 = case.gap;
+        let d1 = d0 + case.shift;
+        prop_assume!(d0.norm() < 0.99 * reach);
+        let rho = libm::sqrt(d0.x * d0.x + d0.y * d0.y).max(libm::sqrt(d1.x * d1.x + d1.y * d1.y));
+        // Limits far apart may leave a pitched hip none: validation's
+        // error, nothing to test.
+        let Some(rule) = JointSpeed::of(c, rho, c.tick, d0.z) else {
+            return Ok(());
+        };
+        let at = |gap: Vec3, foot: f64, com: f64| LegTick {
+            gap,
+            foot_yaw: foot,
+            com_yaw: com,
+            across: Vec2::left_of(foot),
+        };
+        let pa = at(d0, case.foot_yaw, case.foot_yaw + case.com_yaw);
+        let moved = |shift: f64, turn: f64| {
+            let s = case.shift;
+            let d = d0 + Vec3::new(s.x * shift, s.y * shift, s.z * shift);
+            at(
+                d,
+                pa.foot_yaw + case.turn * turn,
+                pa.com_yaw + case.com_turn * turn,
+            )
+        };
+        let holds = |b: LegTick| {
+            b.gap.norm() < 0.99 * reach && rule.tests(&pa, &b).iter().all(|&v| v >= 0.0)
+        };
+        let pb = if staged {
+            let turn = edge(|k| holds(moved(0.0, k)));
+            moved(edge(|k| holds(moved(k, turn))), turn)
+        } else {
+            let k = edge(|k| holds(moved(k, k)));
+            moved(k, k)
+        };
+        let m = rule.tests(&pa, &pb);
+        prop_assert!(m.iter().all(|&v| v >= 0.0));
+        // The ankle below the hip by the gap, the COM above the hip.
+        let solve = |p: &LegTick| {
+            let com = Vec3::new(0.0, 0.0, 1.0);
+            let hip_body = c.body.hip(case.side);
+            let r_body = Rot::z(p.com_yaw).then(&Rot::y(c.body.torso_pitch));
+            let hip = com + r_body.apply(hip_body);
+            let ankle = hip.sub(p.gap);
+            let sole = Vec3::new(ankle.x, ankle.y, ankle.z - leg.ankle_height);
+            let (ankle_b, turn_b) =
+                foot_in_body(&leg, com, p.com_yaw, c.body.torso_pitch, sole, p.foot_yaw);
+            let s = leg.inverse(hip_body, ankle_b, &turn_b);
+            prop_assert!(!s.beyond_reach);
+            Ok(s.joints.to_array())
+        };
+        let (qa, qb) = (solve(&pa)?, solve(&pb)?);
+        prop_assert!(
+            within(c, qa, qb).is_ok(),
+            "{:?} {:?} {:?}",
+            within(c, qa, qb),
+            m,
+            rule.budget()
+        );
+        Ok(())
+    }
+
     proptest! {
         /// Against the leg's own inverse kinematics: two poses of a leg a
-        /// tick apart whose four margins hold turn every joint within its
-        /// speed limit, on bodies of other proportions, limits and torso
+        /// tick apart whose margins hold turn every joint within its speed
+        /// limit, on bodies of other proportions, limits and torso
         /// pitches; the poses anywhere within the rooms, moved by up to
         /// the speed a limit allows.
         #[test]
         fn poses_whose_margins_hold_keep_every_joint_within_its_speed(
             thigh in 0.06f64..0.14, shank in 0.06f64..0.14,
-            pitch in prop::sample::select(&[0.0, 0.0, 0.15, -0.1][..]),
+            pitch in prop::sample::select(&[0.0, 0.0, 0.15, -0.1, 0.4, -0.4][..]),
             limits in prop::array::uniform6(2.0f64..12.0),
             (ax, ay, drop) in (-0.06f64..0.06, -0.06f64..0.06, 0.6f64..0.95),
             (mx, my, mz) in (-0.03f64..0.03, -0.03f64..0.03, -0.03f64..0.03),
-            (foot_yaw, turn, com_turn) in (-3.0f64..3.0, -0.3f64..0.3, -0.3f64..0.3),
+            foot_yaw in -3.0f64..3.0,
+            // The COM may turn under a foot that does not (the hip's yaw
+            // alone, where a pitched hip mixes it into its pitch most).
+            turn in prop_oneof![Just(0.0), -0.3f64..0.3],
+            com_turn in -0.3f64..0.3,
             com_yaw in -0.24f64..0.24,
             left in any::<bool>(),
+            staged in any::<bool>(),
         ) {
-            let mut c = Config::drake();
-            c.body.thigh = thigh;
-            c.body.shank = shank;
-            c.body.torso_pitch = pitch;
-            c.body.max_joint_speed = limits;
-            c.body.joint_range = [[-3.0, 3.0]; 6];
-            c.body.joint_range[Joint::Knee.index()] = [0.0, 2.6];
-            // The ankle roll's range and a cycle's turn bound a pitched
-            // hip's mixing: the poses below keep within them.
-            c.body.joint_range[Joint::AnkleRoll.index()] = [-0.7, 0.7];
-            let leg = c.body.leg();
-            let side = if left { gait_types::Side::Left } else { gait_types::Side::Right };
-            let reach = thigh + shank;
-            let h = drop * reach;
-            // Both poses within reach and below the hip.
-            let d0 = Vec3::new(ax, ay, h);
-            let d1 = d0 + Vec3::new(mx, my, mz);
-            prop_assume!(d0.norm() < 0.99 * reach);
-            let rho = libm::sqrt(ax * ax + ay * ay).max(libm::sqrt(d1.x * d1.x + d1.y * d1.y));
-            // Limits far apart may leave a pitched hip none: validation's
-            // error, nothing to test.
-            let Some(rule) = JointSpeed::of(&c, rho, c.tick, h) else {
-                return Ok(());
+            let case = Case {
+                c: body(thigh, shank, pitch, limits),
+                side: if left { gait_types::Side::Left } else { gait_types::Side::Right },
+                gap: Vec3::new(ax, ay, drop * (thigh + shank)),
+                foot_yaw,
+                com_yaw,
+                shift: Vec3::new(mx, my, mz),
+                turn,
+                com_turn,
             };
-            // The roll's reference: the first pose's yaw.
-            let at = |gap: Vec3, foot: f64, com: f64| LegTick {
-                gap,
-                foot_yaw: foot,
-                com_yaw: com,
-                across: Vec2::left_of(foot),
-            };
-            let pa = at(d0, foot_yaw, foot_yaw + com_yaw);
-            // The move scaled to the edge of the margins (bisected), where
-            // the rule is put to the test.
-            let moved = |k: f64| {
-                let d = d0 + Vec3::new(mx * k, my * k, mz * k);
-                at(d, foot_yaw + turn * k, foot_yaw + com_yaw + com_turn * k)
-            };
-            let holds = |k: f64| {
-                let b = moved(k);
-                b.gap.norm() < 0.99 * reach && rule.tests(&pa, &b).iter().all(|&v| v >= 0.0)
-            };
-            let (mut lo, mut hi) = (0.0, 1.0);
-            if !holds(hi) {
-                for _ in 0..40 {
-                    let mid = (lo + hi) / 2.0;
-                    if holds(mid) { lo = mid } else { hi = mid }
-                }
-                hi = lo;
-            }
-            let pb = moved(hi);
-            let m = rule.tests(&pa, &pb);
-            prop_assert!(m.iter().all(|&v| v >= 0.0));
-            // The ankle below the hip by the gap, the COM above the hip.
-            let solve = |p: &LegTick| {
-                let com = Vec3::new(0.0, 0.0, 1.0);
-                let hip_body = c.body.hip(side);
-                let r_body = Rot::z(p.com_yaw).then(&Rot::y(c.body.torso_pitch));
-                let hip = com + r_body.apply(hip_body);
-                let ankle = hip.sub(p.gap);
-                let sole = Vec3::new(ankle.x, ankle.y, ankle.z - leg.ankle_height);
-                let (ankle_b, turn_b) =
-                    foot_in_body(&leg, com, p.com_yaw, c.body.torso_pitch, sole, p.foot_yaw);
-                let s = leg.inverse(hip_body, ankle_b, &turn_b);
-                prop_assert!(!s.beyond_reach);
-                Ok(s.joints.to_array())
-            };
-            let (qa, qb) = (solve(&pa)?, solve(&pb)?);
-            prop_assert!(within(&c, qa, qb).is_ok(), "{:?} {:?} {:?}", within(&c, qa, qb), m, rule.budget());
+            within_at_the_edge(&case, staged)?;
         }
     }
 
