@@ -462,23 +462,23 @@ impl Rule {
     /// [`gait_types::REACH_MARGIN`].
     pub fn margins(&self, least: [i64; TESTS]) -> [I16F16; TESTS] {
         let keep = gait_types::REACH_MARGIN;
-        let mut margins = [I16F16::MAX; TESTS];
-        // A loop, not a closure: a closure of these arguments reads some
-        // of them from the stack on AVR (docs/AVR-TOOLCHAIN.md).
-        for k in 0..2 {
+        // By index, not by value: a closure of an i64 and an i32 reads
+        // some of them from the stack on AVR (docs/AVR-TOOLCHAIN.md).
+        let linear = |k: usize| {
             let (v, s) = (least[k], self.reference[k]);
-            if v != i64::MAX {
-                let room = sq(s).saturating_sub(v).max(0);
-                let root = crate::arc::isqrt(room as u64) as i32;
-                let m = narrow::<30>(mac(1 << 29, s.saturating_sub(root), self.length)).to_bits();
-                margins[k] = q(m.saturating_sub(keep));
+            if v == i64::MAX {
+                return I16F16::MAX;
             }
-        }
-        if least[2] != i64::MAX {
-            let yaw = least[2].clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
-            margins[2] = q(yaw.saturating_sub(keep));
-        }
-        margins
+            let room = sq(s).saturating_sub(v).max(0);
+            let root = crate::arc::isqrt(room as u64) as i32;
+            let m = narrow::<30>(mac(1 << 29, s.saturating_sub(root), self.length)).to_bits();
+            q(m.saturating_sub(keep))
+        };
+        let yaw = match least[2] {
+            i64::MAX => i32::MAX,
+            v => (v.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32).saturating_sub(keep),
+        };
+        [linear(0), linear(1), q(yaw)]
     }
 }
 
@@ -632,10 +632,26 @@ pub fn plan_margins(g: &Gait, from: &CycleStart, plan: &Plan) -> [I16F16; TESTS]
         let before = crate::trig::turn_units(from.command.turn, g.turn_units_per_rate);
         let yaw_start = from.yaw.offset(before.wrapping_neg());
         let offset = from.state.position - from.right.position;
-        let velocity = -from.state.velocity;
+        let velocity = from.state.velocity;
         let at = |i: u16| {
             let k = usize::from(n - i);
-            let com = crate::pendulum::on_pivot(g, k, &from.right.position, &offset, &velocity);
+            let (c, w) = (
+                crate::count::read(&t.cosh, k),
+                crate::count::read(&t.sinh_over_omega, k),
+            );
+            // Two arguments, the pivot added outside: a closure of three
+            // read one from the stack on AVR (docs/AVR-TOOLCHAIN.md).
+            let along = |o: I16F16, v: I16F16| {
+                crate::math::Acc::ZERO
+                    .mul(o, c)
+                    .mul(v.saturating_neg(), w)
+                    .round()
+            };
+            let p = from.right.position;
+            let com = Vec2::new(
+                crate::math::add(p.x, along(offset.x, velocity.x)),
+                crate::math::add(p.y, along(offset.y, velocity.y)),
+            );
             let i = usize::from(i);
             let (b, z) = (
                 crate::count::read(&t.blend, i),

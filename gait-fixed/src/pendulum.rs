@@ -81,26 +81,6 @@ fn axis(
     }
 }
 
-/// The COM `k` ticks along one step on `pivot`, from `offset` (from the
-/// pivot) at `velocity`: pivot + offset C_k + velocity S_k/w (the first
-/// step's closed form above). A negated velocity and k = n - i walk the
-/// step backwards from its end, i ticks after its start. Everything comes
-/// by reference: no argument goes on the stack (docs/AVR-TOOLCHAIN.md).
-#[inline(always)]
-pub fn on_pivot(g: &Gait, k: usize, pivot: &Vec2, offset: &Vec2, velocity: &Vec2) -> Vec2 {
-    let (c, w) = (read(&g.tables.cosh, k), read(&g.tables.sinh_over_omega, k));
-    Vec2::new(
-        add(
-            pivot.x,
-            Acc::ZERO.mul(offset.x, c).mul(velocity.x, w).round(),
-        ),
-        add(
-            pivot.y,
-            Acc::ZERO.mul(offset.y, c).mul(velocity.y, w).round(),
-        ),
-    )
-}
-
 /// The COM at tick `j` (0..=2n) of a cycle that starts at `start` on the
 /// stances `left` (first step) and `right` (second step). `j` past 2n
 /// reads as 2n. The stances come as two references, not a struct: the

@@ -146,44 +146,46 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
         }
     }
     // At most two candidates and their margins live here at once (the
-    // wanted command's and the held one's); the trials keep theirs in
-    // their own frame ([`taken`]): on the ATmega2560 the planner's stack
-    // and the firmware's statics share 8 KB.
-    let (mut plan, mut margins) = candidate(gait, from, command, stop, false, acted);
-    if margins.takes() {
-        return plan;
+    // wanted command's and the held one's), each where `candidate` makes
+    // it (a tuple taken apart would be a copy, 536 B of this frame); the
+    // trials keep theirs in their own frame ([`taken`]): on the
+    // ATmega2560 the planner's stack and the firmware's statics share
+    // 8 KB.
+    let mut wanted = candidate(gait, from, command, stop, false, acted);
+    if wanted.1.takes() {
+        return wanted.0;
     }
     acted.insert(Limits::WALKABILITY);
     if stop {
-        (plan, margins) = candidate(gait, from, Command::ZERO, false, false, acted);
-        if margins.takes() {
-            return plan;
+        wanted = candidate(gait, from, Command::ZERO, false, false, acted);
+        if wanted.1.takes() {
+            return wanted.0;
         }
     }
-    let (held, held_margins) = candidate(gait, from, from.command, false, true, acted);
-    if held_margins.keeps() {
-        let k = walkability::fraction(&held_margins, &margins);
+    let held = candidate(gait, from, from.command, false, true, acted);
+    if held.1.keeps() {
+        let k = walkability::fraction(&held.1, &wanted.1);
         if k > 0 {
-            let scaled = walkability::scale(from.command, plan.command, k);
-            if let Some(p) = taken(gait, from, scaled, acted, Some(&held_margins)) {
+            let scaled = walkability::scale(from.command, wanted.0.command, k);
+            if let Some(p) = taken(gait, from, scaled, acted, Some(&held.1)) {
                 return p;
             }
         }
-        let slower = limits::slowing_only(from.command, plan.command);
+        let slower = limits::slowing_only(from.command, wanted.0.command);
         if slower != from.command {
             if let Some(p) = taken(gait, from, slower, acted, None) {
                 return p;
             }
         }
-        return held;
+        return held.0;
     }
     // Not reached while the walker starts each cycle where the last plan
     // ended (see the reference engine's `plan_cycle`).
     acted.insert(Limits::UNWALKABLE);
-    let (closest, m) = if margins.least_now() >= held_margins.least_now() {
-        (plan, margins)
+    let (closest, m) = if wanted.1.least_now() >= held.1.least_now() {
+        (&wanted.0, &wanted.1)
     } else {
-        (held, held_margins)
+        (&held.0, &held.1)
     };
     acted.flag(Limits::ZMP, !m.now.zmp_keeps());
     acted.flag(Limits::REACH, !m.now.reach_keeps());
@@ -233,19 +235,28 @@ fn taken(
     acted: Limits,
     held: Option<&walkability::Pair>,
 ) -> Option<Plan> {
-    let mut plan = plan_command(gait, from, command, false, false, acted);
-    let mut margins = walkability::pair(gait, from, &plan);
+    // A loop, so that one plan and its margins are alive at a time: on the
+    // ATmega2560 this frame is in the deepest the planner's stack goes.
     let same_turn = command.turn == from.command.turn;
-    if let (false, true, Some(held)) = (margins.takes(), same_turn, held) {
+    let mut trying = command;
+    let mut scaled = false;
+    loop {
+        let plan = plan_command(gait, from, trying, false, false, acted);
+        let margins = walkability::pair(gait, from, &plan);
+        if margins.takes() {
+            return Some(plan);
+        }
+        let held = match held {
+            Some(held) if same_turn && !scaled => held,
+            _ => return None,
+        };
         let k = walkability::fraction(held, &margins);
         if k == 0 {
             return None;
         }
-        let again = walkability::scale(from.command, command, k);
-        plan = plan_command(gait, from, again, false, false, acted);
-        margins = walkability::pair(gait, from, &plan);
+        trying = walkability::scale(from.command, command, k);
+        scaled = true;
     }
-    margins.takes().then_some(plan)
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)

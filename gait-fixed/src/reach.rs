@@ -34,7 +34,7 @@ use crate::config::{Config, ConfigError};
 use crate::count::read;
 use crate::gait::Gait;
 use crate::mac::mac;
-use crate::math::{add, mul, narrow, sub};
+use crate::math::{add, mul, narrow, sub, Acc};
 use crate::pendulum::ComState;
 use crate::vec2::{Unit, Vec2};
 use crate::wide::{q, W};
@@ -417,7 +417,13 @@ fn swing_com(g: &Gait, path: &Path, offset: Vec2, velocity: Vec2, j: u16) -> (Ve
     match path {
         Path::Pendulum { pivot, back, .. } => {
             let k = usize::from(if *back { n - j } else { j });
-            let com = crate::pendulum::on_pivot(g, k, pivot, &offset, &velocity);
+            let (c, w) = (read(&t.cosh, k), read(&t.sinh_over_omega, k));
+            let at =
+                |o: I16F16, v: I16F16, p: I16F16| add(p, Acc::ZERO.mul(o, c).mul(v, w).round());
+            let com = Vec2::new(
+                at(offset.x, velocity.x, pivot.x),
+                at(offset.y, velocity.y, pivot.y),
+            );
             (com, usize::from(j), false)
         }
         Path::Start { base, across } => {

@@ -319,15 +319,15 @@ pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
     let keep = |from: &CycleStart| {
         crate::plan::plan_command(gait, from, plan.command, false, false, crate::Limits::NONE)
     };
-    let then = plan.successor();
-    let kept = keep(&then);
-    let after = kept.successor();
-    let steady = keep(&after);
-    Pair {
-        now,
-        next: margins(gait, &then, &kept),
-        steady: margins(gait, &after, &steady),
-    }
+    // Each cycle's plan and start die before the next's are made: on the
+    // ATmega2560 this frame is in the deepest the planner's stack goes.
+    let (next, after) = {
+        let then = plan.successor();
+        let kept = keep(&then);
+        (margins(gait, &then, &kept), kept.successor())
+    };
+    let steady = margins(gait, &after, &keep(&after));
+    Pair { now, next, steady }
 }
 
 /// The steps of a change of command [`fraction`] counts in (the

@@ -6,7 +6,11 @@
  * to the file named by the second argument as "<value> <cycle>": the
  * simulator's own cycle counter, so marked spans are exact cycle counts.
  * The file ends with "sp <lowest>": the stack pointer's lowest value over
- * the run, from which the host judges the stack.
+ * the run, from which the host judges the stack. A frame's prologue writes
+ * SP's high byte first (`out 0x3e`, interrupts off) and its low byte two
+ * instructions later: in between SP holds the new high byte beside the old
+ * low one, up to 255 bytes below where the frame ends, and nothing is
+ * written there. Those values are not the stack's, and are not counted.
  *
  * With AVR_PROFILE=FILE in the environment it also counts, for each
  * program address, the cycles spent there inside plan spans (markers 1..2),
@@ -86,11 +90,22 @@ int main(int argc, char **argv)
 	int state;
 	/* The stack pointer's lowest value (SPL, SPH at data 0x5D, 0x5E). */
 	uint16_t lowest_sp = 0xFFFF;
+	/* Instructions left until SP's low byte follows its high byte. */
+	int half_written = 0;
 	do {
 		uint16_t sp = avr->data[0x5D] | (uint16_t)avr->data[0x5E] << 8;
-		if (sp < lowest_sp)
+		if (!half_written && sp < lowest_sp)
 			lowest_sp = sp;
 		uint32_t pc = avr->pc;
+		/* `out 0x3e, r` (SPH) is 0xBE0E | r << 4, `out 0x3d, r` (SPL)
+		 * 0xBE0D | r << 4. */
+		uint16_t op = avr->flash[pc] | (uint16_t)avr->flash[pc + 1] << 8;
+		if ((op & 0xFE0F) == 0xBE0E)
+			half_written = 3;
+		else if ((op & 0xFE0F) == 0xBE0D)
+			half_written = 0;
+		else if (half_written > 0)
+			half_written--;
 		avr_cycle_count_t before = avr->cycle;
 		int in = span;
 		state = avr_run(avr);
