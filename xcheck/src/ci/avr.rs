@@ -311,7 +311,7 @@ pub struct StreamRun {
 }
 
 /// The stream firmwares, the longest run first (fine, Drake, fast, slow:
-/// about 14, 12, 6 and 2 minutes in simavr), as indices into
+/// fine about 41 minutes in simavr, Drake 33), as indices into
 /// `gait_golden::stream::CONFIGS`: two lanes take them in this order.
 const STREAM_ORDER: [usize; 4] = [3, 0, 1, 2];
 
@@ -559,12 +559,13 @@ fn runner() -> Result<PathBuf, Error> {
 }
 
 /// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers),
-/// within half an hour (the random streams' plans, most of them the
-/// joints' speeds tick by tick, take Drake's 4,001 about 15 minutes).
+/// within an hour (the random streams' plans, most of them the joints'
+/// speeds tick by tick: the fine stream's 2,000 take about 41 minutes,
+/// Drake's 4,001 about 33).
 fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
     let log = elf.with_extension("markers.txt");
     let out = run(Command::new("timeout")
-        .arg("1800")
+        .arg("3600")
         .arg(runner()?)
         .arg(elf)
         .arg(&log)

@@ -606,14 +606,24 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
             .cost
             .plan
             .products;
-        let all = crate::ci::targets::cortex_m_all(&counts, most).map_err(Error::Chips)?;
+        // The Cortex-M firmwares run beside the AVR ones (QEMU and simavr
+        // each keep one core busy; the AVR streams are the long pole).
+        let (all, avr) = std::thread::scope(|scope| {
+            let cortex_m = scope.spawn(|| crate::ci::targets::cortex_m_all(&counts, most));
+            let avr = crate::ci::avr::all(&counts, most);
+            let cortex_m = cortex_m.join().unwrap_or_else(|_| {
+                Err(crate::ci::Error::Check("the Cortex-M runs panicked".into()))
+            });
+            (cortex_m, avr)
+        });
+        let all = all.map_err(Error::Chips)?;
         chips_ok = all
             .iter()
             .all(|o| o.bit_exact && o.float_symbols.is_empty() && o.plan_bound.holds());
         let (v, table) = targets_section(&all);
         doc["targets"] = v;
         md.push_str(&table);
-        let avr = crate::ci::avr::all(&counts, most).map_err(Error::Chips)?;
+        let avr = avr.map_err(Error::Chips)?;
         println!(
             "targets: avr bit_exact={} plan {:?} tick {:?} planning tick {:?} cycles; pose {:?} cycles; stack {} B; f64 on {} plan {:?} tick {:?} (matches host: {}); stack-argument functions: {:?}",
             avr.bit_exact,
