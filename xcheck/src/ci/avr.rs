@@ -311,7 +311,7 @@ pub struct StreamRun {
 }
 
 /// The stream firmwares, the longest run first (fine, Drake, fast, slow:
-/// fine about 41 minutes in simavr, Drake 33), as indices into
+/// 38, 32, 19 and 6 minutes in simavr), as indices into
 /// `gait_golden::stream::CONFIGS`: two lanes take them in this order.
 const STREAM_ORDER: [usize; 4] = [3, 0, 1, 2];
 
@@ -560,8 +560,8 @@ fn runner() -> Result<PathBuf, Error> {
 
 /// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers),
 /// within an hour (the random streams' plans, most of them the joints'
-/// speeds tick by tick: the fine stream's 2,000 take about 41 minutes,
-/// Drake's 4,001 about 33).
+/// speeds tick by tick: the fine stream's 2,000 take about 38 minutes,
+/// Drake's 4,002 about 32).
 fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
     let log = elf.with_extension("markers.txt");
     let out = run(Command::new("timeout")
