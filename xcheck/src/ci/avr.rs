@@ -243,21 +243,15 @@ pub fn schedule() -> Schedule {
     s
 }
 
-/// The stream firmware's walk of configuration `k`, replayed on the host:
-/// what each timed span was.
-pub fn stream_schedule(k: usize) -> Schedule {
+/// The stream firmware's walk of configuration `k` until `plans` plans,
+/// replayed on the host: what each timed span was.
+pub fn stream_schedule(k: usize, plans: u32) -> Schedule {
     let (name, config) = gait_golden::stream::CONFIGS[k];
     let mut s = Schedule::default();
     if let Ok(gait) = config.validate() {
         let stream = gait_golden::stream::Stream::new(&config, gait_golden::stream::SEED, 10);
         let what = |n| format!("stream {name} segment {n}");
-        label(
-            &gait,
-            stream,
-            gait_golden::stream::PLANS[k] as usize,
-            &what,
-            &mut s,
-        );
+        label(&gait, stream, plans as usize, &what, &mut s);
     }
     s
 }
@@ -300,6 +294,9 @@ pub struct StreamRun {
     pub plan_cycles: Percentiles,
     /// Cycles of each plan, in the firmware's order.
     pub plans: Vec<u64>,
+    /// The plans the firmware should have timed: those of the host's
+    /// replay of its walk ([`stream_schedule`]).
+    pub planned: usize,
     /// Cycles per tick that does not plan.
     pub tick_cycles: Percentiles,
     /// Cycles per whole tick that plans.
@@ -310,9 +307,10 @@ pub struct StreamRun {
     pub worst_tick: String,
 }
 
-/// The stream firmwares, the longest run first (fine, Drake, fast, slow:
-/// 38, 32, 19 and 6 minutes in simavr), as indices into
-/// `gait_golden::stream::CONFIGS`: two lanes take them in this order.
+/// The stream firmwares, the longest run first (fine, Drake, fast, slow),
+/// as indices into `gait_golden::stream::CONFIGS`: two lanes take them in
+/// this order, so that each ends with about the same share of
+/// `gait_golden::stream::AVR_PLANS`' simulated cycles.
 const STREAM_ORDER: [usize; 4] = [3, 0, 1, 2];
 
 /// Builds and runs the stream firmwares, two at a time.
@@ -341,7 +339,7 @@ pub fn streams() -> Result<Vec<StreamRun>, Error> {
                 "stream-{name}: the firmware did not finish"
             )));
         }
-        let labels = stream_schedule(k);
+        let labels = stream_schedule(k, gait_golden::stream::AVR_PLANS[k]);
         out.push(StreamRun {
             name,
             worst_plan: worst(&cycles.plans, &labels.plans),
@@ -350,6 +348,7 @@ pub fn streams() -> Result<Vec<StreamRun>, Error> {
             tick_cycles: Percentiles::of(&cycles.ticks),
             planning_tick_cycles: Percentiles::of(&cycles.planning_ticks),
             plans: cycles.plans,
+            planned: labels.plans.len(),
         });
     }
     Ok(out)
@@ -559,13 +558,12 @@ fn runner() -> Result<PathBuf, Error> {
 }
 
 /// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers),
-/// within an hour (the random streams' plans, most of them the joints'
-/// speeds tick by tick: the fine stream's 2,000 take about 38 minutes,
-/// Drake's 4,002 about 32).
+/// within half an hour (the longest, the fine stream's 600 plans, most of
+/// their cycles the joints' speeds tick by tick, takes about 12 minutes).
 fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
     let log = elf.with_extension("markers.txt");
     let out = run(Command::new("timeout")
-        .arg("3600")
+        .arg("1800")
         .arg(runner()?)
         .arg(elf)
         .arg(&log)

@@ -89,8 +89,11 @@ pub fn of_walk<'a>(all: &'a PlanCounts, walk: &str) -> &'a [Counts] {
 }
 
 /// The bound of a chip whose golden plans took `golden` (cycles or
-/// instructions, in the firmware's order) and whose streams are `streams`,
+/// instructions, in the firmware's order) and whose streams are `streams`
+/// (each the first [`StreamRun::planned`] plans of its configuration's),
 /// for plans of at most `max_products` products.
+///
+/// [`StreamRun::planned`]: crate::ci::avr::StreamRun::planned
 pub fn of_chip(
     counts: &PlanCounts,
     golden: &[u64],
@@ -100,10 +103,8 @@ pub fn of_chip(
     let walks: Vec<(&[u64], &[Counts])> = streams
         .iter()
         .map(|s| {
-            (
-                s.plans.as_slice(),
-                of_walk(counts, &format!("stream {}", s.name)),
-            )
+            let counted = of_walk(counts, &format!("stream {}", s.name));
+            (s.plans.as_slice(), &counted[..s.planned.min(counted.len())])
         })
         .collect();
     PlanBound::of((golden, of_walk(counts, "golden")), &walks, max_products)
@@ -204,6 +205,27 @@ mod tests {
         let over = [15_001, 1_400];
         assert!(!PlanBound::of((&gc, &gn), &[(&over, &sn)], 100).holds());
         assert!(!PlanBound::of((&gc, &gn), &[(&sc[..1], &sn)], 100).holds());
+    }
+
+    #[test]
+    fn a_chip_that_times_fewer_plans_is_held_to_their_counts() {
+        let counts = parse("# golden\n10 0 0\n# stream slow\n10 0 0\n90 0 0\n").unwrap();
+        let run = |plans: Vec<u64>, planned: usize| crate::ci::avr::StreamRun {
+            name: "slow",
+            plans,
+            planned,
+            ..Default::default()
+        };
+        // One plan timed of two counted: its 1,000 cycles over 10
+        // products are the golden rate, within the bound of 100 products.
+        let b = of_chip(&counts, &[1_000], &[run(vec![1_000], 1)], 100);
+        assert!(b.holds());
+        assert_eq!((b.stream_max, b.stream_products), (1_000, 10));
+        // A firmware that should have timed both but timed one does not
+        // line up; a second plan over the bound fails.
+        assert!(!of_chip(&counts, &[1_000], &[run(vec![1_000], 2)], 100).holds());
+        let over = run(vec![1_000, 10_001], 2);
+        assert!(!of_chip(&counts, &[1_000], &[over], 100).holds());
     }
 
     #[test]

@@ -263,7 +263,7 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
     let mut out = Vec::new();
     for (k, s) in sections.iter().enumerate() {
         let name = gait_golden::stream::CONFIGS.get(k).map_or("?", |c| c.0);
-        let labels = crate::ci::avr::stream_schedule(k);
+        let labels = crate::ci::avr::stream_schedule(k, gait_golden::stream::PLANS[k]);
         let (plans, ticks, planning) = (
             instructions(&s[0]),
             instructions(&s[1]),
@@ -277,6 +277,7 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
             plans: plans.clone(),
             tick_cycles: Percentiles::of(&ticks),
             planning_tick_cycles: Percentiles::of(&planning),
+            planned: labels.plans.len(),
         });
     }
     Ok(out)
