@@ -94,8 +94,9 @@ pub struct Cycles {
     pub products: Option<u64>,
     /// The building-block spans, by start marker (`marker::BLOCKS`).
     pub blocks: Vec<(u64, u64)>,
-    /// The stack pointer's lowest value over the run (runner.c's `sp`
-    /// line): the stack used is [`RAM_END`] less this.
+    /// The stack pointer at the stack's deepest write over the run (one
+    /// below the lowest byte of runner.c's paint that the firmware
+    /// overwrote: its `sp` line): the stack used is [`RAM_END`] less this.
     pub lowest_sp: i64,
 }
 
@@ -562,12 +563,18 @@ fn runner() -> Result<PathBuf, Error> {
 /// their cycles the joints' speeds tick by tick, takes about 12 minutes).
 fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
     let log = elf.with_extension("markers.txt");
+    // The stack grows down from the top of SRAM towards the statics
+    // (.data, with the gait a static copied there, then .bss), and the
+    // runner paints what lies between: a run whose stack wrote over
+    // them overwrote them, and its lines and cycles say nothing.
+    let statics_end = statics_end(elf)?;
     let out = run(Command::new("timeout")
         .arg("1800")
         .arg(runner()?)
         .arg(elf)
         .arg(&log)
-        .arg(mcu))?;
+        .arg(mcu)
+        .arg(statics_end.to_string()))?;
     if !out.status.success() {
         return Err(Error::Run {
             program: format!("simavr {mcu} {}", elf.display()),
@@ -585,12 +592,6 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
         .collect();
     let markers = std::fs::read_to_string(&log).map_err(|e| Error::io(&log, e))?;
     let cycles = Cycles::parse(&markers)?;
-    // The stack grows down from the top of SRAM towards the statics
-    // (.data, with the gait a static copied there, then .bss): a run
-    // whose stack reached them overwrote them, and its lines and cycles
-    // say nothing.
-    let (_, data, bss) = crate::ci::targets::sizes("avr-size", elf)?;
-    let statics_end = RAM_START + data + bss;
     if cycles.lowest_sp < statics_end {
         return Err(Error::Check(format!(
             "{}: the stack reached the statics on the {mcu} (lowest SP {:#x}, statics end at {statics_end:#x})",
@@ -599,6 +600,12 @@ fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
         )));
     }
     Ok((text, cycles))
+}
+
+/// The first SRAM address after `elf`'s statics (.data, then .bss).
+fn statics_end(elf: &Path) -> Result<i64, Error> {
+    let (_, data, bss) = crate::ci::targets::sizes("avr-size", elf)?;
+    Ok(RAM_START + data + bss)
 }
 
 /// `run` of each of `jobs`, as many at a time as the machine has cores
@@ -657,7 +664,8 @@ pub fn profile() -> Result<Vec<(String, [u64; 3])>, Error> {
         .env("AVR_PROFILE", &path)
         .arg(&elf)
         .arg(elf.with_extension("markers.txt"))
-        .arg(CHIP))?;
+        .arg(CHIP)
+        .arg(statics_end(&elf)?.to_string()))?;
     if !out.status.success() {
         return Err(Error::Run {
             program: "simavr".into(),

@@ -1,16 +1,20 @@
 /*
- * Runs an AVR firmware (ATmega2560 unless a third argument names another
- * core) in simavr (Debian's libsimavr) until it
- * sleeps with interrupts off. USART0 output goes to stdout, byte for byte.
+ * Runs an AVR firmware on the core the third argument names (atmega2560)
+ * in simavr (Debian's libsimavr) until it sleeps with interrupts off. USART0 output goes to stdout, byte for byte.
  * Each write the firmware makes to GPIOR0 (data address 0x3E) is logged
  * to the file named by the second argument as "<value> <cycle>": the
  * simulator's own cycle counter, so marked spans are exact cycle counts.
- * The file ends with "sp <lowest>": the stack pointer's lowest value over
- * the run, from which the host judges the stack. A frame's prologue writes
- * SP's high byte first (`out 0x3e`, interrupts off) and its low byte two
- * instructions later: in between SP holds the new high byte beside the old
- * low one, up to 255 bytes below where the frame ends, and nothing is
- * written there. Those values are not the stack's, and are not counted.
+ * The fourth argument is where the statics (.data, .bss) end: the
+ * runner paints SRAM from there to its end before the firmware starts,
+ * and the file ends with "sp <lowest>", one below the lowest byte the
+ * firmware wrote there (the stack pointer's value at the deepest write,
+ * as SP points at the next free byte), from which the host judges the
+ * stack. A write is what can clobber the statics: a frame's reserved
+ * bytes that are never written, and SP's passing values (a prologue
+ * writes SP's high byte two instructions before its low one), are not
+ * counted. A byte the firmware writes with the paint's own value reads
+ * as unwritten: the figure can be short by the bytes of such a run at
+ * the stack's deepest end.
  *
  * With AVR_PROFILE=FILE in the environment it also counts, for each
  * program address, the cycles spent there inside plan spans (markers 1..2),
@@ -28,6 +32,8 @@ static FILE *markers;
 static int span; /* 1 in a plan, 2 in a tick, 3 in a planning tick, 0 elsewhere */
 #define WORDS (1u << 17) /* 256 KiB of flash in 16-bit words */
 #define SPANS 3
+/* The paint the stack is measured by. */
+#define PAINT 0xA5
 static unsigned long long *profile[SPANS];
 
 static void uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -47,11 +53,13 @@ static void marker(struct avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param
 
 int main(int argc, char **argv)
 {
-	if (argc != 3 && argc != 4) {
-		fprintf(stderr, "usage: %s FIRMWARE.elf MARKERS.txt [MCU]\n", argv[0]);
+	if (argc != 5) {
+		fprintf(stderr, "usage: %s FIRMWARE.elf MARKERS.txt MCU STATICS_END\n", argv[0]);
 		return 2;
 	}
-	const char *mcu = argc == 4 ? argv[3] : "atmega2560";
+	const char *mcu = argv[3];
+	char *end;
+	unsigned long statics_end = strtoul(argv[4], &end, 0);
 	markers = fopen(argv[2], "w");
 	if (!markers) {
 		perror(argv[2]);
@@ -87,31 +95,30 @@ int main(int argc, char **argv)
 			}
 		}
 	}
+	if (*end || statics_end > avr->ramend) {
+		fprintf(stderr, "bad statics end %s\n", argv[4]);
+		return 2;
+	}
+	for (unsigned long a = statics_end; a <= avr->ramend; a++)
+		avr->data[a] = PAINT;
 	int state;
-	/* The stack pointer's lowest value (SPL, SPH at data 0x5D, 0x5E). */
-	uint16_t lowest_sp = 0xFFFF;
-	/* Instructions left until SP's low byte follows its high byte. */
-	int half_written = 0;
-	do {
-		uint16_t sp = avr->data[0x5D] | (uint16_t)avr->data[0x5E] << 8;
-		if (!half_written && sp < lowest_sp)
-			lowest_sp = sp;
-		uint32_t pc = avr->pc;
-		/* `out 0x3e, r` (SPH) is 0xBE0E | r << 4, `out 0x3d, r` (SPL)
-		 * 0xBE0D | r << 4. */
-		uint16_t op = avr->flash[pc] | (uint16_t)avr->flash[pc + 1] << 8;
-		if ((op & 0xFE0F) == 0xBE0E)
-			half_written = 3;
-		else if ((op & 0xFE0F) == 0xBE0D)
-			half_written = 0;
-		else if (half_written > 0)
-			half_written--;
-		avr_cycle_count_t before = avr->cycle;
-		int in = span;
-		state = avr_run(avr);
-		if (profile_path && in)
-			profile[in - 1][(pc >> 1) % WORDS] += avr->cycle - before;
-	} while (state != cpu_Done && state != cpu_Crashed);
+	if (profile_path) {
+		do {
+			uint32_t pc = avr->pc;
+			avr_cycle_count_t before = avr->cycle;
+			int in = span;
+			state = avr_run(avr);
+			if (in)
+				profile[in - 1][(pc >> 1) % WORDS] += avr->cycle - before;
+		} while (state != cpu_Done && state != cpu_Crashed);
+	} else {
+		do
+			state = avr_run(avr);
+		while (state != cpu_Done && state != cpu_Crashed);
+	}
+	unsigned long lowest = statics_end;
+	while (lowest <= avr->ramend && avr->data[lowest] == PAINT)
+		lowest++;
 	if (profile_path) {
 		FILE *out = fopen(profile_path, "w");
 		if (!out) {
@@ -124,7 +131,7 @@ int main(int argc, char **argv)
 					profile[1][w], profile[2][w]);
 		fclose(out);
 	}
-	fprintf(markers, "sp %u\n", (unsigned)lowest_sp);
+	fprintf(markers, "sp %lu\n", lowest - 1);
 	fflush(stdout);
 	fclose(markers);
 	if (state == cpu_Crashed) {
