@@ -725,6 +725,51 @@ mod tests {
         }
     }
 
+    /// The angles of R = Rz(yaw) Rx(roll) Ry(pitch), read from its
+    /// entries (R21 = sin roll, R01 / R11 = -tan yaw, R20 / R22 = -tan
+    /// pitch).
+    fn zxy(r: &Rot) -> [f64; 3] {
+        let m = &r.0;
+        [
+            libm::atan2(-m[0][1], m[1][1]),
+            libm::asin(m[2][1]),
+            libm::atan2(-m[2][0], m[2][2]),
+        ]
+    }
+
+    proptest! {
+        /// A pitched hip's mixing (`Pitched`) against the hip's rotation
+        /// G = Ry(-p) Rz(psi) Rx(a) itself: a small move of psi and a
+        /// anywhere within the bounds it assumes turns G's third angle
+        /// (what the hip pitch gains), its roll and its yaw by no more
+        /// than the rates it gives. Dropping the mixing fails here: a
+        /// pitched G's third angle moves with psi and a.
+        #[test]
+        fn a_pitched_hips_angles_move_within_the_mixing_rates(
+            pitch in prop_oneof![-0.4f64..-0.02, 0.02f64..0.4],
+            roll_end in 0.1f64..0.7,
+            (psi, a) in (-1.0f64..1.0, -1.0f64..1.0),
+            (dpsi, da) in (-1.0f64..1.0, -1.0f64..1.0),
+        ) {
+            let mut c = Config::drake();
+            c.body.torso_pitch = pitch;
+            c.body.joint_range[Joint::AnkleRoll.index()] = [-roll_end, 0.5 * roll_end];
+            let k = Pitched::of(&c).expect("Drake's turn and these rolls leave room");
+            let (turn, widest) = (c.max_turn * c.cycle_time + PITCHED_MOST, roll_end + PITCHED_MOST);
+            let h = 1e-7;
+            let (psi, a) = (psi * (turn - h), a * (widest - h));
+            let g = |psi: f64, a: f64| zxy(&Rot::y(-pitch).then(&Rot::z(psi)).then(&Rot::x(a)));
+            let (g0, g1) = (g(psi, a), g(psi + h * dpsi, a + h * da));
+            let (dpsi, da) = (libm::fabs(h * dpsi), libm::fabs(h * da));
+            let slack = 1.0 + 1e-5;
+            let moved = |i: usize| libm::fabs(g1[i] - g0[i]);
+            prop_assert!(moved(2) <= (k.from_yaw * dpsi + k.from_roll * da) * slack + 1e-15,
+                "third angle {} over {}", moved(2), k.from_yaw * dpsi + k.from_roll * da);
+            prop_assert!(moved(1) <= (dpsi + da) * slack + 1e-15, "roll {}", moved(1));
+            prop_assert!(moved(0) <= (dpsi + da) / k.yaw_scale * slack + 1e-15, "yaw {}", moved(0));
+        }
+    }
+
     /// The rule is near exact where it binds on Drake's upright legs: the
     /// ankle raised straight towards the hip, bisected to the edge of the
     /// knee's margin, turns the knee at more than 93 % of its limit (the
