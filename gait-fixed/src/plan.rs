@@ -147,45 +147,45 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     }
     // At most two candidates and their margins live here at once (the
     // wanted command's and the held one's), each where `candidate` makes
-    // it (a tuple taken apart would be a copy, 536 B of this frame); the
-    // trials keep theirs in their own frame ([`taken`]): on the
-    // ATmega2560 the planner's stack and the firmware's statics share
-    // 8 KB.
+    // it (taken apart into locals, it would be a copy: 536 B of this
+    // frame); the trials keep theirs in their own frame ([`taken`]): on
+    // the ATmega2560 the planner's stack and the firmware's statics
+    // share 8 KB.
     let mut wanted = candidate(gait, from, command, stop, false, acted);
-    if wanted.1.takes() {
-        return wanted.0;
+    if wanted.margins.takes() {
+        return wanted.plan;
     }
     acted.insert(Limits::WALKABILITY);
     if stop {
         wanted = candidate(gait, from, Command::ZERO, false, false, acted);
-        if wanted.1.takes() {
-            return wanted.0;
+        if wanted.margins.takes() {
+            return wanted.plan;
         }
     }
     let held = candidate(gait, from, from.command, false, true, acted);
-    if held.1.keeps() {
-        let k = walkability::fraction(&held.1, &wanted.1);
+    if held.margins.keeps() {
+        let k = walkability::fraction(&held.margins, &wanted.margins);
         if k > 0 {
-            let scaled = walkability::scale(from.command, wanted.0.command, k);
-            if let Some(p) = taken(gait, from, scaled, acted, Some(&held.1)) {
+            let scaled = walkability::scale(from.command, wanted.plan.command, k);
+            if let Some(p) = taken(gait, from, scaled, acted, Some(&held.margins)) {
                 return p;
             }
         }
-        let slower = limits::slowing_only(from.command, wanted.0.command);
+        let slower = limits::slowing_only(from.command, wanted.plan.command);
         if slower != from.command {
             if let Some(p) = taken(gait, from, slower, acted, None) {
                 return p;
             }
         }
-        return held.0;
+        return held.plan;
     }
     // Not reached while the walker starts each cycle where the last plan
     // ended (see the reference engine's `plan_cycle`).
     acted.insert(Limits::UNWALKABLE);
-    let (closest, m) = if wanted.1.least_now() >= held.1.least_now() {
-        (&wanted.0, &wanted.1)
+    let (closest, m) = if wanted.margins.least_now() >= held.margins.least_now() {
+        (&wanted.plan, &wanted.margins)
     } else {
-        (&held.0, &held.1)
+        (&held.plan, &held.margins)
     };
     acted.flag(Limits::ZMP, !m.now.zmp_keeps());
     acted.flag(Limits::REACH, !m.now.reach_keeps());
@@ -202,6 +202,13 @@ pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: boo
     )
 }
 
+/// A command tried by [`plan_cycle`]: its plan and the margins of it, of
+/// the next cycle keeping the command and of the one after.
+struct Candidate {
+    plan: Plan,
+    margins: walkability::Pair,
+}
+
 /// The plan of `command` from `from`, and the margins of it, of the next
 /// cycle keeping the command and of the one after, the command's steady
 /// walk (none for a stop).
@@ -213,10 +220,10 @@ fn candidate(
     stop: bool,
     clamp: bool,
     acted: Limits,
-) -> (Plan, walkability::Pair) {
+) -> Candidate {
     let plan = plan_command(gait, from, command, stop, clamp, acted);
     let margins = walkability::pair(gait, from, &plan);
-    (plan, margins)
+    Candidate { plan, margins }
 }
 
 /// The walking plan of `command` from `from` if it may be taken: a
