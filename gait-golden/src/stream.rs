@@ -18,15 +18,17 @@ use gait_types::Lcg;
 pub const PLANS: [u32; 4] = [4000, 2000, 2000, 2000];
 
 /// The plans the ATmega2560 times on each of [`CONFIGS`]: the first
-/// plans of the same streams, 2,600 in all. simavr simulates about 20
-/// million AVR cycles a second on one core, and since the joints' speed
-/// rule a plan of these streams takes 2.5 (slow) to 22.6 (fine) million
-/// cycles at the median, so all of [`PLANS`] took 95 core-minutes, more
-/// than CI's 90 minutes leave. These take about 13 minutes on two cores
-/// (each lane one configuration's worth: fine and slow, Drake and fast),
-/// and the fine configuration, whose plans are the slowest, keeps the
-/// largest share of its plans. The host's cost property test and the
-/// Cortex-M firmwares still walk all of [`PLANS`].
+/// plans of the same streams (2,602 timed, each walk ending its
+/// segment). Since the joints' speed rule a plan of these streams takes
+/// 2.5 (slow) to 22.6 (fine) million cycles at the median, so all of
+/// [`PLANS`] are about 102 billion cycles, and simavr runs one chip on one
+/// core: 95 core-minutes on a machine that simulated 18 million cycles a
+/// second, and CI's report did not finish in its 90 minutes. These are
+/// about 48 billion, 6 minutes in two lanes at 56 million a second (fine
+/// and slow in one, Drake and fast in the other); the fine configuration,
+/// whose plans are the slowest, keeps the largest share of its plans. The
+/// host's cost property test and the Cortex-M firmwares still walk all
+/// of [`PLANS`].
 pub const AVR_PLANS: [u32; 4] = [1000, 500, 500, 600];
 
 /// The seed of the stream the chips run.

@@ -560,7 +560,8 @@ fn runner() -> Result<PathBuf, Error> {
 
 /// Runs `elf` on `mcu`: (UART text without simavr's own lines, markers),
 /// within half an hour (the longest, the fine stream's 600 plans, most of
-/// their cycles the joints' speeds tick by tick, takes about 12 minutes).
+/// their cycles the joints' speeds tick by tick, took 6.3 minutes at 56
+/// million simulated cycles a second, 20 at 18 million).
 fn simulate(elf: &Path, mcu: &str) -> Result<(String, Cycles), Error> {
     let log = elf.with_extension("markers.txt");
     // The stack grows down from the top of SRAM towards the statics

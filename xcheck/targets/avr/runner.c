@@ -1,6 +1,7 @@
 /*
- * Runs an AVR firmware on the core the third argument names (atmega2560)
- * in simavr (Debian's libsimavr) until it sleeps with interrupts off. USART0 output goes to stdout, byte for byte.
+ * Runs an AVR firmware on the core the third argument names (such as
+ * atmega2560) in simavr (Debian's libsimavr) until it sleeps with
+ * interrupts off. USART0 output goes to stdout, byte for byte.
  * Each write the firmware makes to GPIOR0 (data address 0x3E) is logged
  * to the file named by the second argument as "<value> <cycle>": the
  * simulator's own cycle counter, so marked spans are exact cycle counts.
