@@ -84,7 +84,7 @@ const fn time(period: W, j: i64, ticks: i64) -> Option<W> {
 }
 
 /// The swing curves at phase s: (3 s^2 - 2 s^3, 16 h s^2 (1 - s)^2).
-const fn swing(s: W, h: W) -> Option<(W, W)> {
+pub(crate) const fn swing(s: W, h: W) -> Option<(W, W)> {
     let s2 = q!(s.mul(s));
     let blend = q!(s2.mul(q!(W::int(3).sub(q!(W::int(2).mul(s))))));
     let u = q!(s.mul(q!(W::ONE.sub(s))));
@@ -389,7 +389,17 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     let Some(joint_speed) = crate::joint_speed::Rule::of(&speed_wide) else {
         return Err(ConfigError::new(KneeSpeed, Reason::Unrepresentable));
     };
-    let rules = steady::Rules::new(half_diagonal, &reach_wide, &speed_wide, &tables, n as usize);
+    let Some(rules) = steady::Rules::new(
+        half_diagonal,
+        &reach_wide,
+        &speed_wide,
+        omega,
+        period,
+        n as usize,
+        w(c.step_height),
+    ) else {
+        return Err(ConfigError::new(Tick, Reason::Unrepresentable));
+    };
     match steady::unwalkable_in_place(&pendulum, &c, &rules) {
         Ok(None) => {}
         Ok(Some(field)) => return Err(ConfigError::new(field, Reason::InPlaceNotWalkable)),

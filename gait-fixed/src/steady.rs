@@ -22,7 +22,6 @@
 //! margin of 2^-12 m.
 
 use crate::config::{Config, ConfigError, Field, Reason, YawSplit};
-use crate::gait::Tables;
 use crate::wide::{q, W};
 use fixed::types::I16F16;
 
@@ -231,37 +230,114 @@ const fn stance_reach(
 }
 
 /// What the rules read beyond the configuration and the pendulum.
-pub(crate) struct Rules<'a> {
+pub(crate) struct Rules {
     /// Half the foot's diagonal (the clearance's farthest reach).
     half_diagonal: W,
     /// The legs' reach.
     reach: crate::reach::Wide,
     /// The joints' speed rule.
     speed: crate::joint_speed::Wide,
-    /// The per-tick tables (the swings' COM and curves).
-    tables: &'a Tables,
+    /// The pendulum's terms one tick on ([`CoshSinh::later`]).
+    tick: TickStep,
+    /// The swing's peak height.
+    step_height: W,
     /// Ticks a step.
     n: usize,
 }
 
-impl<'a> Rules<'a> {
+/// cosh, omega sinh and sinh / omega of omega times one tick.
+#[derive(Clone, Copy)]
+struct TickStep {
+    cosh: W,
+    omega_sinh: W,
+    sinh_over_omega: W,
+}
+
+/// The pendulum's hyperbolic terms at a tick: cosh(omega t) and
+/// sinh(omega t) / omega, the factors of the COM's start position and
+/// velocity in (2.3.1)-(2.3.4).
+#[derive(Clone, Copy)]
+struct CoshSinh {
+    cosh: W,
+    sinh_over_omega: W,
+}
+
+impl CoshSinh {
+    /// At t = 0.
+    const START: CoshSinh = CoshSinh {
+        cosh: W::ONE,
+        sinh_over_omega: W::ZERO,
+    };
+
+    /// One tick later, by the addition theorems of cosh and sinh.
+    const fn later(self, k: &TickStep) -> Option<CoshSinh> {
+        Some(CoshSinh {
+            cosh: q!(q!(self.cosh.mul(k.cosh)).add(q!(self.sinh_over_omega.mul(k.omega_sinh)))),
+            sinh_over_omega: q!(
+                q!(self.sinh_over_omega.mul(k.cosh)).add(q!(self.cosh.mul(k.sinh_over_omega)))
+            ),
+        })
+    }
+
+    /// One tick earlier.
+    const fn earlier(self, k: &TickStep) -> Option<CoshSinh> {
+        Some(CoshSinh {
+            cosh: q!(q!(self.cosh.mul(k.cosh)).sub(q!(self.sinh_over_omega.mul(k.omega_sinh)))),
+            sinh_over_omega: q!(
+                q!(self.sinh_over_omega.mul(k.cosh)).sub(q!(self.cosh.mul(k.sinh_over_omega)))
+            ),
+        })
+    }
+}
+
+impl Rules {
     /// The rules of a gait whose feet reach `half_diagonal`, whose legs
-    /// reach as `reach`, whose joints' speed rule is `speed` and whose
-    /// tables over `n` ticks a step are `tables`.
+    /// reach as `reach`, whose joints' speed rule is `speed`, with
+    /// `omega`, a cycle of `period` in `2 n` ticks and swings
+    /// `step_height` high; `None` past the Q67.60 range.
     pub(crate) const fn new(
         half_diagonal: I16F16,
         reach: &crate::reach::Wide,
         speed: &crate::joint_speed::Wide,
-        tables: &'a Tables,
+        omega: W,
+        period: W,
         n: usize,
-    ) -> Rules<'a> {
-        Rules {
+        step_height: W,
+    ) -> Option<Rules> {
+        let tick = q!(period.div(W::int(2 * n as i64)));
+        let (c, s) = q!(q!(omega.mul(tick)).cosh_sinh());
+        Some(Rules {
             half_diagonal: W::from_q16(half_diagonal),
             reach: *reach,
             speed: *speed,
-            tables,
+            tick: TickStep {
+                cosh: c,
+                omega_sinh: q!(omega.mul(s)),
+                sinh_over_omega: q!(s.div(omega)),
+            },
+            step_height,
             n,
+        })
+    }
+
+    /// The pendulum's terms at tick `k` of a cycle.
+    const fn terms_at(&self, k: usize) -> Option<CoshSinh> {
+        let mut t = CoshSinh::START;
+        let mut i = 0;
+        while i < k {
+            t = q!(t.later(&self.tick));
+            i += 1;
         }
+        Some(t)
+    }
+
+    /// The swing's blend and height at tick `i` of a step
+    /// ([`crate::derive::swing`]).
+    const fn swing_at(&self, i: usize) -> Option<(W, W)> {
+        crate::derive::swing(
+            q!(W::int(i as i64).div(W::int(self.n as i64))),
+            self.step_height,
+        )
     }
 }
 
@@ -284,23 +360,23 @@ struct Swing {
 
 /// The reach margin of a leg over its swinging foot at every tick
 /// between lift-off and touch-down, as [`crate::reach::Reach::swing_margin`]
-/// bounds it, the COM's hyperbolic terms and the swing curves read from
-/// the tables (exact to 2^-17).
+/// bounds it.
 const fn swing_reach(rules: &Rules, s: &Swing) -> Option<W> {
-    let (r, t, n) = (&rules.reach, rules.tables, rules.n);
+    let (r, n) = (&rules.reach, rules.n);
     let h = q!(hip_offset(r, s.yaw, s.side));
     let sway = q!(r.offset.mul(s.turn.abs())).half();
     let step = q!(s.to.sub(s.from));
     let rel = q!(s.x.sub(s.pivot));
     let two_drop = q!(r.drop.add(r.drop));
     let mut least = W(i128::MAX);
+    // The pendulum's terms at tick j of the swing, or n - j back.
+    let mut terms = q!(rules.terms_at(if s.back { n - 1 } else { 1 }));
     let mut j = 1;
     while j < n {
-        let k = if s.back { n - j } else { j };
-        let (c, w) = (W::from_q16(t.cosh[k]), W::from_q16(t.sinh_over_omega[k]));
+        let (c, w) = (terms.cosh, terms.sinh_over_omega);
         let w = if s.back { w.neg() } else { w };
         let com = q!(q!(q!(rel.scale(c)).add(q!(s.v.scale(w)))).add(s.pivot));
-        let (b, z) = (W::from_q16(t.blend[j]), W::from_q16(t.height[j]));
+        let (b, z) = q!(rules.swing_at(j));
         let foot = q!(s.from.add(q!(step.scale(b))));
         let d = q!(q!(com.add(h)).sub(foot));
         let (ax, ay) = (q!(d.x.abs().add(sway)), q!(d.y.abs().add(sway)));
@@ -311,6 +387,11 @@ const fn swing_reach(rules: &Rules, s: &Swing) -> Option<W> {
         if slack.lt(least) {
             least = slack;
         }
+        terms = if s.back {
+            q!(terms.earlier(&rules.tick))
+        } else {
+            q!(terms.later(&rules.tick))
+        };
         j += 1;
     }
     if least.0 == i128::MAX {
@@ -479,7 +560,7 @@ const fn rotate((s, c): (W, W), (bs, bc): (W, W)) -> Option<(W, W)> {
 /// COM's heading turns tick by tick by a rotation, and a swinging foot's
 /// from its lift-off yaw by the small angle of its blend.
 const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
-    let (tab, n) = (rules.tables, rules.n);
+    let n = rules.n;
     let f = &cycle.from;
     let per_tick = q!(W::ONE.div(W::int(2 * n as i64)));
     let mut least = [W(i128::MAX); 3];
@@ -490,18 +571,17 @@ const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
     let lift = q!(f.left_yaw.sin_cos());
     let left_turn = q!(cycle.yl.sub(f.left_yaw));
     let mut before: Option<Leg> = None;
+    // The pendulum's terms n - i ticks back.
+    let mut terms = q!(rules.terms_at(n));
     let mut i = 0;
     while i <= n {
         let k = n - i;
-        let (c, w) = (
-            W::from_q16(tab.cosh[k]),
-            W::from_q16(tab.sinh_over_omega[k]),
-        );
+        let (c, w) = (terms.cosh, terms.sinh_over_omega);
         let com = q!(q!(q!(rel.scale(c)).add(q!(f.v.scale(w.neg())))).add(f.right));
         let yaw = q!(f
             .yaw
             .sub(q!(q!(f.turn.mul(W::int(k as i64))).mul(per_tick))));
-        let (b, z) = (W::from_q16(tab.blend[i]), W::from_q16(tab.height[i]));
+        let (b, z) = q!(rules.swing_at(i));
         let foot = q!(f.left.add(q!(q!(cycle.left.sub(f.left)).scale(b))));
         let share = q!(left_turn.mul(b));
         let foot_yaw = q!(f.left_yaw.add(share));
@@ -521,6 +601,7 @@ const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
         }
         before = Some(now);
         heading = q!(rotate(heading, step_before));
+        terms = q!(terms.earlier(&rules.tick));
         i += 1;
     }
     // This cycle: both legs over the first half, the right over the second.
@@ -530,23 +611,23 @@ const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
     let lift = q!(f.right_yaw.sin_cos());
     let right_turn = q!(cycle.yr.sub(f.right_yaw));
     let (mut l0, mut r0): (Option<Leg>, Option<Leg>) = (None, None);
+    // The pendulum's terms j ticks into the first half, j - n into the
+    // second.
+    let mut terms = CoshSinh::START;
     let mut j = 0;
     while j <= 2 * n {
-        let (x, v, pivot, i) = if j <= n {
-            (f.x, f.v, cycle.left, j)
+        let (x, v, pivot) = if j <= n {
+            (f.x, f.v, cycle.left)
         } else {
-            (cycle.mid, cycle.mid_v, cycle.right, j - n)
+            (cycle.mid, cycle.mid_v, cycle.right)
         };
-        let (c, w) = (
-            W::from_q16(tab.cosh[i]),
-            W::from_q16(tab.sinh_over_omega[i]),
-        );
+        let (c, w) = (terms.cosh, terms.sinh_over_omega);
         let com = q!(q!(q!(q!(x.sub(pivot)).scale(c)).add(q!(v.scale(w)))).add(pivot));
         let yaw = q!(f
             .yaw
             .add(q!(q!(cycle.theta.mul(W::int(j as i64))).mul(per_tick))));
         let right = if j <= n {
-            let (b, z) = (W::from_q16(tab.blend[j]), W::from_q16(tab.height[j]));
+            let (b, z) = q!(rules.swing_at(j));
             let foot = q!(f.right.add(q!(q!(cycle.right.sub(f.right)).scale(b))));
             let share = q!(right_turn.mul(b));
             let foot_yaw = q!(f.right_yaw.add(share));
@@ -587,6 +668,9 @@ const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
             l0 = Some(left);
         }
         heading = q!(rotate(heading, step));
+        // The second half starts again from the mid-cycle state.
+        let from = if j == n { CoshSinh::START } else { terms };
+        terms = q!(from.later(&rules.tick));
         j += 1;
     }
     let sp = &rules.speed;

@@ -125,3 +125,25 @@ fn fuzz_commands_ef51889b() {
         }
     }
 }
+
+/// fuzz/differential, input `ff0a c551 ffff ffff ffff 0a`: a decimal
+/// configuration stepping nearly in place on 6 ticks a step with a 55 mm
+/// lift (max_forward 0.01 m/s, joints at 6 rad/s), whose joint speed
+/// margins sit 0.25 mm above what validation keeps. The fixed engine's
+/// validation read the pendulum and swing curves from the gait's tables,
+/// rounded to 2^-17, and refused max_forward where the reference refused
+/// max_side: its margins were 1 LSB below the reference's. Validation now
+/// computes those terms exactly, as its other rules; both engines agree.
+#[test]
+fn fuzz_differential_decimal_joint_speed_edge() {
+    use xcheck::crosscheck::cases::{Class, Measure};
+    let seed = u64::from_le_bytes([0xff, 0x0a, 0xc5, 0x51, 0xff, 0xff, 0xff, 0xff]);
+    let case = cases::fuzz_case(seed, &[], Class::Decimal).unwrap();
+    let (mut pc, mut fr) = (Errors::default(), Errors::default());
+    let out = cases::run_measured(&case, &mut pc, &mut fr, Measure::Walkable).unwrap();
+    assert!(out.desync.is_none(), "{:?}", out.desync);
+    let b = Budget::load().unwrap();
+    if let Err(over) = budget::check(&pc, &b.validated.per_cycle) {
+        panic!("per cycle {over}");
+    }
+}
