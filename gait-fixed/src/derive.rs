@@ -343,19 +343,18 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     let f = w(c.omega_factor);
     let f2 = t!(f.mul(f), OmegaFactor);
     let share = t!(q16(t!(one.sub(f2), OmegaFactor)), OmegaFactor);
-    let half_diagonal = t!(
-        q16(t!(
-            t!(
-                t!(w(c.foot_length).mul(w(c.foot_length)), FootLength)
-                    .add(t!(w(c.foot_width).mul(w(c.foot_width)), FootWidth)),
-                FootWidth
-            )
-            .sqrt(),
+    // Exact for validation's rules, rounded for the walker's.
+    let half_diagonal_wide = t!(
+        t!(
+            t!(w(c.foot_length).mul(w(c.foot_length)), FootLength)
+                .add(t!(w(c.foot_width).mul(w(c.foot_width)), FootWidth)),
             FootWidth
         )
-        .half()),
+        .sqrt(),
         FootWidth
-    );
+    )
+    .half();
+    let half_diagonal = t!(q16(half_diagonal_wide), FootWidth);
     let body = match crate::stance::body_constants(&c) {
         Ok(b) => b,
         Err(e) => return Err(e),
@@ -390,7 +389,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         return Err(ConfigError::new(KneeSpeed, Reason::Unrepresentable));
     };
     let Some(rules) = steady::Rules::new(
-        half_diagonal,
+        half_diagonal_wide,
         &reach_wide,
         &speed_wide,
         omega,

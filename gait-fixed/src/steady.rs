@@ -296,7 +296,7 @@ impl Rules {
     /// `omega`, a cycle of `period` in `2 n` ticks and swings
     /// `step_height` high; `None` past the Q67.60 range.
     pub(crate) const fn new(
-        half_diagonal: I16F16,
+        half_diagonal: W,
         reach: &crate::reach::Wide,
         speed: &crate::joint_speed::Wide,
         omega: W,
@@ -307,7 +307,7 @@ impl Rules {
         let tick = q!(period.div(W::int(2 * n as i64)));
         let (c, s) = q!(q!(omega.mul(tick)).cosh_sinh());
         Some(Rules {
-            half_diagonal: W::from_q16(half_diagonal),
+            half_diagonal,
             reach: *reach,
             speed: *speed,
             tick: TickStep {

@@ -126,24 +126,32 @@ fn fuzz_commands_ef51889b() {
     }
 }
 
-/// fuzz/differential, input `ff0a c551 ffff ffff ffff 0a`: a decimal
-/// configuration stepping nearly in place on 6 ticks a step with a 55 mm
-/// lift (max_forward 0.01 m/s, joints at 6 rad/s), whose joint speed
-/// margins sit 0.25 mm above what validation keeps. The fixed engine's
-/// validation read the pendulum and swing curves from the gait's tables,
-/// rounded to 2^-17, and refused max_forward where the reference refused
-/// max_side: its margins were 1 LSB below the reference's. Validation now
-/// computes those terms exactly, as its other rules; both engines agree.
+/// fuzz/differential, inputs `ff0a c551 ffff ffff ffff 0a` and
+/// `ff00 4100 9393 1000 ff0a` (crash-f06dc545): decimal configurations
+/// whose verdicts parted at the edge of what validation keeps (0.24 mm).
+/// The first steps nearly in place on 6 ticks a step with a 55 mm lift
+/// (max_forward 0.01 m/s, joints at 6 rad/s): the fixed engine refused
+/// max_forward, the reference max_side. The second (a 19 x 263 mm foot,
+/// max_turn 0.08 rad/s) the reference refused for max_turn and the fixed
+/// engine accepted. The fixed engine's validation read the pendulum's
+/// and swing's terms from the gait's tables and the foot's half diagonal
+/// from the gait, all rounded to 2^-17, which moved its joint speed and
+/// clearance margins by 0.5-1.3 LSB from the reference's; it now computes
+/// them exactly, as its other rules.
 #[test]
-fn fuzz_differential_decimal_joint_speed_edge() {
+fn fuzz_differential_decimal_verdicts_at_the_edge() {
     use xcheck::crosscheck::cases::{Class, Measure};
-    let seed = u64::from_le_bytes([0xff, 0x0a, 0xc5, 0x51, 0xff, 0xff, 0xff, 0xff]);
-    let case = cases::fuzz_case(seed, &[], Class::Decimal).unwrap();
-    let (mut pc, mut fr) = (Errors::default(), Errors::default());
-    let out = cases::run_measured(&case, &mut pc, &mut fr, Measure::Walkable).unwrap();
-    assert!(out.desync.is_none(), "{:?}", out.desync);
-    let b = Budget::load().unwrap();
-    if let Err(over) = budget::check(&pc, &b.validated.per_cycle) {
-        panic!("per cycle {over}");
+    for seed in [
+        [0xff, 0x0a, 0xc5, 0x51, 0xff, 0xff, 0xff, 0xff],
+        [0xff, 0x00, 0x41, 0x00, 0x93, 0x93, 0x10, 0x00],
+    ] {
+        let case = cases::fuzz_case(u64::from_le_bytes(seed), &[], Class::Decimal).unwrap();
+        let (mut pc, mut fr) = (Errors::default(), Errors::default());
+        let out = cases::run_measured(&case, &mut pc, &mut fr, Measure::Walkable).unwrap();
+        assert!(out.desync.is_none(), "{:?}", out.desync);
+        let b = Budget::load().unwrap();
+        if let Err(over) = budget::check(&pc, &b.validated.per_cycle) {
+            panic!("per cycle {over}");
+        }
     }
 }
