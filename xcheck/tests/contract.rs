@@ -3,7 +3,11 @@
 //! (accepted, or refused for the same field and reason). The reference
 //! gets the value as drawn, the fixed engine its nearest Q16.16 value.
 //!
-//! Cases: `GAIT_PROPTEST_CASES` (default 48) times 64 configurations.
+//! Both also put each speed limit's edge (the last grid step validation
+//! accepts) at the same step.
+//!
+//! Cases: `GAIT_PROPTEST_CASES` (default 48) times 64 configurations, and
+//! as many decimal configurations for the edges.
 
 use gait_f64 as r;
 use proptest::prelude::*;
@@ -88,8 +92,58 @@ fn config() -> impl Strategy<Value = r::Config> {
         )
 }
 
+/// The grid step at which the reference's verdict on `c` with `field`
+/// set to `bits` grid units changes, searched by bisection between an
+/// accepted `lo` and a refused `hi`, each step judged by both engines
+/// ([`xcheck::crosscheck::contract::verdict`]): `Err` with what differed
+/// at the first step where the two parted.
+fn edge(c: &r::Config, field: Field, mut lo: i32, mut hi: i32) -> Result<i32, String> {
+    let judge = |bits: i32| {
+        let mut c = *c;
+        c.set(field, f64::from(bits) * LSB);
+        xcheck::crosscheck::contract::verdict(&c)
+            .map_err(|e| format!("{field:?} = {bits} LSB: {e}"))
+    };
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        match judge(mid)? {
+            None => lo = mid,
+            Some(_) => hi = mid,
+        }
+    }
+    Ok(lo)
+}
+
 proptest! {
     #![proptest_config(proptest_config())]
+
+    /// Each speed limit of a decimal configuration moved to the grid step
+    /// where the reference stops accepting it: both engines give the same
+    /// verdict on every step of the search, the last accepted and the
+    /// first refused among them. The margins there are within a fraction
+    /// of a grid step of what validation keeps, so the two engines' rules
+    /// must agree far closer than the grid (two fuzz findings parted by
+    /// 0.5-1.3 LSB of rounding: xcheck/tests/regressions.rs).
+    #[test]
+    fn both_engines_put_each_speed_limits_edge_at_the_same_step(seed in any::<u64>()) {
+        let mut rng = cases::Rng::new(seed);
+        let c = cases::config_decimal(&mut rng);
+        prop_assume!(c.is_ok());
+        let c = c.unwrap();
+        prop_assume!(c.validate().is_ok());
+        let c = *c.validate().unwrap().config();
+        for field in [Field::MaxForward, Field::MaxSide, Field::MaxTurn] {
+            let top = field.range().1.to_bits();
+            let at = r::config::grid(c.get(field)).unwrap();
+            let mut above = c;
+            above.set(field, f64::from(top) * LSB);
+            if xcheck::crosscheck::contract::verdict(&above).map_err(|e| e.to_string()).unwrap().is_none() {
+                continue;
+            }
+            let e = edge(&c, field, at, top);
+            prop_assert!(e.is_ok(), "{}", e.unwrap_err());
+        }
+    }
 
     #[test]
     fn both_engines_give_the_same_verdict(configs in proptest::collection::vec(config(), 64)) {
