@@ -26,6 +26,14 @@ use std::process::Command;
 pub const CHIP: &str = "atmega2560";
 /// The chip of the peer comparison (2-byte PC).
 pub const PEER_CHIP: &str = "atmega1280";
+/// The Arduino Uno's and Nano's chip, which the engine is sized for
+/// ([`UnoFit`]): linked, not run.
+pub const UNO_CHIP: &str = "atmega328p";
+/// The ATmega328P's flash a sketch may fill: 32 KiB less the Arduino
+/// bootloader's 512 B.
+pub const UNO_FLASH: i64 = 32 * 1024 - 512;
+/// The ATmega328P's SRAM.
+pub const UNO_RAM: i64 = 2 * 1024;
 
 /// The firmware's markers (`gait_golden::protocol::marker`), as the
 /// runner logs them.
@@ -452,6 +460,36 @@ pub struct Outcome {
     /// The bound on a plan's cycles for every input, and how the streams
     /// met it.
     pub plan_bound: crate::ci::bound::PlanBound,
+    /// What the `embed` firmware needs of an ATmega328P.
+    pub uno: UnoFit,
+}
+
+/// The `embed` firmware and its baseline linked for the ATmega328P with
+/// the linker's flash and SRAM regions widened (`__TEXT_REGION_LENGTH__`,
+/// `__DATA_REGION_LENGTH__`), so that a firmware that does not fit still
+/// links and is measured (`avr-size`) instead of failing with "region
+/// overflowed". Too large for the chip, it is not run.
+#[derive(Debug, Default)]
+pub struct UnoFit {
+    /// Flash of the engine (embed minus baseline, text + data), bytes.
+    pub flash_bytes: i64,
+    /// Static RAM of the engine (data + bss), bytes.
+    pub ram_bytes: i64,
+    /// The whole embed firmware's flash (text + data), bytes.
+    pub firmware_flash_bytes: i64,
+    /// The whole embed firmware's static RAM (data + bss), bytes.
+    pub firmware_ram_bytes: i64,
+    /// The engine's code by module of gait-fixed (`avr-nm` sizes of its
+    /// functions), largest first.
+    pub modules: Vec<(String, i64)>,
+}
+
+impl UnoFit {
+    /// Whether the firmware fits the chip's flash ([`UNO_FLASH`]) and its
+    /// statics its SRAM ([`UNO_RAM`]), before any stack.
+    pub fn fits(&self) -> bool {
+        self.firmware_flash_bytes <= UNO_FLASH && self.firmware_ram_bytes <= UNO_RAM
+    }
 }
 
 /// Both engines on the peer chip.
@@ -505,12 +543,24 @@ fn run(cmd: &mut Command) -> Result<std::process::Output, Error> {
 /// its own target directory (and the f64 peer, with its feature, another);
 /// returns the ELF.
 fn build(cpu: &str, bin: &str) -> Result<PathBuf, Error> {
+    build_linked(cpu, bin, &[])
+}
+
+/// [`build`] with `link_args` for the linker (each passed as `-C
+/// link-arg=`), in a target directory of their own when there are any.
+fn build_linked(cpu: &str, bin: &str, link_args: &[&str]) -> Result<PathBuf, Error> {
     let peer = bin == "f64";
-    let name = if peer {
-        format!("{cpu}-f64")
-    } else {
-        cpu.to_string()
+    let name = match (peer, link_args.is_empty()) {
+        (true, _) => format!("{cpu}-f64"),
+        (false, true) => cpu.to_string(),
+        (false, false) => format!("{cpu}-sized"),
     };
+    let mut flags = vec![format!("\"-C\", \"target-cpu={cpu}\"")];
+    flags.extend(
+        link_args
+            .iter()
+            .map(|a| format!("\"-C\", \"link-arg={a}\"")),
+    );
     let target_dir = dir().join("target").join(&name);
     let mut cmd = Command::new("cargo");
     cmd.current_dir(dir())
@@ -524,7 +574,7 @@ fn build(cpu: &str, bin: &str) -> Result<PathBuf, Error> {
         .arg("--target-dir")
         .arg(&target_dir)
         .arg("--config")
-        .arg(format!("build.rustflags=[\"-C\", \"target-cpu={cpu}\"]"));
+        .arg(format!("build.rustflags=[{}]", flags.join(", ")));
     let out = run(&mut cmd)?;
     if !out.status.success() {
         return Err(Error::Build {
@@ -533,6 +583,64 @@ fn build(cpu: &str, bin: &str) -> Result<PathBuf, Error> {
         });
     }
     Ok(target_dir.join(format!("avr-none/release/{bin}.elf")))
+}
+
+/// The `embed` firmware's and its baseline's sizes on the ATmega328P
+/// ([`UnoFit`]).
+fn uno_fit() -> Result<UnoFit, Error> {
+    // Regions far past any AVR's: 1 MiB of flash, SRAM up to the top of
+    // the data address space.
+    let wide = [
+        "-Wl,--defsym=__TEXT_REGION_LENGTH__=0x100000",
+        "-Wl,--defsym=__DATA_REGION_LENGTH__=0xff00",
+    ];
+    let embed = build_linked(UNO_CHIP, "embed", &wide)?;
+    let baseline = build_linked(UNO_CHIP, "baseline", &wide)?;
+    let (t, d, b) = crate::ci::targets::sizes("avr-size", &embed)?;
+    let (bt, bd, bb) = crate::ci::targets::sizes("avr-size", &baseline)?;
+    let nm = run(Command::new("avr-nm")
+        .args(["--size-sort", "-S", "--radix=d"])
+        .arg(&embed))?;
+    Ok(UnoFit {
+        flash_bytes: (t + d) - (bt + bd),
+        ram_bytes: (d + b) - (bd + bb),
+        firmware_flash_bytes: t + d,
+        firmware_ram_bytes: d + b,
+        modules: code_by_module(&String::from_utf8_lossy(&nm.stdout)),
+    })
+}
+
+/// The code of gait-fixed by module, from `avr-nm --size-sort -S
+/// --radix=d` lines (`address size type name`), largest first. A
+/// function's module is the path segment after the crate's in its
+/// mangled name (v0: `..._10gait_fixed11walkability7margins`; legacy:
+/// `_ZN10gait_fixed11walkability7margins...`), whose length prefixes it.
+pub fn code_by_module(nm: &str) -> Vec<(String, i64)> {
+    const CRATE: &str = "10gait_fixed";
+    let mut by: std::collections::BTreeMap<String, i64> = Default::default();
+    for line in nm.lines() {
+        let w: Vec<&str> = line.split_whitespace().collect();
+        let [_, size, kind, name] = w[..] else {
+            continue;
+        };
+        let (Ok(size), true) = (size.parse::<i64>(), kind.eq_ignore_ascii_case("t")) else {
+            continue;
+        };
+        let Some(at) = name.find(CRATE) else {
+            continue;
+        };
+        let rest = &name[at + CRATE.len()..];
+        let digits = rest.bytes().take_while(u8::is_ascii_digit).count();
+        let module = rest[..digits]
+            .parse::<usize>()
+            .ok()
+            .and_then(|n| rest.get(digits..digits + n))
+            .unwrap_or("(crate root)");
+        *by.entry(module.to_string()).or_default() += size;
+    }
+    let mut v: Vec<(String, i64)> = by.into_iter().collect();
+    v.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+    v
 }
 
 /// Builds runner.c against Debian's libsimavr (once per change).
@@ -988,6 +1096,7 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
     let (peer_text, peer_cycles, fixed_does_not_fit) = on_peer("peer")?;
     let (ref_text, ref_cycles, f64_does_not_fit) = on_peer("f64")?;
     let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &REFERENCE_LINES);
+    let uno = uno_fit()?;
     let streams = streams()?;
     let plan_bound = crate::ci::bound::of_chip(counts, &cycles.plans, &streams, max_products);
     let f64_matches_host = match f64_does_not_fit {
@@ -1024,12 +1133,31 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
         },
         streams,
         plan_bound,
+        uno,
     })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Functions fall in their module whichever mangling names them, a
+    /// method's and a closure's too; data and other crates' code do not.
+    #[test]
+    fn code_is_summed_by_the_module_its_name_holds() {
+        let nm = "\
+00000100 00000010 t _RNvNtCsiULgjuz0R8K_10gait_fixed11walkability7margins
+00000200 00000020 T _RNCNvNtCsiULgjuz0R8K_10gait_fixed11walkability4pair0B5_
+00000300 00000300 t _RNvMs_NtCsiULgjuz0R8K_10gait_fixed6walkerNtB4_6Walker4tick
+00000400 00000004 t _ZN10gait_fixed6walker4tick17h0123456789abcdefE
+00000500 00002413 d _RNvCsbvZbQJ2xPmd_11gait_golden4GAIT
+00000600 00000500 t _RNvNtCs7zOTETicVha_4core9panicking9panic_fmt
+";
+        assert_eq!(
+            code_by_module(nm),
+            vec![("walker".to_string(), 304), ("walkability".to_string(), 30)]
+        );
+    }
 
     /// Every stream is run once, and the parallel runs come back in the
     /// jobs' order with their errors, whichever finishes first.

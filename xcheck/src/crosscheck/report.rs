@@ -441,6 +441,55 @@ fn stream_markdown(chip: &str, unit: &str, runs: &[crate::ci::avr::StreamRun]) -
     md
 }
 
+/// The ATmega328P's figures: what the engine needs of it, linked with
+/// room to spare ([`crate::ci::avr::UnoFit`]).
+fn uno_section(u: &crate::ci::avr::UnoFit) -> (Value, String) {
+    use crate::ci::avr::{UNO_CHIP, UNO_FLASH, UNO_RAM};
+    let v = json!({
+        "fits": u.fits(),
+        "flash_bytes": u.flash_bytes,
+        "ram_bytes": u.ram_bytes,
+        "firmware_flash_bytes": u.firmware_flash_bytes,
+        "firmware_ram_bytes": u.firmware_ram_bytes,
+        "flash_available": UNO_FLASH,
+        "ram_available": UNO_RAM,
+        "code_by_module": u.modules.iter().map(|(m, b)| (m.clone(), json!(b))).collect::<serde_json::Map<String, Value>>(),
+    });
+    let mut md = format!(
+        "\nThe {UNO_CHIP} (Arduino Uno, Nano): the `embed` firmware linked for it with its flash and SRAM regions widened, so that it links whatever its size: engine flash {} B and static RAM {} B; the whole firmware {} B of the {UNO_FLASH} B a sketch may fill and {} B of statics in its {UNO_RAM} B of SRAM: {}.\n",
+        u.flash_bytes,
+        u.ram_bytes,
+        u.firmware_flash_bytes,
+        u.firmware_ram_bytes,
+        if u.fits() {
+            "it fits (before any stack)"
+        } else {
+            "it does not fit, and is not run"
+        }
+    );
+    let group = |names: &[&str]| -> i64 {
+        u.modules
+            .iter()
+            .filter(|(m, _)| names.contains(&m.as_str()))
+            .map(|(_, b)| b)
+            .sum()
+    };
+    let (rules, ik) = (
+        group(&["walkability", "joint_speed", "reach"]),
+        group(&["body", "leg", "arc"]),
+    );
+    let all: i64 = u.modules.iter().map(|(_, b)| b).sum();
+    let _ = writeln!(
+        md,
+        "\nIts engine code by module: the walkability rules (walkability, joint_speed, reach) {rules} B, the body's inverse kinematics (body, leg, arc) {ik} B, the rest (planning, stepping, trigonometry) {} B:\n\n| module | bytes |\n| --- | --- |",
+        all - rules - ik
+    );
+    for (m, b) in &u.modules {
+        let _ = writeln!(md, "| {m} | {b} |");
+    }
+    (v, md)
+}
+
 fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
     let p = &o.peer;
     let (plan_ratio, tick_ratio) = p.ratio();
@@ -646,6 +695,9 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
         let (v, table) = avr_section(&avr);
         doc["targets"]["avr"] = v;
         md.push_str(&table);
+        let (v, text) = uno_section(&avr.uno);
+        doc["targets"][crate::ci::avr::UNO_CHIP] = v;
+        md.push_str(&text);
     }
     // The last `cargo xcheck fuzz` run, if any.
     if let Ok(text) = std::fs::read_to_string(dir.join("fuzz.json")) {
