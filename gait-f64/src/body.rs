@@ -31,6 +31,7 @@
 use crate::config::{Body, Config, ConfigError, Field, Reason};
 use crate::gait::Gait;
 use crate::leg::{Joints, Leg, Rot, Solution, Vec3};
+use crate::real::{self, Real};
 use crate::walker::Sample;
 use crate::Foot;
 use core::ops::Sub as _;
@@ -72,7 +73,7 @@ pub struct BodyPose {
 impl BodyPose {
     /// The twelve joint angles (rad), in [`gait_types::JOINT_COLUMNS`]
     /// order.
-    pub fn angles(&self) -> [f64; 12] {
+    pub fn angles(&self) -> [Real; 12] {
         let (l, r) = (self.left.joints.to_array(), self.right.joints.to_array());
         core::array::from_fn(|k| if k < 6 { l[k] } else { r[k - 6] })
     }
@@ -95,7 +96,7 @@ impl Body {
     }
 
     /// The range `[lowest, highest]` of `joint` on the leg of `side`.
-    pub fn range(&self, side: Side, joint: Joint) -> [f64; 2] {
+    pub fn range(&self, side: Side, joint: Joint) -> [Real; 2] {
         let [lo, hi] = self.joint_range[joint.index()];
         if side == Side::Right && joint.mirrors() {
             [-hi, -lo]
@@ -105,9 +106,9 @@ impl Body {
     }
 
     /// The servo positions of twelve joint angles (rad).
-    pub fn servo(&self, angles: &[f64; 12]) -> [i32; 12] {
+    pub fn servo(&self, angles: &[Real; 12]) -> [i32; 12] {
         core::array::from_fn(|k| {
-            let units = libm::floor(angles[k] * self.servo_units_per_rad + 0.5) as i32;
+            let units = real::floor(angles[k] * self.servo_units_per_rad + 0.5) as i32;
             gait_types::servo_position(self.servo_zero[k], self.servo_direction[k], units)
         })
     }
@@ -159,7 +160,7 @@ impl Gait {
 
     /// Both legs with the COM at `com` (over the ground, at com_height)
     /// and yawed by `yaw`, the feet at `left` and `right`.
-    fn pose_of(&self, com: crate::Vec2, yaw: f64, left: &Foot, right: &Foot) -> BodyPose {
+    fn pose_of(&self, com: crate::Vec2, yaw: Real, left: &Foot, right: &Foot) -> BodyPose {
         let body = &self.config.body;
         let to_body = Rot::z(yaw).then(&Rot::y(body.torso_pitch)).inverse();
         let com = Vec3::new(com.x, com.y, self.config.com_height);
@@ -238,7 +239,7 @@ pub fn check_swing_peak(gait: &Gait) -> Result<(), ConfigError> {
     // A foot raised to the hip's height or above is past what a leg
     // hanging from it does (its angles would turn over).
     let below_hip =
-        c.com_height - c.body.hip_drop * libm::cos(c.body.torso_pitch) - c.body.ankle_height;
+        c.com_height - c.body.hip_drop * real::cos(c.body.torso_pitch) - c.body.ankle_height;
     if c.step_height >= below_hip {
         return Err(ConfigError::new(
             Field::StepHeight,
@@ -283,7 +284,7 @@ pub fn check_swing_peak(gait: &Gait) -> Result<(), ConfigError> {
     Ok(())
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
     use crate::{Command, Walker};

@@ -1,16 +1,17 @@
 //! Walking commands: forward, side and turn speed (sec. 2.1).
 
+use crate::real::Real;
 pub use gait_types::Axis;
 
 /// One walking command, in the robot's frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Command {
     /// Forward speed FS along the heading (m/s).
-    pub forward: f64,
+    pub forward: Real,
     /// Side speed SS, + = left (m/s).
-    pub side: f64,
+    pub side: Real,
     /// Turn speed TS, + = counter-clockwise (rad/s).
-    pub turn: f64,
+    pub turn: Real,
 }
 
 impl Command {
@@ -18,7 +19,7 @@ impl Command {
     pub const ZERO: Command = Command::new(0.0, 0.0, 0.0);
 
     /// A command from its components.
-    pub const fn new(forward: f64, side: f64, turn: f64) -> Self {
+    pub const fn new(forward: Real, side: Real, turn: Real) -> Self {
         Command {
             forward,
             side,

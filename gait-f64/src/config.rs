@@ -2,6 +2,7 @@
 //! engines judge and use them on. [`Config::validate`] (in `derive`) turns
 //! it into a [`crate::Gait`].
 
+use crate::real::{self, Real};
 pub use gait_types::{
     ConfigError, Direction, Field, Joint, Reason, YawSplit, MAX_TICKS_PER_STEP, PHASE_RANGE,
 };
@@ -22,24 +23,24 @@ pub use gait_types::{
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[allow(missing_docs)]
 pub struct Config {
-    pub com_height: f64,
-    pub gravity: f64,
-    pub omega_factor: f64,
-    pub cycle_time: f64,
-    pub tick: f64,
-    pub foot_separation: f64,
-    pub step_height: f64,
+    pub com_height: Real,
+    pub gravity: Real,
+    pub omega_factor: Real,
+    pub cycle_time: Real,
+    pub tick: Real,
+    pub foot_separation: Real,
+    pub step_height: Real,
     pub yaw_split: YawSplit,
-    pub foot_length: f64,
-    pub foot_width: f64,
-    pub min_foot_gap: f64,
-    pub max_forward: f64,
-    pub max_side: f64,
-    pub max_turn: f64,
-    pub max_forward_change: f64,
-    pub max_side_change: f64,
-    pub max_turn_change: f64,
-    pub zmp_margin: f64,
+    pub foot_length: Real,
+    pub foot_width: Real,
+    pub min_foot_gap: Real,
+    pub max_forward: Real,
+    pub max_side: Real,
+    pub max_turn: Real,
+    pub max_forward_change: Real,
+    pub max_side_change: Real,
+    pub max_turn_change: Real,
+    pub zmp_margin: Real,
     pub body: Body,
 }
 
@@ -49,27 +50,27 @@ pub struct Config {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Body {
     /// [`Field::HipWidth`] (m).
-    pub hip_width: f64,
+    pub hip_width: Real,
     /// [`Field::HipDrop`] (m).
-    pub hip_drop: f64,
+    pub hip_drop: Real,
     /// [`Field::Thigh`] (m).
-    pub thigh: f64,
+    pub thigh: Real,
     /// [`Field::Shank`] (m).
-    pub shank: f64,
+    pub shank: Real,
     /// [`Field::AnkleHeight`] (m).
-    pub ankle_height: f64,
+    pub ankle_height: Real,
     /// [`Field::TorsoPitch`] (rad).
-    pub torso_pitch: f64,
+    pub torso_pitch: Real,
     /// The left leg's `[lowest, highest]` angle of each joint, in
     /// [`Joint::ALL`] order (rad); the right leg's mirror it
     /// ([`Joint::mirrors`]).
-    pub joint_range: [[f64; 2]; 6],
+    pub joint_range: [[Real; 2]; 6],
     /// The fastest each joint may turn, in [`Joint::ALL`] order (rad/s;
     /// [`Joint::speed_field`]), both legs: the walkability rule of
     /// [`crate::joint_speed`].
-    pub max_joint_speed: [f64; 6],
+    pub max_joint_speed: [Real; 6],
     /// [`Field::ServoUnitsPerRad`].
-    pub servo_units_per_rad: f64,
+    pub servo_units_per_rad: Real,
     /// Each servo's position at joint angle zero, in its units, in
     /// [`gait_types::JOINT_COLUMNS`] order.
     pub servo_zero: [i32; 12],
@@ -121,12 +122,12 @@ impl Default for Config {
 /// assert_eq!(grid(0.025), Ok(1638));
 /// assert_eq!(grid(f64::NAN), Err(gait_f64::Reason::NotFinite));
 /// ```
-pub fn grid(v: f64) -> Result<i32, Reason> {
+pub fn grid(v: Real) -> Result<i32, Reason> {
     if !v.is_finite() {
         return Err(Reason::NotFinite);
     }
-    let scaled = libm::rint(v * 65536.0);
-    if scaled < f64::from(i32::MIN) || scaled > f64::from(i32::MAX) {
+    let scaled = real::rint(v * 65536.0);
+    if scaled < i32::MIN as Real || scaled > i32::MAX as Real {
         return Err(Reason::OutOfRange);
     }
     Ok(scaled as i32)
@@ -135,7 +136,7 @@ pub fn grid(v: f64) -> Result<i32, Reason> {
 /// The grid point nearest `v` (Q16.16 bits), clamped to the Q16.16
 /// range; NaN gives 0. What [`grid`] refuses, this takes to the nearest
 /// end: it is how a command is taken.
-pub fn grid_saturating(v: f64) -> i32 {
+pub fn grid_saturating(v: Real) -> i32 {
     match grid(v) {
         Ok(bits) => bits,
         Err(_) if v.is_nan() => 0,
@@ -145,13 +146,13 @@ pub fn grid_saturating(v: f64) -> i32 {
 }
 
 /// `v` moved to its nearest grid point ([`grid_saturating`]), as f64.
-pub fn on_grid(v: f64) -> f64 {
+pub fn on_grid(v: Real) -> Real {
     value(grid_saturating(v))
 }
 
 /// A grid value as f64, exactly.
-pub(crate) fn value(bits: i32) -> f64 {
-    f64::from(bits) / 65536.0
+pub(crate) fn value(bits: i32) -> Real {
+    bits as Real / 65536.0
 }
 
 impl Config {
@@ -182,17 +183,17 @@ impl Config {
     }
 
     /// The value of `field`.
-    pub fn get(&self, field: Field) -> f64 {
+    pub fn get(&self, field: Field) -> Real {
         let mut copy = *self;
         *copy.slot(field)
     }
 
     /// Sets the value of `field` (checked by [`Config::validate`]).
-    pub fn set(&mut self, field: Field, value: f64) {
+    pub fn set(&mut self, field: Field, value: Real) {
         *self.slot(field) = value;
     }
 
-    fn slot(&mut self, field: Field) -> &mut f64 {
+    fn slot(&mut self, field: Field) -> &mut Real {
         let range = |joint: Joint, end: usize| (joint.index(), end);
         let (joint, end) = match field {
             Field::ComHeight => return &mut self.com_height,
@@ -244,7 +245,7 @@ impl Config {
 
 /// Drake's speed limit of every joint (rad/s): a Dynamixel AX-12 or
 /// MX-28 turns at about 6 rad/s under load.
-pub const DEFAULT_JOINT_SPEED: f64 = 6.0;
+pub const DEFAULT_JOINT_SPEED: Real = 6.0;
 
 /// The largest turn of one cycle, max_turn * T (rad).
-pub const MAX_TURN_PER_CYCLE: f64 = core::f64::consts::FRAC_PI_2;
+pub const MAX_TURN_PER_CYCLE: Real = real::consts::FRAC_PI_2;

@@ -9,6 +9,7 @@ use crate::config::{
 };
 use crate::foot_solve::FootMatrix;
 use crate::gait::Gait;
+use crate::real::{self, Real};
 use crate::start::StartCurve;
 
 impl Config {
@@ -32,7 +33,7 @@ impl Config {
         let c = on;
         let bit = |f: Field| bits[f.index()];
         use Field::*;
-        let omega = libm::sqrt(c.gravity / c.com_height) * c.omega_factor;
+        let omega = real::sqrt(c.gravity / c.com_height) * c.omega_factor;
         let half = c.cycle_time / 2.0;
         let phase = omega * half;
         let (lo, hi) = PHASE_RANGE;
@@ -62,8 +63,8 @@ impl Config {
         if c.max_turn * c.cycle_time > MAX_TURN_PER_CYCLE {
             return Err(ConfigError::new(MaxTurn, Reason::TurnPerCycle));
         }
-        let cosh = libm::cosh(phase);
-        let sinh = libm::sinh(phase);
+        let cosh = real::cosh(phase);
+        let sinh = real::sinh(phase);
         let feet = FootMatrix::new(omega, cosh, sinh);
         let start = StartCurve::new(omega, c.cycle_time, c.foot_separation)
             .ok_or(ConfigError::new(CycleTime, Reason::StartCurveInfeasible))?;
@@ -75,8 +76,8 @@ impl Config {
         }
         crate::body::check(&c)?;
         let reach = crate::reach::Reach::of(&c)?;
-        let rho = libm::sqrt(reach.ground.max(reach.swing).max(0.0));
-        let tick = c.cycle_time / (2 * n) as f64;
+        let rho = real::sqrt(reach.ground.max(reach.swing).max(0.0));
+        let tick = c.cycle_time / (2 * n) as Real;
         let joint_speed = crate::joint_speed::JointSpeed::of(&c, rho, tick, reach.drop).ok_or({
             let field = if c.body.torso_pitch == 0.0 {
                 HipPitchSpeed

@@ -9,26 +9,27 @@
 
 use crate::command::Command;
 use crate::gait::Gait;
+use crate::real::Real;
 use crate::vec2::Vec2;
 
 /// v_y of (2.2.1.3): towards the left foot, the next stance.
-pub fn lateral(gait: &Gait, side: f64) -> f64 {
+pub fn lateral(gait: &Gait, side: Real) -> Real {
     let d = gait.config().foot_separation;
     gait.omega() * d * (gait.cosh() - 1.0) / (2.0 * gait.sinh()) + side
 }
 
 /// v_f of (2.2.2.3).
-pub fn forward(gait: &Gait, forward: f64) -> f64 {
+pub fn forward(gait: &Gait, forward: Real) -> Real {
     let f = forward * gait.config().cycle_time;
     gait.omega() * f * (1.0 + gait.cosh()) / (4.0 * gait.sinh())
 }
 
 /// The end velocity in the world frame, rotated by `yaw_end` (2.2.3.1).
-pub fn world(gait: &Gait, command: Command, yaw_end: f64) -> Vec2 {
+pub fn world(gait: &Gait, command: Command, yaw_end: Real) -> Vec2 {
     Vec2::new(forward(gait, command.forward), lateral(gait, command.side)).rotated(yaw_end)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
     use crate::pendulum::{propagate, ComState};

@@ -22,30 +22,31 @@
 //! times the condition number of A (below 10 in the envelope).
 
 use crate::pendulum::ComState;
+use crate::real::Real;
 use crate::vec2::Vec2;
 
 /// The inverse foot matrices of one configuration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FootMatrix {
     /// A^-1 of (2.3.14), row-major.
-    pub walk: [[f64; 2]; 2],
+    pub walk: [[Real; 2]; 2],
     /// c^2 + s^2.
-    pub sum_sq: f64,
+    pub sum_sq: Real,
     /// e^(wT/2) = c + s.
-    pub growth: f64,
+    pub growth: Real,
     /// w.
-    pub omega: f64,
+    pub omega: Real,
     /// 2 c s / w.
-    pub cross_over_omega: f64,
+    pub cross_over_omega: Real,
     /// 2 c s w.
-    pub cross_times_omega: f64,
+    pub cross_times_omega: Real,
     /// c = cosh(wT/2).
-    pub cosh: f64,
+    pub cosh: Real,
     /// w s = w sinh(wT/2).
-    pub omega_sinh: f64,
+    pub omega_sinh: Real,
 }
 
-fn inverse(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
+fn inverse(m: [[Real; 2]; 2]) -> [[Real; 2]; 2] {
     let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
     [
         [m[1][1] / det, -m[0][1] / det],
@@ -55,7 +56,7 @@ fn inverse(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
 
 impl FootMatrix {
     /// Builds A (2.3.7)-(2.3.10) and inverts it.
-    pub fn new(omega: f64, c: f64, s: f64) -> Self {
+    pub fn new(omega: Real, c: Real, s: Real) -> Self {
         let a11 = -c * c + c - s * s;
         let a12 = 1.0 - c;
         let a21 = -2.0 * omega * c * s + omega * s;
@@ -74,7 +75,7 @@ impl FootMatrix {
 
     /// The free motion terms of B: where the COM would be after T with the
     /// feet at 0, (position, velocity) for one axis.
-    fn free(&self, x0: f64, v0: f64) -> (f64, f64) {
+    fn free(&self, x0: Real, v0: Real) -> (Real, Real) {
         (
             x0 * self.sum_sq + v0 * self.cross_over_omega,
             x0 * self.cross_times_omega + v0 * self.sum_sq,
@@ -95,7 +96,7 @@ impl FootMatrix {
     /// assert!((l.y - 0.045).abs() < 1e-4 && (r.y + 0.045).abs() < 1e-4);
     /// ```
     pub fn solve(&self, start: ComState, end: ComState) -> (Vec2, Vec2) {
-        let axis = |x0: f64, v0: f64, xe: f64, ve: f64| {
+        let axis = |x0: Real, v0: Real, xe: Real, ve: Real| {
             let (px, pv) = self.free(x0, v0);
             let (b1, b2) = (xe - px, ve - pv);
             let m = &self.walk;
@@ -123,7 +124,7 @@ impl FootMatrix {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use crate::pendulum::{propagate, ComState};
     use crate::vec2::Vec2;

@@ -2,15 +2,16 @@
 
 use crate::config::Config;
 use crate::foot_solve::FootMatrix;
+use crate::real::Real;
 use crate::start::StartCurve;
 
 /// A validated configuration and the constants derived from it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Gait {
     pub(crate) config: Config,
-    pub(crate) omega: f64,
-    pub(crate) cosh: f64,
-    pub(crate) sinh: f64,
+    pub(crate) omega: Real,
+    pub(crate) cosh: Real,
+    pub(crate) sinh: Real,
     pub(crate) ticks_per_step: u16,
     pub(crate) feet: FootMatrix,
     pub(crate) start: StartCurve,
@@ -26,23 +27,23 @@ impl Gait {
         &self.config
     }
     /// omega = sqrt(g/H) * factor (1/s), sec. 1.3.
-    pub fn omega(&self) -> f64 {
+    pub fn omega(&self) -> Real {
         self.omega
     }
     /// 1 - f^2, the share of the COM offset in the point-mass ZMP.
-    pub fn point_mass_share(&self) -> f64 {
+    pub fn point_mass_share(&self) -> Real {
         1.0 - self.config.omega_factor * self.config.omega_factor
     }
     /// The point-mass sqrt(g/H) (1/s), for the point-mass ZMP.
-    pub fn omega_point_mass(&self) -> f64 {
+    pub fn omega_point_mass(&self) -> Real {
         self.omega / self.config.omega_factor
     }
     /// cosh(omega T/2).
-    pub fn cosh(&self) -> f64 {
+    pub fn cosh(&self) -> Real {
         self.cosh
     }
     /// sinh(omega T/2).
-    pub fn sinh(&self) -> f64 {
+    pub fn sinh(&self) -> Real {
         self.sinh
     }
     /// Ticks in one step (T/2).
@@ -65,8 +66,8 @@ impl Gait {
         gait_types::tick_micros(bits, self.ticks_per_step)
     }
     /// The length of one tick, T / (2n) (s).
-    pub fn tick(&self) -> f64 {
-        self.config.cycle_time / f64::from(self.ticks_per_cycle())
+    pub fn tick(&self) -> Real {
+        self.config.cycle_time / Real::from(self.ticks_per_cycle())
     }
     /// The foot-placement matrices.
     pub fn feet(&self) -> &FootMatrix {
@@ -77,7 +78,7 @@ impl Gait {
         &self.start
     }
     /// Centre-to-centre lateral distance the feet keep: width + gap.
-    pub fn min_foot_spacing(&self) -> f64 {
+    pub fn min_foot_spacing(&self) -> Real {
         self.config.foot_width + self.config.min_foot_gap
     }
 }

@@ -48,6 +48,7 @@
 //! a few ulp.
 
 use crate::config::Config;
+use crate::real::{self, Real};
 use gait_types::{ConfigError, Field, Joint, Reason};
 
 /// The two rooms (m^2): the largest squared horizontal hip-to-ankle
@@ -56,9 +57,9 @@ use gait_types::{ConfigError, Field, Joint, Reason};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rooms {
     /// At the hip's height above a foot on the ground.
-    pub ground: f64,
+    pub ground: Real,
     /// At every height a swinging foot passes.
-    pub swing: f64,
+    pub swing: Real,
 }
 
 /// The rooms of the configured legs, `reach` the leg's reserved reach
@@ -78,7 +79,7 @@ pub struct Rooms {
 /// assert!((libm::sqrt(r.ground) - 0.127).abs() < 5e-4);
 /// assert!((libm::sqrt(r.swing) - 0.1156).abs() < 5e-4);
 /// ```
-pub fn rooms(c: &Config, reach: f64, drop: f64) -> Result<Rooms, ConfigError> {
+pub fn rooms(c: &Config, reach: Real, drop: Real) -> Result<Rooms, ConfigError> {
     if drop - c.step_height <= 0.0 {
         // Raised to the hip's height or above: see `body::check_swing_peak`.
         return Err(ConfigError::new(
@@ -96,11 +97,11 @@ pub fn rooms(c: &Config, reach: f64, drop: f64) -> Result<Rooms, ConfigError> {
 
 /// The largest angle theta a range end allows, at most this (tan theta
 /// stays finite).
-const OPEN: f64 = 1.5;
+const OPEN: Real = 1.5;
 
 /// The smaller magnitude of a range's ends about zero, and its field: a
 /// mirrored joint's bound for both legs.
-fn symmetric(c: &Config, joint: Joint) -> (f64, Field) {
+fn symmetric(c: &Config, joint: Joint) -> (Real, Field) {
     let [lo, hi] = c.body.joint_range[joint.index()];
     let (lo_field, hi_field) = joint.range_fields();
     if -lo < hi {
@@ -111,25 +112,25 @@ fn symmetric(c: &Config, joint: Joint) -> (f64, Field) {
 }
 
 /// The triangle's angle opposite side `a`, beside sides `b` and `c`.
-fn opposite(a: f64, b: f64, c: f64) -> f64 {
-    libm::acos(((b * b + c * c - a * a) / (2.0 * b * c)).clamp(-1.0, 1.0))
+fn opposite(a: Real, b: Real, c: Real) -> Real {
+    real::acos(((b * b + c * c - a * a) / (2.0 * b * c)).clamp(-1.0, 1.0))
 }
 
 /// The least and most of the angle opposite `a` (beside `b` and the
 /// hip-to-ankle distance c) over c in [lo, hi]: at the ends, or at c^2 =
 /// b^2 - a^2 where it peaks (sin = a / b).
-fn angle_range(a: f64, b: f64, lo: f64, hi: f64) -> (f64, f64) {
+fn angle_range(a: Real, b: Real, lo: Real, hi: Real) -> (Real, Real) {
     let (x, y) = (opposite(a, b, lo), opposite(a, b, hi));
     let (least, mut most) = (x.min(y), x.max(y));
     let turning = b * b - a * a;
     if turning > 0.0 && lo * lo < turning && turning < hi * hi {
-        most = most.max(libm::asin(a / b));
+        most = most.max(real::asin(a / b));
     }
     (least, most)
 }
 
 /// rho for the band of heights from `low` up (see the module docs).
-fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
+fn radius(c: &Config, low: Real, reach: Real) -> Result<Real, ConfigError> {
     let b = &c.body;
     let (t, s) = (b.thigh, b.shank);
     let range = |joint: Joint| b.joint_range[joint.index()];
@@ -137,7 +138,7 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
     let no_room = |field: Field| ConfigError::new(field, Reason::NoJointRoom);
     // The knee at the band's top, the foot below the hip.
     let cos_knee = (low * low - t * t - s * s) / (2.0 * t * s);
-    if cos_knee < -1.0 || libm::acos(cos_knee.max(-1.0)) > range(Joint::Knee)[1] {
+    if cos_knee < -1.0 || real::acos(cos_knee.max(-1.0)) > range(Joint::Knee)[1] {
         return Err(no_room(fields(Joint::Knee).1));
     }
     let far = if reach < low {
@@ -149,11 +150,11 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
     };
     let (lean_lo, lean_hi) = angle_range(t, s, low, far);
     let (mu_lo, mu_hi) = angle_range(s, t, low, far);
-    let (sp_signed, cp) = (libm::sin(b.torso_pitch), libm::cos(b.torso_pitch));
-    let sp = libm::fabs(sp_signed);
+    let (sp_signed, cp) = (real::sin(b.torso_pitch), real::cos(b.torso_pitch));
+    let sp = real::fabs(sp_signed);
     let turn = c.max_turn * c.cycle_time;
-    let (sd, cd) = (libm::sin(turn), libm::cos(turn));
-    let mut bounds: [(f64, Field); 7] = [(OPEN, Field::KneeMax); 7];
+    let (sd, cd) = (real::sin(turn), real::cos(turn));
+    let mut bounds: [(Real, Field); 7] = [(OPEN, Field::KneeMax); 7];
     bounds[0] = symmetric(c, Joint::AnkleRoll);
     let [pitch_lo, pitch_hi] = range(Joint::AnklePitch);
     let (pitch_lo_field, pitch_hi_field) = fields(Joint::AnklePitch);
@@ -161,22 +162,22 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
     bounds[2] = (pitch_hi + lean_lo, pitch_hi_field);
     // The hip roll: cos p sin theta + sin p sin D within sin of its end.
     let (roll, roll_field) = symmetric(c, Joint::HipRoll);
-    let room = (libm::sin(roll.min(core::f64::consts::FRAC_PI_2)) - sp * sd) / cp;
+    let room = (real::sin(roll.min(real::consts::FRAC_PI_2)) - sp * sd) / cp;
     bounds[3] = (
         if room >= 1.0 {
             OPEN
         } else {
-            libm::asin(room.max(-1.0))
+            real::asin(room.max(-1.0))
         },
         roll_field,
     );
     // The hip yaw: cos p tan D + sin p tan theta / cos D within tan of
     // its end.
     let (yaw, yaw_field) = symmetric(c, Joint::HipYaw);
-    let slack = if yaw >= core::f64::consts::FRAC_PI_2 {
-        f64::INFINITY
+    let slack = if yaw >= real::consts::FRAC_PI_2 {
+        Real::INFINITY
     } else {
-        libm::tan(yaw) - cp * libm::tan(turn)
+        real::tan(yaw) - cp * real::tan(turn)
     };
     bounds[4] = (
         if slack < 0.0 {
@@ -184,22 +185,22 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
         } else if sp == 0.0 {
             OPEN
         } else {
-            libm::atan(slack * cd / sp)
+            real::atan(slack * cd / sp)
         },
         yaw_field,
     );
     // The hip pitch: b - phi, phi's range over |a| up to the ankle
     // roll's bound.
     let a = bounds[0].0.clamp(0.0, OPEN);
-    let across = sp * sd * libm::sin(a);
-    let (den_lo, den_hi) = (cp * libm::cos(a) - across, cp + across);
+    let across = sp * sd * real::sin(a);
+    let (den_lo, den_hi) = (cp * real::cos(a) - across, cp + across);
     let (num_lo, num_hi) = if sp_signed >= 0.0 {
         (sp_signed * cd, sp_signed)
     } else {
         (sp_signed, sp_signed * cd)
     };
-    let phi_hi = libm::atan2(num_hi, if num_hi >= 0.0 { den_lo } else { den_hi });
-    let phi_lo = libm::atan2(num_lo, if num_lo >= 0.0 { den_hi } else { den_lo });
+    let phi_hi = real::atan2(num_hi, if num_hi >= 0.0 { den_lo } else { den_hi });
+    let phi_lo = real::atan2(num_lo, if num_lo >= 0.0 { den_hi } else { den_lo });
     let [hip_lo, hip_hi] = range(Joint::HipPitch);
     let (hip_lo_field, hip_hi_field) = fields(Joint::HipPitch);
     let upright = den_lo > 0.0;
@@ -228,10 +229,10 @@ fn radius(c: &Config, low: f64, reach: f64) -> Result<f64, ConfigError> {
     if least.0 < 0.0 {
         return Err(no_room(least.1));
     }
-    Ok(low * libm::tan(least.0))
+    Ok(low * real::tan(least.0))
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
     use crate::leg::{foot_in_body, Rot, Vec3};
@@ -296,7 +297,7 @@ mod tests {
             // The hip in the world, and the sole below it moved out.
             let to_world = Rot::z(body_yaw).then(&Rot::y(body.torso_pitch));
             let hip = com.add(to_world.apply(body.hip(side)));
-            let away = Vec2::heading(dir) * (out * libm::sqrt(room) * (1.0 - 1e-12));
+            let away = Vec2::heading(dir) * (out * real::sqrt(room) * (1.0 - 1e-12));
             let sole = Vec3::new(hip.x + away.x, hip.y + away.y, z);
             let (at, foot) = foot_in_body(&leg, com, body_yaw, body.torso_pitch, sole, foot_yaw);
             let solved = leg.inverse(body.hip(side), at, &foot);

@@ -74,6 +74,7 @@ use crate::gait::Gait;
 use crate::leg::Vec3;
 use crate::pendulum::propagate;
 use crate::plan::{CycleStart, Plan};
+use crate::real::{self, Real};
 use crate::swing::{self, Foot};
 use crate::vec2::Vec2;
 use crate::yaw;
@@ -82,28 +83,28 @@ use gait_types::{Joint, Side};
 /// The share of every joint's speed limit the rule keeps back, so that
 /// the fixed engine's rounding of positions and of its inverse
 /// kinematics (a few units of 2^-16 rad a tick) stays within the limit.
-pub const RESERVE: f64 = 1.0 / 64.0;
+pub const RESERVE: Real = 1.0 / 64.0;
 
 /// The ways the pitch joints' limits are split between the knee's
 /// triangle angles and the leg's lean: the knee's share of the most it
 /// may turn (its own limit, or what the triangle's angles leave the pitch
 /// joints with no lean) in each, and the lean takes what is left.
-pub const SPLITS: [f64; 3] = [1.0, 0.75, 0.5];
+pub const SPLITS: [Real; 3] = [1.0, 0.75, 0.5];
 
 /// The tests' budgets, in radians a tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Budget {
     /// K: the knee's change, in each of the [`SPLITS`].
-    pub knee: [f64; 3],
+    pub knee: [Real; 3],
     /// F: the change of the leg's lean, the pitch joints' share beside the
     /// triangle's angles, in each of the [`SPLITS`] (0 when the knee's
     /// share leaves none).
-    pub lean: [f64; 3],
+    pub lean: [Real; 3],
     /// R: the ankle roll's change (and the hip roll's, upright).
-    pub roll: f64,
+    pub roll: Real,
     /// Y: the change of the foot's yaw less the COM's (the hip yaw's,
     /// upright).
-    pub yaw: f64,
+    pub yaw: Real,
 }
 
 impl Budget {
@@ -116,7 +117,7 @@ impl Budget {
     /// move the hip pitch by more than a quarter of its limit), and the
     /// hip pitch gives up what they move it by (`Pitched`). Each at most a radian.
     /// None when a budget is not positive.
-    pub fn of(c: &Config, tick: f64) -> Option<Budget> {
+    pub fn of(c: &Config, tick: Real) -> Option<Budget> {
         let b = &c.body;
         let per_tick = |j: Joint| b.max_joint_speed[j.index()] * tick * (1.0 - RESERVE);
         let [hy, hr, hp, kn, ap, ar] = Joint::ALL.map(per_tick);
@@ -155,7 +156,7 @@ impl Budget {
 
 /// The most a pitched hip's yaw and roll parts may move in a tick (rad):
 /// a and psi stay within this of their ranges between two ticks.
-const PITCHED_MOST: f64 = 0.1;
+const PITCHED_MOST: Real = 0.1;
 
 /// How a pitched torso's hip rotation Ry(-p) Rz(psi) Rx(a) Ry(b) turns
 /// its three joints with psi (the foot's yaw less the COM's) and a (minus
@@ -178,11 +179,11 @@ const PITCHED_MOST: f64 = 0.1;
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Pitched {
     /// cos(hip roll) at least, sqrt(1 - U^2).
-    yaw_scale: f64,
+    yaw_scale: Real,
     /// |dg2| per |dpsi|.
-    from_yaw: f64,
+    from_yaw: Real,
     /// |dg2| per |da|.
-    from_roll: f64,
+    from_roll: Real,
 }
 
 impl Pitched {
@@ -190,24 +191,24 @@ impl Pitched {
     fn of(c: &Config) -> Option<Pitched> {
         let b = &c.body;
         let [lo, hi] = b.joint_range[Joint::AnkleRoll.index()];
-        let widest = libm::fabs(lo).max(libm::fabs(hi)) + PITCHED_MOST;
+        let widest = real::fabs(lo).max(real::fabs(hi)) + PITCHED_MOST;
         let turn = c.max_turn * c.cycle_time + PITCHED_MOST;
-        let quarter = core::f64::consts::FRAC_PI_2;
+        let quarter = real::consts::FRAC_PI_2;
         if widest >= quarter || turn >= quarter {
             return None;
         }
         let (sp, cp) = (
-            libm::fabs(libm::sin(b.torso_pitch)),
-            libm::cos(b.torso_pitch),
+            real::fabs(real::sin(b.torso_pitch)),
+            real::cos(b.torso_pitch),
         );
-        let (sa, ca, st) = (libm::sin(widest), libm::cos(widest), libm::sin(turn));
+        let (sa, ca, st) = (real::sin(widest), real::cos(widest), real::sin(turn));
         let u = cp * sa + sp * st;
         let v = cp * ca - sp * st * sa;
         if u >= 1.0 || v <= 0.0 {
             return None;
         }
         Some(Pitched {
-            yaw_scale: libm::sqrt(1.0 - u * u),
+            yaw_scale: real::sqrt(1.0 - u * u),
             from_yaw: sp * (sp * sa + cp * st) / (v * v),
             from_roll: sp * (cp * sa + sp * st) / (v * v),
         })
@@ -216,21 +217,18 @@ impl Pitched {
 
 /// lambda_a and lambda_h: the largest |dmu/dk| of the triangle's angles
 /// at ankle and hip over the knee's range (see the module docs).
-fn lambdas(c: &Config) -> (f64, f64) {
+fn lambdas(c: &Config) -> (Real, Real) {
     let b = &c.body;
     let (t, s) = (b.thigh, b.shank);
     let [lo, hi] = b.joint_range[Joint::Knee.index()];
-    let ends = [
-        libm::cos(lo.max(0.0)),
-        libm::cos(hi.min(core::f64::consts::PI)),
-    ];
-    let rate = |near: f64, far: f64, u: f64| {
-        libm::fabs(near * (near + far * u)) / (t * t + s * s + 2.0 * t * s * u)
+    let ends = [real::cos(lo.max(0.0)), real::cos(hi.min(real::consts::PI))];
+    let rate = |near: Real, far: Real, u: Real| {
+        real::fabs(near * (near + far * u)) / (t * t + s * s + 2.0 * t * s * u)
     };
-    let most = |near: f64, far: f64| {
+    let most = |near: Real, far: Real| {
         ends.map(|u| rate(near, far, u))
             .into_iter()
-            .fold(0.0, f64::max)
+            .fold(0.0, Real::max)
     };
     (most(t, s), most(s, t))
 }
@@ -241,9 +239,9 @@ pub struct LegTick {
     /// The hip seen from the ankle, world axes (m).
     pub gap: Vec3,
     /// The foot's yaw (rad).
-    pub foot_yaw: f64,
+    pub foot_yaw: Real,
     /// The COM's yaw (rad).
-    pub com_yaw: f64,
+    pub com_yaw: Real,
     /// The foot's left, `Vec2::left_of(foot_yaw)`: the roll's test reads
     /// both ticks' gaps across the later one's.
     pub across: Vec2,
@@ -258,23 +256,23 @@ pub const TESTS: usize = 3;
 pub struct JointSpeed {
     budget: Budget,
     /// t^2 + s^2 (m^2).
-    legs: f64,
+    legs: Real,
     /// 2 t s (m^2).
-    two_ts: f64,
+    two_ts: Real,
     /// rho: the most the ankle strays horizontally from below the hip
     /// (m).
-    rho: f64,
+    rho: Real,
     /// t + s (m).
-    length: f64,
+    length: Real,
     /// dz, the hip's height above the ankle of a foot on the ground (m).
-    drop: f64,
+    drop: Real,
 }
 
 impl JointSpeed {
     /// The rule for `c` ticking at `tick`, whose walkable feet stray at
     /// most `rho` from below their hips, which stand `drop` above the
     /// ankles; None when a budget is not positive.
-    pub fn of(c: &Config, rho: f64, tick: f64, drop: f64) -> Option<JointSpeed> {
+    pub fn of(c: &Config, rho: Real, tick: Real, drop: Real) -> Option<JointSpeed> {
         let (t, s) = (c.body.thigh, c.body.shank);
         Some(JointSpeed {
             budget: Budget::of(c, tick)?,
@@ -295,15 +293,15 @@ impl JointSpeed {
     /// when it holds: the pitch joints' and the roll's as S^2 - X^2 in
     /// lengths over L (each at most its [`JointSpeed::reference`]
     /// squared), the yaw's as a margin (m).
-    pub fn tests(&self, a: &LegTick, b: &LegTick) -> [f64; TESTS] {
+    pub fn tests(&self, a: &LegTick, b: &LegTick) -> [Real; TESTS] {
         let l = self.length;
         let n = |v: Vec3| Vec3::new(v.x / l, v.y / l, v.z / l);
         let (g, h) = (n(a.gap), n(b.gap));
         let sq = |v: Vec3| v.x * v.x + v.y * v.y + v.z * v.z;
         let (ca, cb) = (sq(g), sq(h));
-        let df = libm::fabs(yaw::difference(a.foot_yaw, b.foot_yaw));
+        let df = real::fabs(yaw::difference(a.foot_yaw, b.foot_yaw));
         let dy = yaw::difference(a.com_yaw, b.com_yaw);
-        let dpsi = libm::fabs(yaw::difference(a.foot_yaw, b.foot_yaw) - dy);
+        let dpsi = real::fabs(yaw::difference(a.foot_yaw, b.foot_yaw) - dy);
         let Budget {
             knee,
             lean,
@@ -323,14 +321,14 @@ impl JointSpeed {
         let (turned_sq, lengths) = (sq(cross), ca * cb);
         let dot = g.x * h.x + g.y * h.y + g.z * h.z;
         // The pitch joints: the split that leaves the most.
-        let mut pitch = f64::NEG_INFINITY;
+        let mut pitch = Real::NEG_INFINITY;
         for (k, f) in knee.into_iter().zip(lean) {
             if f <= 0.0 {
                 continue;
             }
             let knee_v = (k * k * bent - stretch) / 4.0;
-            let s_lean = libm::sin(f) - df;
-            let lean_v = s_lean * libm::fabs(s_lean) * lengths - turned_sq;
+            let s_lean = real::sin(f) - df;
+            let lean_v = s_lean * real::fabs(s_lean) * lengths - turned_sq;
             pitch = pitch.max(knee_v.min(lean_v));
         }
         // The roll: the angle between (gap . left, height) at each end,
@@ -340,9 +338,9 @@ impl JointSpeed {
             h.x * b.across.x + h.y * b.across.y,
         );
         let turned = ua * h.z - g.z * ub;
-        let (za, zb) = (libm::fabs(g.z), libm::fabs(h.z));
-        let s_roll = libm::sin(roll) * za * zb - self.rho / l * df * za.max(zb);
-        let roll_v = s_roll * libm::fabs(s_roll) - turned * turned;
+        let (za, zb) = (real::fabs(g.z), real::fabs(h.z));
+        let s_roll = real::sin(roll) * za * zb - self.rho / l * df * za.max(zb);
+        let roll_v = s_roll * real::fabs(s_roll) - turned * turned;
         // Either angle past a quarter turn fails.
         let ahead = dot.min(ua * ub + g.z * h.z);
         [pitch.min(ahead), roll_v.min(ahead), (yaw - dpsi) * l]
@@ -353,13 +351,13 @@ impl JointSpeed {
     /// knee's K t s sin k / L^2 in the widest split there, and sin R (dz /
     /// L)^2. Where a test's S exceeds it, its margin is capped at L S
     /// ([`JointSpeed::margins`]), far from the edge.
-    pub fn reference(&self) -> [f64; 2] {
+    pub fn reference(&self) -> [Real; 2] {
         let l2 = self.length * self.length;
         let x = (self.drop * self.drop - self.legs) / self.two_ts;
-        let sin_k = libm::sqrt((1.0 - x * x).max(0.0));
+        let sin_k = real::sqrt((1.0 - x * x).max(0.0));
         [
             self.budget.knee[0] * self.two_ts * sin_k / (2.0 * l2),
-            libm::sin(self.budget.roll) * self.drop * self.drop / l2,
+            real::sin(self.budget.roll) * self.drop * self.drop / l2,
         ]
     }
 
@@ -370,18 +368,18 @@ impl JointSpeed {
     /// displacement, as the planner's scaling of a change reads its
     /// margins; the yaw's as it is; each less [`gait_types::REACH_MARGIN`]
     /// (see the module docs).
-    pub fn margins(&self, least: [f64; TESTS]) -> [f64; TESTS] {
+    pub fn margins(&self, least: [Real; TESTS]) -> [Real; TESTS] {
         let l = self.length;
-        let keep = f64::from(gait_types::REACH_MARGIN) / 65536.0;
-        let linear = |v: f64, s: f64| {
-            if v == f64::INFINITY {
+        let keep = gait_types::REACH_MARGIN as Real / 65536.0;
+        let linear = |v: Real, s: Real| {
+            if v == Real::INFINITY {
                 v
             } else {
-                l * (s - libm::sqrt((s * s - v).max(0.0))) - keep
+                l * (s - real::sqrt((s * s - v).max(0.0))) - keep
             }
         };
         let [pitch, roll] = self.reference();
-        let yaw = if least[2] == f64::INFINITY {
+        let yaw = if least[2] == Real::INFINITY {
             least[2]
         } else {
             least[2] - keep
@@ -395,7 +393,7 @@ impl JointSpeed {
 #[derive(Clone, Copy, Debug)]
 struct Tick {
     com: Vec2,
-    yaw: f64,
+    yaw: Real,
     feet: [Foot; 2],
 }
 
@@ -421,7 +419,7 @@ fn over(
     sides: &[Side],
     count: u16,
     at: impl Fn(u16) -> Tick,
-    least: &mut [f64; TESTS],
+    least: &mut [Real; TESTS],
 ) {
     let mut before = at(0);
     for k in 1..=count {
@@ -444,19 +442,19 @@ fn over(
 /// the right leg over the second half (for a stop, both legs over the
 /// backward start that ends it). The left leg's swing of the second half
 /// lands the next plan's stance, whose margins it is.
-pub fn plan_margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; TESTS] {
+pub fn plan_margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> [Real; TESTS] {
     let ground = Foot::ground;
-    let mut least = [f64::INFINITY; TESTS];
+    let mut least = [Real::INFINITY; TESTS];
     let rule = gait.joint_speed;
     let c = gait.config();
     let (n, tick, w) = (gait.ticks_per_step(), gait.tick(), gait.omega());
     let h = c.step_height;
     let low = crate::start::swing_height(h);
-    let phase = |i: u16| f64::from(i) / f64::from(n);
+    let phase = |i: u16| Real::from(i) / Real::from(n);
     if from.after_start {
         let across = Vec2::left_of(from.right.yaw);
         let at = |j: u16| {
-            let (y, _, _) = gait.start().lateral(f64::from(j) * tick);
+            let (y, _, _) = gait.start().lateral(Real::from(j) * tick);
             let left = match gait.start().swing_phase(j, n) {
                 Some(s) => swing::foot(&from.left, &plan.left, s, low),
                 None => ground(&from.left),
@@ -478,10 +476,10 @@ pub fn plan_margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; TESTS]
     } else {
         let turn = from.command.turn * c.cycle_time;
         let at = |i: u16| {
-            let back = -f64::from(n - i) * tick;
+            let back = -Real::from(n - i) * tick;
             Tick {
                 com: propagate(from.state, from.right.position, w, back).position,
-                yaw: from.yaw - turn * f64::from(n - i) / f64::from(2 * n),
+                yaw: from.yaw - turn * Real::from(n - i) / Real::from(2 * n),
                 feet: [
                     swing::foot(&from.left, &plan.left, phase(i), h),
                     ground(&from.right),
@@ -491,8 +489,8 @@ pub fn plan_margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; TESTS]
         over(gait, &rule, &[Side::Left], n, at, &mut least);
     }
     let first = |i: u16| Tick {
-        com: propagate(plan.start, plan.left.position, w, f64::from(i) * tick).position,
-        yaw: plan.yaw_start + plan.turn * f64::from(i) / f64::from(2 * n),
+        com: propagate(plan.start, plan.left.position, w, Real::from(i) * tick).position,
+        yaw: plan.yaw_start + plan.turn * Real::from(i) / Real::from(2 * n),
         feet: [
             ground(&plan.left),
             swing::foot(&from.right, &plan.right, phase(i), h),
@@ -509,8 +507,8 @@ pub fn plan_margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; TESTS]
     match &plan.final_left {
         None => {
             let second = |i: u16| Tick {
-                com: propagate(plan.mid, plan.right.position, w, f64::from(i) * tick).position,
-                yaw: plan.yaw_start + plan.turn * f64::from(n + i) / f64::from(2 * n),
+                com: propagate(plan.mid, plan.right.position, w, Real::from(i) * tick).position,
+                yaw: plan.yaw_start + plan.turn * Real::from(n + i) / Real::from(2 * n),
                 // The left foot swings on: the next plan's.
                 feet: [ground(&plan.left), ground(&plan.right)],
             };
@@ -519,7 +517,7 @@ pub fn plan_margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; TESTS]
         Some(last) => {
             let across = Vec2::left_of(plan.right.yaw);
             let back = |i: u16| {
-                let (y, _, _) = gait.start().lateral(c.cycle_time - f64::from(i) * tick);
+                let (y, _, _) = gait.start().lateral(c.cycle_time - Real::from(i) * tick);
                 let left = match gait.start().stop_swing_phase(i, n) {
                     Some(s) => swing::foot(&plan.left, last, s, low),
                     None => ground(last),
@@ -546,7 +544,7 @@ pub fn plan_margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; TESTS]
     rule.margins(least)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
     use crate::leg::{foot_in_body, Rot};
@@ -557,10 +555,10 @@ mod tests {
 
     /// The joint angles' changes from one pose to the next against the
     /// limits, for every joint of the leg.
-    fn within(c: &Config, a: [f64; 6], b: [f64; 6]) -> Result<(), String> {
+    fn within(c: &Config, a: [Real; 6], b: [Real; 6]) -> Result<(), String> {
         for j in Joint::ALL {
             let i = j.index();
-            let speed = libm::fabs(b[i] - a[i]) / c.tick;
+            let speed = real::fabs(b[i] - a[i]) / c.tick;
             let limit = c.body.max_joint_speed[i];
             if speed > limit {
                 return Err(format!("{j:?} at {speed} rad/s over {limit}"));
@@ -571,7 +569,7 @@ mod tests {
 
     /// The largest k in [0, 1] for which `holds` (bisected; `holds(0)`
     /// is taken to hold).
-    fn edge(holds: impl Fn(f64) -> bool) -> f64 {
+    fn edge(holds: impl Fn(Real) -> bool) -> Real {
         if holds(1.0) {
             return 1.0;
         }
@@ -594,17 +592,17 @@ mod tests {
         c: Config,
         side: gait_types::Side,
         gap: Vec3,
-        foot_yaw: f64,
-        com_yaw: f64,
+        foot_yaw: Real,
+        com_yaw: Real,
         shift: Vec3,
-        turn: f64,
-        com_turn: f64,
+        turn: Real,
+        com_turn: Real,
     }
 
     /// Drake's body with other legs, limits and torso pitch, and joint
     /// ranges the poses keep within (the ankle roll's range and a cycle's
     /// turn bound a pitched hip's mixing).
-    fn body(thigh: f64, shank: f64, pitch: f64, limits: [f64; 6]) -> Config {
+    fn body(thigh: Real, shank: Real, pitch: Real, limits: [Real; 6]) -> Config {
         let mut c = Config::drake();
         c.body.thigh = thigh;
         c.body.shank = shank;
@@ -630,20 +628,20 @@ mod tests {
         let d0 = case.gap;
         let d1 = d0 + case.shift;
         prop_assume!(d0.norm() < 0.99 * reach);
-        let rho = libm::sqrt(d0.x * d0.x + d0.y * d0.y).max(libm::sqrt(d1.x * d1.x + d1.y * d1.y));
+        let rho = real::sqrt(d0.x * d0.x + d0.y * d0.y).max(real::sqrt(d1.x * d1.x + d1.y * d1.y));
         // Limits far apart may leave a pitched hip none: validation's
         // error, nothing to test.
         let Some(rule) = JointSpeed::of(c, rho, c.tick, d0.z) else {
             return Ok(());
         };
-        let at = |gap: Vec3, foot: f64, com: f64| LegTick {
+        let at = |gap: Vec3, foot: Real, com: Real| LegTick {
             gap,
             foot_yaw: foot,
             com_yaw: com,
             across: Vec2::left_of(foot),
         };
         let pa = at(d0, case.foot_yaw, case.foot_yaw + case.com_yaw);
-        let moved = |shift: f64, turn: f64| {
+        let moved = |shift: Real, turn: Real| {
             let s = case.shift;
             let d = d0 + Vec3::new(s.x * shift, s.y * shift, s.z * shift);
             at(
@@ -728,12 +726,12 @@ mod tests {
     /// The angles of R = Rz(yaw) Rx(roll) Ry(pitch), read from its
     /// entries (R21 = sin roll, R01 / R11 = -tan yaw, R20 / R22 = -tan
     /// pitch).
-    fn zxy(r: &Rot) -> [f64; 3] {
+    fn zxy(r: &Rot) -> [Real; 3] {
         let m = &r.0;
         [
-            libm::atan2(-m[0][1], m[1][1]),
-            libm::asin(m[2][1]),
-            libm::atan2(-m[2][0], m[2][2]),
+            real::atan2(-m[0][1], m[1][1]),
+            real::asin(m[2][1]),
+            real::atan2(-m[2][0], m[2][2]),
         ]
     }
 
@@ -758,11 +756,11 @@ mod tests {
             let (turn, widest) = (c.max_turn * c.cycle_time + PITCHED_MOST, roll_end + PITCHED_MOST);
             let h = 1e-7;
             let (psi, a) = (psi * (turn - h), a * (widest - h));
-            let g = |psi: f64, a: f64| zxy(&Rot::y(-pitch).then(&Rot::z(psi)).then(&Rot::x(a)));
+            let g = |psi: Real, a: Real| zxy(&Rot::y(-pitch).then(&Rot::z(psi)).then(&Rot::x(a)));
             let (g0, g1) = (g(psi, a), g(psi + h * dpsi, a + h * da));
-            let (dpsi, da) = (libm::fabs(h * dpsi), libm::fabs(h * da));
+            let (dpsi, da) = (real::fabs(h * dpsi), real::fabs(h * da));
             let slack = 1.0 + 1e-5;
-            let moved = |i: usize| libm::fabs(g1[i] - g0[i]);
+            let moved = |i: usize| real::fabs(g1[i] - g0[i]);
             prop_assert!(moved(2) <= (k.from_yaw * dpsi + k.from_roll * da) * slack + 1e-15,
                 "third angle {} over {}", moved(2), k.from_yaw * dpsi + k.from_roll * da);
             prop_assert!(moved(1) <= (dpsi + da) * slack + 1e-15, "roll {}", moved(1));
@@ -781,13 +779,13 @@ mod tests {
         let rule = JointSpeed::of(&c, 0.1, c.tick, 0.185).unwrap();
         let leg = c.body.leg();
         let hip = Vec3::new(0.0, 0.04, -0.01);
-        let at = |z: f64| LegTick {
+        let at = |z: Real| LegTick {
             gap: Vec3::new(0.02, 0.0, z),
             foot_yaw: 0.0,
             com_yaw: 0.0,
             across: Vec2::new(0.0, 1.0),
         };
-        let knee = |z: f64| {
+        let knee = |z: Real| {
             let s = leg.inverse(hip, hip.sub(Vec3::new(0.02, 0.0, z)), &Rot::z(0.0));
             s.joints.knee
         };

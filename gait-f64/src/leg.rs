@@ -35,28 +35,29 @@
 //! the leg's length where the knee is bent; the tests hold the forward
 //! kinematics of the inverse to 1e-9 m and 1e-9 rad.
 
+use crate::real::{self, Real};
 use core::ops::{Add as _, Sub as _};
 
 /// A vector in the body frame (m).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Vec3 {
     /// Forward.
-    pub x: f64,
+    pub x: Real,
     /// Left.
-    pub y: f64,
+    pub y: Real,
     /// Up.
-    pub z: f64,
+    pub z: Real,
 }
 
 impl Vec3 {
     /// (x, y, z).
-    pub const fn new(x: f64, y: f64, z: f64) -> Self {
+    pub const fn new(x: Real, y: Real, z: Real) -> Self {
         Vec3 { x, y, z }
     }
 
     /// The length.
-    pub fn norm(self) -> f64 {
-        libm::sqrt(self.x * self.x + self.y * self.y + self.z * self.z)
+    pub fn norm(self) -> Real {
+        real::sqrt(self.x * self.x + self.y * self.y + self.z * self.z)
     }
 }
 
@@ -76,24 +77,24 @@ impl core::ops::Add for Vec3 {
 
 /// A rotation, row-major.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Rot(pub [[f64; 3]; 3]);
+pub struct Rot(pub [[Real; 3]; 3]);
 
 impl Rot {
     /// About z by `a` (rad).
-    pub fn z(a: f64) -> Rot {
-        let (s, c) = (libm::sin(a), libm::cos(a));
+    pub fn z(a: Real) -> Rot {
+        let (s, c) = (real::sin(a), real::cos(a));
         Rot([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     }
 
     /// About x by `a` (rad).
-    pub fn x(a: f64) -> Rot {
-        let (s, c) = (libm::sin(a), libm::cos(a));
+    pub fn x(a: Real) -> Rot {
+        let (s, c) = (real::sin(a), real::cos(a));
         Rot([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
     }
 
     /// About y by `a` (rad).
-    pub fn y(a: f64) -> Rot {
-        let (s, c) = (libm::sin(a), libm::cos(a));
+    pub fn y(a: Real) -> Rot {
+        let (s, c) = (real::sin(a), real::cos(a));
         Rot([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
     }
 
@@ -134,33 +135,33 @@ impl Rot {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Leg {
     /// Hip pitch axis to knee.
-    pub thigh: f64,
+    pub thigh: Real,
     /// Knee to ankle.
-    pub shank: f64,
+    pub shank: Real,
     /// Ankle joint above the sole.
-    pub ankle_height: f64,
+    pub ankle_height: Real,
 }
 
 /// The six joint angles of a leg (rad), from the hip down.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Joints {
     /// About z.
-    pub hip_yaw: f64,
+    pub hip_yaw: Real,
     /// About x.
-    pub hip_roll: f64,
+    pub hip_roll: Real,
     /// About y.
-    pub hip_pitch: f64,
+    pub hip_pitch: Real,
     /// About y; positive bent.
-    pub knee: f64,
+    pub knee: Real,
     /// About y.
-    pub ankle_pitch: f64,
+    pub ankle_pitch: Real,
     /// About x.
-    pub ankle_roll: f64,
+    pub ankle_roll: Real,
 }
 
 impl Joints {
     /// The angles in [`gait_types::Joint::ALL`] order.
-    pub fn to_array(&self) -> [f64; 6] {
+    pub fn to_array(&self) -> [Real; 6] {
         [
             self.hip_yaw,
             self.hip_roll,
@@ -172,7 +173,7 @@ impl Joints {
     }
 
     /// The joints of angles in [`gait_types::Joint::ALL`] order.
-    pub fn from_array(a: [f64; 6]) -> Joints {
+    pub fn from_array(a: [Real; 6]) -> Joints {
         let [hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll] = a;
         Joints {
             hip_yaw,
@@ -221,28 +222,28 @@ impl Leg {
         let c = r.norm();
         let cos_knee = (c * c - a * a - b * b) / (2.0 * a * b);
         let beyond_reach = cos_knee.abs() > 1.0;
-        let knee = libm::acos(cos_knee.clamp(-1.0, 1.0));
+        let knee = real::acos(cos_knee.clamp(-1.0, 1.0));
         // The angle at the ankle between the shank and r.
         let lean = if c > 0.0 {
-            libm::asin((a / c * libm::sin(knee)).clamp(-1.0, 1.0))
+            real::asin((a / c * real::sin(knee)).clamp(-1.0, 1.0))
         } else {
             0.0
         };
-        let ankle_roll = libm::atan2(r.y, r.z);
-        let up = libm::sqrt(r.y * r.y + r.z * r.z);
+        let ankle_roll = real::atan2(r.y, r.z);
+        let up = real::sqrt(r.y * r.y + r.z * r.z);
         // r leans forward of the foot's z by atan2(r.x, up); the shank
         // leans back from r by `lean`.
-        let ankle_pitch = -libm::atan2(r.x, up) - lean;
+        let ankle_pitch = -real::atan2(r.x, up) - lean;
         let hip_turn = foot
             .then(&Rot::x(-ankle_roll))
             .then(&Rot::y(-(knee + ankle_pitch)));
         let m = &hip_turn.0;
         // Rz(q0) Rx(q1) Ry(q2): m01 = -sin q0 cos q1, m11 = cos q0 cos q1,
         // m21 = sin q1, m20 = -cos q1 sin q2, m22 = cos q1 cos q2.
-        let hip_yaw = libm::atan2(-m[0][1], m[1][1]);
-        let (s0, c0) = (libm::sin(hip_yaw), libm::cos(hip_yaw));
-        let hip_roll = libm::atan2(m[2][1], -m[0][1] * s0 + m[1][1] * c0);
-        let hip_pitch = libm::atan2(-m[2][0], m[2][2]);
+        let hip_yaw = real::atan2(-m[0][1], m[1][1]);
+        let (s0, c0) = (real::sin(hip_yaw), real::cos(hip_yaw));
+        let hip_roll = real::atan2(m[2][1], -m[0][1] * s0 + m[1][1] * c0);
+        let hip_pitch = real::atan2(-m[2][0], m[2][2]);
         let joints = [hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll];
         Solution {
             joints: Joints::from_array(joints),
@@ -257,10 +258,10 @@ impl Leg {
 pub fn foot_in_body(
     leg: &Leg,
     com: Vec3,
-    body_yaw: f64,
-    pitch: f64,
+    body_yaw: Real,
+    pitch: Real,
     sole: Vec3,
-    foot_yaw: f64,
+    foot_yaw: Real,
 ) -> (Vec3, Rot) {
     let body = Rot::z(body_yaw).then(&Rot::y(pitch));
     let to_body = body.inverse();
@@ -270,7 +271,7 @@ pub fn foot_in_body(
     (at, turn)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
     use proptest::prelude::*;
@@ -281,8 +282,8 @@ mod tests {
         ankle_height: 0.03,
     };
 
-    fn close(a: &Rot, b: &Rot) -> f64 {
-        let mut worst: f64 = 0.0;
+    fn close(a: &Rot, b: &Rot) -> Real {
+        let mut worst: Real = 0.0;
         for i in 0..3 {
             for j in 0..3 {
                 worst = worst.max((a.0[i][j] - b.0[i][j]).abs());
@@ -327,7 +328,7 @@ mod tests {
         // A foot 5 cm forward: the hip pitches forward (negative) by the
         // leg's lean, atan(5/18), and the half knee.
         let s = LEG.inverse(hip, Vec3::new(0.05, 0.0, -0.18), &Rot::z(0.0));
-        let lean = libm::atan2(0.05, 0.18) + s.joints.knee / 2.0;
+        let lean = real::atan2(0.05, 0.18) + s.joints.knee / 2.0;
         assert!((s.joints.hip_pitch + lean).abs() < 1e-12, "{:?}", s.joints);
         // A foot placed to the left of the hip: a positive roll about x
         // (y towards z) swings the leg at -z to +y, and the ankle rolls

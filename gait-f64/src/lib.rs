@@ -43,7 +43,9 @@
 //! ```
 #![no_std]
 
-#[cfg(test)]
+// The unit tests are the f64 build's (their tolerances are f64's); the
+// f32 build, gait-f32, is held to it by xcheck/tests/f32.rs.
+#[cfg(all(test, not(feature = "f32")))]
 extern crate std;
 
 pub mod body;
@@ -60,6 +62,7 @@ pub mod limits;
 pub mod pendulum;
 pub mod plan;
 pub mod reach;
+pub mod real;
 pub mod start;
 pub mod swing;
 pub mod vec2;
@@ -76,9 +79,10 @@ pub use gait::Gait;
 pub use limits::Limits;
 pub use pendulum::ComState;
 pub use plan::{plan_cycle, CycleKind, CycleStart, Plan, Pose};
+pub use real::Real;
 pub use swing::Foot;
 pub use vec2::Vec2;
 pub use walker::{Events, Phase, Sample, Side, Support, Tick, WalkError, Walker};
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests;

@@ -39,10 +39,11 @@
 
 use crate::command::Command;
 use crate::gait::Gait;
+use crate::real::Real;
 pub use gait_types::Limits;
 
 /// Clamps `value` to [lo, hi], flagging `limit` when it acted.
-fn clamp(value: f64, lo: f64, hi: f64, limit: Limits, acted: &mut Limits) -> f64 {
+fn clamp(value: Real, lo: Real, hi: Real, limit: Limits, acted: &mut Limits) -> Real {
     if value > hi {
         acted.insert(limit);
         hi
@@ -69,10 +70,10 @@ pub fn command(gait: &Gait, wanted: Command, previous: Command, acted: &mut Limi
     let c = gait.config();
     // On grid values (the walker's commands and the validated limits are)
     // every sum here is exact, so a ramp lands on its target.
-    let axis = |w: f64,
-                p: f64,
-                max: f64,
-                change: f64,
+    let axis = |w: Real,
+                p: Real,
+                max: Real,
+                change: Real,
                 speed: Limits,
                 accel: Limits,
                 acted: &mut Limits| {
@@ -114,7 +115,7 @@ pub fn command(gait: &Gait, wanted: Command, previous: Command, acted: &mut Limi
 /// same side (or zero where it crosses), else `previous`: the slowing down
 /// in `wanted`, nothing else.
 pub fn slowing_only(previous: Command, wanted: Command) -> Command {
-    let axis = |p: f64, w: f64| {
+    let axis = |p: Real, w: Real| {
         if p > 0.0 {
             w.max(0.0).min(p)
         } else if p < 0.0 {

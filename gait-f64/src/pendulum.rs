@@ -4,6 +4,7 @@
 //! rounded to within 1 ulp), so the error is that of f64 arithmetic:
 //! below 1e-15 m over one step for the envelope of [`crate::Field::range`].
 
+use crate::real::{self, Real};
 use crate::vec2::Vec2;
 
 /// Position and velocity of the centre of mass in the world frame.
@@ -32,15 +33,21 @@ impl ComState {
 /// let s = pendulum::propagate(ComState::new(Vec2::new(0.01, 0.0), Vec2::ZERO), Vec2::ZERO, 4.6, 0.1);
 /// assert!(s.position.x > 0.01 && s.velocity.x > 0.0);
 /// ```
-pub fn propagate(start: ComState, pivot: Vec2, omega: f64, t: f64) -> ComState {
-    let c = libm::cosh(omega * t);
-    let s = libm::sinh(omega * t);
+pub fn propagate(start: ComState, pivot: Vec2, omega: Real, t: Real) -> ComState {
+    let c = real::cosh(omega * t);
+    let s = real::sinh(omega * t);
     propagate_with(start, pivot, omega, c, s)
 }
 
 /// [`propagate`] with cosh(w t) and sinh(w t) given, as the planner does for
 /// the fixed half-cycle T/2.
-pub fn propagate_with(start: ComState, pivot: Vec2, omega: f64, cosh: f64, sinh: f64) -> ComState {
+pub fn propagate_with(
+    start: ComState,
+    pivot: Vec2,
+    omega: Real,
+    cosh: Real,
+    sinh: Real,
+) -> ComState {
     let rel = start.position - pivot;
     let v = start.velocity;
     ComState {
@@ -50,11 +57,11 @@ pub fn propagate_with(start: ComState, pivot: Vec2, omega: f64, cosh: f64, sinh:
 }
 
 /// The acceleration the pendulum gives at `position` (1.3.1): w^2 (x - p).
-pub fn acceleration(position: Vec2, pivot: Vec2, omega: f64) -> Vec2 {
+pub fn acceleration(position: Vec2, pivot: Vec2, omega: Real) -> Vec2 {
     (position - pivot) * (omega * omega)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
 
@@ -66,7 +73,7 @@ mod tests {
         let pivot = Vec2::new(0.03, -0.045);
         let start = ComState::new(Vec2::new(0.0, 0.0), Vec2::new(0.15, 0.108));
         let steps = 10_000;
-        let h = 0.25 / steps as f64;
+        let h = 0.25 / steps as Real;
         let (mut x, mut v) = (start.position, start.velocity);
         for _ in 0..steps {
             let a = |x: Vec2| acceleration(x, pivot, omega);

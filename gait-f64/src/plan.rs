@@ -11,6 +11,7 @@ use crate::end_velocity;
 use crate::gait::Gait;
 use crate::limits::{self, Limits};
 use crate::pendulum::{propagate_with, ComState};
+use crate::real::Real;
 use crate::vec2::Vec2;
 use crate::walkability;
 use crate::waypoint::waypoint;
@@ -23,7 +24,7 @@ pub struct Pose {
     /// Centre of the foot (m).
     pub position: Vec2,
     /// Yaw, wrapped to (-pi, pi] (rad).
-    pub yaw: f64,
+    pub yaw: Real,
 }
 
 /// What the planner needs to know about the cycle before the one it plans.
@@ -34,7 +35,7 @@ pub struct CycleStart {
     /// The COM state at the start of the cycle to plan.
     pub state: ComState,
     /// COM yaw at that moment (rad).
-    pub yaw: f64,
+    pub yaw: Real,
     /// The command of the previous cycle, after limits.
     pub command: Command,
     /// The left stance of the previous cycle (the standing left foot
@@ -60,9 +61,9 @@ pub struct Plan {
     /// COM state at the cycle's start.
     pub start: ComState,
     /// COM yaw at the start, a1 (rad).
-    pub yaw_start: f64,
+    pub yaw_start: Real,
     /// The turn of the cycle, a2 - a1 = TS T (rad).
-    pub turn: f64,
+    pub turn: Real,
     /// The COM target at the end of the cycle.
     pub waypoint: Vec2,
     /// The COM target velocity at the end of the cycle (2.2.3.1).
@@ -86,7 +87,7 @@ pub struct Plan {
     /// when the clamp moved the stance that far (a stop's right stance is
     /// never moved, only flagged). The planner's walkability rules read
     /// them ([`crate::walkability`]).
-    pub unclamped_gaps: [f64; 2],
+    pub unclamped_gaps: [Real; 2],
     /// The limits that acted.
     pub limits: Limits,
 }
@@ -102,7 +103,7 @@ impl Plan {
     }
 
     /// COM yaw at the end, a2, wrapped (rad).
-    pub fn yaw_end(&self) -> f64 {
+    pub fn yaw_end(&self) -> Real {
         yaw::wrap(self.yaw_start + self.turn)
     }
 
@@ -123,7 +124,7 @@ impl Plan {
 /// How far `foot` is beyond `spacing` on the positive side of `other`
 /// along `across` (a unit vector), negative when nearer; when `clamp`,
 /// moves it along `across` to the spacing if nearer.
-fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: f64, clamp: bool) -> f64 {
+fn keep_gap(foot: &mut Vec2, other: Vec2, across: Vec2, spacing: Real, clamp: bool) -> Real {
     let room = (*foot - other).dot(across) - spacing;
     if clamp && room < 0.0 {
         *foot += across * -room;

@@ -64,6 +64,7 @@
 
 use crate::config::Config;
 use crate::pendulum::ComState;
+use crate::real::{self, Real};
 use crate::vec2::Vec2;
 use gait_types::Side;
 
@@ -75,17 +76,17 @@ pub struct Reach {
     pub hips: [Vec2; 2],
     /// r^2 - dz^2: the squared horizontal distance from hip to ankle at
     /// which the leg is r long (m^2).
-    pub free: f64,
+    pub free: Real,
     /// The room of a foot on the ground: the least of `free` and the
     /// joint ranges' ([`crate::joint_room`]) (m^2).
-    pub ground: f64,
+    pub ground: Real,
     /// The joint ranges' room for a swinging foot, at every height it
     /// passes (m^2).
-    pub swing: f64,
+    pub swing: Real,
     /// 1 / (2 (t + s)), the margin's scale (1/m).
-    pub inv_two_reach: f64,
+    pub inv_two_reach: Real,
     /// dz, the hip's height above the ankle of a foot on the ground (m).
-    pub drop: f64,
+    pub drop: Real,
 }
 
 /// One swing of a leg, for [`Reach::swing_margin`]: the foot from its
@@ -101,12 +102,12 @@ pub struct Swing {
     /// Where it lands.
     pub to: Vec2,
     /// The swing curve's peak height (m).
-    pub height: f64,
+    pub height: Real,
     /// The COM's yaw the hip's offset is turned by (rad).
-    pub yaw: f64,
+    pub yaw: Real,
     /// Twice the most the COM's yaw differs from `yaw` over the swing
     /// (rad).
-    pub turn: f64,
+    pub turn: Real,
 }
 
 impl Reach {
@@ -116,10 +117,10 @@ impl Reach {
         let b = &c.body;
         let (t, s) = (b.thigh, b.shank);
         let knee = b.joint_range[gait_types::Joint::Knee.index()][0].max(0.0);
-        let full = libm::sqrt(t * t + s * s + 2.0 * t * s * libm::cos(knee));
-        let reserve = f64::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
+        let full = real::sqrt(t * t + s * s + 2.0 * t * s * real::cos(knee));
+        let reserve = gait_types::LEG_REACH_RESERVE as Real / 65536.0;
         let r = (full - reserve).max(0.0);
-        let (sp, cp) = (libm::sin(b.torso_pitch), libm::cos(b.torso_pitch));
+        let (sp, cp) = (real::sin(b.torso_pitch), real::cos(b.torso_pitch));
         let dz = c.com_height - b.hip_drop * cp - b.ankle_height;
         let forward = -b.hip_drop * sp;
         let half = b.hip_width / 2.0;
@@ -137,7 +138,7 @@ impl Reach {
 
     /// The margin (m) of the leg of `side` over its foot on the ground at
     /// `sole`, with the COM at `com` and yawed by `yaw`.
-    pub fn margin(&self, com: Vec2, yaw: f64, side: Side, sole: Vec2) -> f64 {
+    pub fn margin(&self, com: Vec2, yaw: Real, side: Side, sole: Vec2) -> Real {
         let hip = com + self.hips[side as usize].rotated(yaw);
         let d = hip - sole;
         self.of_square(d.dot(d))
@@ -150,21 +151,21 @@ impl Reach {
     #[allow(clippy::too_many_arguments)]
     pub fn stance_margin(
         &self,
-        omega: f64,
+        omega: Real,
         from: &ComState,
         to: &ComState,
-        yaw: f64,
-        turn: f64,
+        yaw: Real,
+        turn: Real,
         side: Side,
         sole: Vec2,
-    ) -> f64 {
+    ) -> Real {
         let offset = self.hips[side as usize];
         let hip = offset.rotated(yaw + turn / 2.0);
-        let sway = offset.norm() * libm::fabs(turn) / 2.0;
-        let axis = |u0: f64, u1: f64, v0: f64, v1: f64, h: f64| {
+        let sway = offset.norm() * real::fabs(turn) / 2.0;
+        let axis = |u0: Real, u1: Real, v0: Real, v1: Real, h: Real| {
             let (mut lo, mut hi) = (u0.min(u1), u0.max(u1));
             if v0 * v1 < 0.0 {
-                let turning = libm::sqrt((u0 * u0 - (v0 / omega) * (v0 / omega)).max(0.0));
+                let turning = real::sqrt((u0 * u0 - (v0 / omega) * (v0 / omega)).max(0.0));
                 let turning = if u0 < 0.0 { -turning } else { turning };
                 (lo, hi) = (lo.min(turning), hi.max(turning));
             }
@@ -186,29 +187,29 @@ impl Reach {
     /// offset turned by the swing's `yaw`, and e = |offset| turn / 2 the
     /// most the offset moves from there (an arc is longer than its chord).
     /// The largest value when there is no tick.
-    pub fn swing_margin(&self, swing: &Swing, ticks: impl Iterator<Item = (Vec2, f64)>) -> f64 {
+    pub fn swing_margin(&self, swing: &Swing, ticks: impl Iterator<Item = (Vec2, Real)>) -> Real {
         let offset = self.hips[swing.side as usize];
         let hip = offset.rotated(swing.yaw);
-        let sway = offset.norm() * libm::fabs(swing.turn) / 2.0;
+        let sway = offset.norm() * real::fabs(swing.turn) / 2.0;
         let step = swing.to - swing.from;
         let least = ticks
             .map(|(com, s)| {
                 let z = crate::swing::height(s, swing.height);
                 let d = com + hip - (swing.from + step * crate::swing::blend(s));
-                let (dx, dy) = (libm::fabs(d.x) + sway, libm::fabs(d.y) + sway);
+                let (dx, dy) = (real::fabs(d.x) + sway, real::fabs(d.y) + sway);
                 (self.free + z * (2.0 * self.drop - z)).min(self.swing) - dx * dx - dy * dy
             })
-            .fold(f64::INFINITY, f64::min);
+            .fold(Real::INFINITY, Real::min);
         least * self.inv_two_reach
     }
 
     /// The margin for a squared horizontal hip-to-ankle distance.
-    fn of_square(&self, square: f64) -> f64 {
+    fn of_square(&self, square: Real) -> Real {
         (self.ground - square) * self.inv_two_reach
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
     use crate::leg::{foot_in_body, Vec3};
@@ -245,8 +246,8 @@ mod tests {
             // The reserved reach, by the law of cosines at the knee's
             // lowest angle.
             let (t, s, k) = (body.thigh, body.shank, body.joint_range[3][0]);
-            let reserve = f64::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
-            let r = libm::sqrt(t * t + s * s + 2.0 * t * s * libm::cos(k)) - reserve;
+            let reserve = Real::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
+            let r = real::sqrt(t * t + s * s + 2.0 * t * s * real::cos(k)) - reserve;
             let com = Vec2::new(cx, cy);
             let hip = com + reach.hips[side as usize].rotated(yaw);
             let sole = hip + Vec2::heading(dir) * (out * r);
@@ -294,9 +295,9 @@ mod tests {
             // The pendulum integrated (RK4), not the planner's closed form.
             let to = crate::tests::rk4(from, sole, w, duration, 400);
             let bound = reach.stance_margin(w, &from, &to, yaw, turn, side, sole);
-            let mut least = f64::INFINITY;
+            let mut least = Real::INFINITY;
             for k in 0..=200 {
-                let f = f64::from(k) / 200.0;
+                let f = Real::from(k) / 200.0;
                 let x = crate::tests::rk4(from, sole, w, duration * f, 400).position;
                 least = least.min(reach.margin(x, yaw + turn * f, side, sole));
             }
@@ -346,13 +347,13 @@ mod tests {
                 turn,
             };
             let (t, s, k) = (body.thigh, body.shank, body.joint_range[3][0]);
-            let reserve = f64::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
-            let r = libm::sqrt(t * t + s * s + 2.0 * t * s * libm::cos(k)) - reserve;
+            let reserve = Real::from(gait_types::LEG_REACH_RESERVE) / 65536.0;
+            let r = real::sqrt(t * t + s * s + 2.0 * t * s * real::cos(k)) - reserve;
             let mut ticks = std::vec::Vec::new();
-            let mut least = f64::INFINITY;
+            let mut least = Real::INFINITY;
             for j in 1..n {
-                let phase = f64::from(j) / f64::from(n);
-                let com = crate::tests::rk4(start, pivot, w, f64::from(j) * gait.tick(), 400).position;
+                let phase = Real::from(j) / Real::from(n);
+                let com = crate::tests::rk4(start, pivot, w, Real::from(j) * gait.tick(), 400).position;
                 ticks.push((com, phase));
                 let b = crate::swing::blend(phase);
                 let foot = swing.from + (swing.to - swing.from) * b;

@@ -32,38 +32,39 @@
 //! and its speeds are the start's, no more than walking in place.
 //! Method: bisection to 1e-15 s, closed forms. Error: a few ulp.
 
+use crate::real::{self, Real};
 /// The peak height of the start's and the stop's swing, a quarter of a
 /// walking step's `step_height`: they swing in T/4, half a walking
 /// swing's time, and the quartic's vertical acceleration 16 h (1 - 6s +
 /// 6s^2) / tau^2 grows as 1/tau^2: at h/4 it peaks no higher than a
 /// walking step's. (The first and the last step are short: the foot
 /// clears the ground by h/4 over a step of a few millimetres.)
-pub fn swing_height(step_height: f64) -> f64 {
+pub fn swing_height(step_height: Real) -> Real {
     step_height / 4.0
 }
 
 /// The ratio y / (v t) at the merge time, which fixes the ellipse's shape.
-pub const MERGE_RATIO: f64 = 0.4;
+pub const MERGE_RATIO: Real = 0.4;
 
 /// The lateral start curve of one configuration, in the robot's frame,
 /// relative to the midpoint of the feet (+ = left).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StartCurve {
-    omega: f64,
-    cycle_time: f64,
-    half_separation: f64,
-    end_speed: f64,
-    merge: f64,
-    a: f64,
-    b: f64,
+    omega: Real,
+    cycle_time: Real,
+    half_separation: Real,
+    end_speed: Real,
+    merge: Real,
+    a: Real,
+    b: Real,
 }
 
 impl StartCurve {
     /// The curve for pendulum constant `omega`, period `cycle_time` and
     /// foot separation `separation`; `None` when the numbers are degenerate.
-    pub fn new(omega: f64, cycle_time: f64, separation: f64) -> Option<Self> {
+    pub fn new(omega: Real, cycle_time: Real, separation: Real) -> Option<Self> {
         let half = omega * cycle_time / 2.0;
-        let end_speed = omega * separation * (libm::cosh(half) - 1.0) / (2.0 * libm::sinh(half));
+        let end_speed = omega * separation * (real::cosh(half) - 1.0) / (2.0 * real::sinh(half));
         let mut curve = StartCurve {
             omega,
             cycle_time,
@@ -74,7 +75,7 @@ impl StartCurve {
             b: 0.0,
         };
         // f(t) = y - r v t: positive at T/2, negative at 3T/4.
-        let f = |t: f64| {
+        let f = |t: Real| {
             let (y, v, _) = curve.pendulum(t);
             y - MERGE_RATIO * v * t
         };
@@ -90,7 +91,7 @@ impl StartCurve {
         let merge = 0.5 * (lo + hi);
         let (y_m, _, _) = curve.pendulum(merge);
         let q = MERGE_RATIO / (1.0 - MERGE_RATIO);
-        let a = merge / libm::sqrt(1.0 - q * q);
+        let a = merge / real::sqrt(1.0 - q * q);
         let b = -y_m / (1.0 - q);
         curve.merge = merge;
         curve.a = a;
@@ -102,11 +103,11 @@ impl StartCurve {
 
     /// The free pendulum on the right foot that ends at the midpoint with
     /// the steady lateral velocity at T: (y, v, acceleration) at `t`.
-    fn pendulum(&self, t: f64) -> (f64, f64, f64) {
+    fn pendulum(&self, t: Real) -> (Real, Real, Real) {
         let w = self.omega;
         let (c, s) = (
-            libm::cosh(w * (t - self.cycle_time)),
-            libm::sinh(w * (t - self.cycle_time)),
+            real::cosh(w * (t - self.cycle_time)),
+            real::sinh(w * (t - self.cycle_time)),
         );
         let eta = self.half_separation * c + self.end_speed / w * s;
         let v = w * self.half_separation * s + self.end_speed * c;
@@ -115,10 +116,10 @@ impl StartCurve {
 
     /// Lateral (position, velocity, acceleration) of the COM at `t` in
     /// [0, T], relative to the midpoint (+ = left).
-    pub fn lateral(&self, t: f64) -> (f64, f64, f64) {
+    pub fn lateral(&self, t: Real) -> (Real, Real, Real) {
         if t < self.merge {
             let u = t / self.a;
-            let q = libm::sqrt(1.0 - u * u);
+            let q = real::sqrt(1.0 - u * u);
             let y = -self.b * (1.0 - q);
             let v = -self.b * u / (self.a * q);
             let acc = -self.b / (self.a * self.a * q * q * q);
@@ -129,17 +130,17 @@ impl StartCurve {
     }
 
     /// The merge time T_m (s).
-    pub fn merge(&self) -> f64 {
+    pub fn merge(&self) -> Real {
         self.merge
     }
 
     /// The time the left foot lifts, 3T/4 (s).
-    pub fn lift(&self) -> f64 {
+    pub fn lift(&self) -> Real {
         0.75 * self.cycle_time
     }
 
     /// Lateral velocity at the end of the start, the steady gait's v_y.
-    pub fn end_speed(&self) -> f64 {
+    pub fn end_speed(&self) -> Real {
         self.end_speed
     }
 
@@ -147,25 +148,25 @@ impl StartCurve {
     /// start (n ticks a step), or `None` before lift-off at 3T/4:
     /// s = (t - 3T/4) / (T/4) = (2 step - 3n) / n, from the tick counts so
     /// that lift-off falls on the same tick whatever the rounding of t.
-    pub fn swing_phase(&self, step: u16, ticks_per_step: u16) -> Option<f64> {
+    pub fn swing_phase(&self, step: u16, ticks_per_step: u16) -> Option<Real> {
         let (j, n) = (i32::from(step), i32::from(ticks_per_step));
-        (2 * j >= 3 * n).then(|| (f64::from(2 * j - 3 * n) / f64::from(n)).min(1.0))
+        (2 * j >= 3 * n).then(|| ((2 * j - 3 * n) as Real / n as Real).min(1.0))
     }
 
     /// The swing phase s in [0, 1] of the left foot at tick `i` of the
     /// backward start that ends a stop, or `None` once it has landed: the
     /// start's swing backwards, from lift-off at 0 to touch-down at T/4,
     /// s = 2i/n, from the tick counts as [`StartCurve::swing_phase`].
-    pub fn stop_swing_phase(&self, i: u16, ticks_per_step: u16) -> Option<f64> {
+    pub fn stop_swing_phase(&self, i: u16, ticks_per_step: u16) -> Option<Real> {
         let (j, n) = (u32::from(i), u32::from(ticks_per_step));
-        (2 * j < n).then(|| f64::from(2 * j) / f64::from(n))
+        (2 * j < n).then(|| (2 * j) as Real / n as Real)
     }
 
     /// The largest lateral ZMP (1.3.4) in double support: the ellipse's ZMP
     /// y - y''/w^2 is convex in sqrt(1 - (t/a)^2), so its maximum is at 0 or
     /// T_m; after T_m it is on the right foot.
-    pub fn max_zmp(&self) -> f64 {
-        let zmp = |t: f64| {
+    pub fn max_zmp(&self) -> Real {
+        let zmp = |t: Real| {
             let (y, _, acc) = self.lateral(t);
             y - acc / (self.omega * self.omega)
         };
@@ -174,7 +175,7 @@ impl StartCurve {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use crate::Config;
 

@@ -7,6 +7,7 @@
 //! with zero speed at both ends. Method: Horner form. Error: a few ulp.
 
 use crate::plan::Pose;
+use crate::real::Real;
 use crate::vec2::Vec2;
 use crate::yaw;
 
@@ -16,9 +17,9 @@ pub struct Foot {
     /// Ground-plane position of the foot centre (m).
     pub position: Vec2,
     /// Height above the ground (m).
-    pub z: f64,
+    pub z: Real,
     /// Yaw (rad).
-    pub yaw: f64,
+    pub yaw: Real,
 }
 
 impl Foot {
@@ -34,7 +35,7 @@ impl Foot {
 
 /// The swing foot between two poses at phase `s`, peak `height` (sec. 2.4):
 /// position and yaw blended by [`blend`], height [`height`].
-pub fn foot(from: &Pose, to: &Pose, s: f64, height: f64) -> Foot {
+pub fn foot(from: &Pose, to: &Pose, s: Real, height: Real) -> Foot {
     let b = blend(s);
     Foot {
         position: from.position + (to.position - from.position) * b,
@@ -44,7 +45,7 @@ pub fn foot(from: &Pose, to: &Pose, s: f64, height: f64) -> Foot {
 }
 
 /// Height of the swing foot at phase `s`, peak `height` (m).
-pub fn height(s: f64, height: f64) -> f64 {
+pub fn height(s: Real, height: Real) -> Real {
     let u = s * (1.0 - s);
     16.0 * height * u * u
 }
@@ -57,11 +58,11 @@ pub fn height(s: f64, height: f64) -> f64 {
 /// assert_eq!(blend(0.5), 0.5);
 /// assert_eq!(blend(1.0), 1.0);
 /// ```
-pub fn blend(s: f64) -> f64 {
+pub fn blend(s: Real) -> Real {
     s * s * (3.0 - 2.0 * s)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
 
@@ -77,7 +78,7 @@ mod tests {
         assert!((height(0.5, 0.03) - 0.03).abs() < 1e-17);
         // The peak is the maximum.
         for i in 0..=100 {
-            assert!(height(f64::from(i) / 100.0, 0.03) <= 0.03 + 1e-17);
+            assert!(height(Real::from(i) / 100.0, 0.03) <= 0.03 + 1e-17);
         }
     }
 }

@@ -72,6 +72,7 @@ use crate::end_velocity;
 use crate::gait::Gait;
 use crate::pendulum::ComState;
 use crate::plan::{CycleStart, Plan, Pose};
+use crate::real::{self, Real};
 use crate::vec2::Vec2;
 use crate::yaw;
 use gait_types::Side;
@@ -101,12 +102,12 @@ pub const RULES: usize = 33;
 /// Every rule's margin (m), [`RULES`] of them; a rule a plan does not have
 /// has an infinite margin.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Margins(pub [f64; RULES]);
+pub struct Margins(pub [Real; RULES]);
 
 impl Margins {
     /// The smallest margin.
-    pub fn least(&self) -> f64 {
-        self.0.iter().copied().fold(f64::INFINITY, f64::min)
+    pub fn least(&self) -> Real {
+        self.0.iter().copied().fold(Real::INFINITY, Real::min)
     }
 
     /// Whether every rule holds: a new command must meet its margins.
@@ -140,13 +141,13 @@ impl Margins {
 }
 
 /// [`gait_types::WALKABLE_SLACK`] in metres.
-pub fn slack() -> f64 {
-    f64::from(gait_types::WALKABLE_SLACK) / 65536.0
+pub fn slack() -> Real {
+    gait_types::WALKABLE_SLACK as Real / 65536.0
 }
 
 /// The ZMP margins of a stance with `yaw` for the COM `offset` from it:
 /// along the foot, then across, each on both sides.
-fn zmp(gait: &Gait, offset: Vec2, yaw: f64) -> [f64; 4] {
+fn zmp(gait: &Gait, offset: Vec2, yaw: Real) -> [Real; 4] {
     let c = gait.config();
     let d = offset * gait.point_mass_share();
     let along = d.dot(Vec2::heading(yaw));
@@ -160,35 +161,35 @@ fn zmp(gait: &Gait, offset: Vec2, yaw: f64) -> [f64; 4] {
 
 /// The larger |yaw difference| from `stance` of a foot swinging between
 /// yaws `a` and `b`.
-fn turned(stance: f64, a: f64, b: f64) -> f64 {
-    let d = |y: f64| libm::fabs(yaw::difference(stance, y));
+fn turned(stance: Real, a: Real, b: Real) -> Real {
+    let d = |y: Real| real::fabs(yaw::difference(stance, y));
     d(a).max(d(b))
 }
 
 /// S: the distance along a stance foot's across axis at which a foot
 /// turned by up to `delta` from it keeps the gap (see the module docs).
-pub fn clearance(gait: &Gait, delta: f64) -> f64 {
+pub fn clearance(gait: &Gait, delta: Real) -> Real {
     let c = gait.config();
     let (l, w) = (c.foot_length, c.foot_width);
-    let (cos, sin) = (libm::cos(delta), libm::fabs(libm::sin(delta)));
+    let (cos, sin) = (real::cos(delta), real::fabs(real::sin(delta)));
     // e grows with |delta| while tan |delta| <= L/W, with cos > 0.
     let reach = if sin * w <= cos * l {
         w / 2.0 * cos + l / 2.0 * sin
     } else {
-        libm::sqrt(l * l + w * w) / 2.0
+        real::sqrt(l * l + w * w) / 2.0
     };
     w / 2.0 + c.min_foot_gap + reach
 }
 
 /// How far `left` is beyond `right` along the across axis of `stance`
 /// (its left), less `spacing`.
-fn apart(left: Vec2, right: Vec2, stance: &Pose, spacing: f64) -> f64 {
+fn apart(left: Vec2, right: Vec2, stance: &Pose, spacing: Real) -> Real {
     (left - right).dot(Vec2::left_of(stance.yaw)) - spacing
 }
 
 /// The margins of `plan`, planned from `from`, in the order of [`RULES`].
 pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
-    let mut m = [f64::INFINITY; RULES];
+    let mut m = [Real::INFINITY; RULES];
     let (l, r) = (&plan.left, &plan.right);
     m[0..4].copy_from_slice(&zmp(gait, plan.start.position - l.position, l.yaw));
     m[4..8].copy_from_slice(&zmp(gait, plan.mid.position - l.position, l.yaw));
@@ -259,16 +260,16 @@ pub fn margins(gait: &Gait, from: &CycleStart, plan: &Plan) -> Margins {
 /// at the plan's start, or on the start curve after the start step), the
 /// right foot's to the new right stance in the first half, and for a
 /// stop the left foot's to its final place, on the start curve backwards.
-fn swings(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; 3] {
+fn swings(gait: &Gait, from: &CycleStart, plan: &Plan) -> [Real; 3] {
     use crate::reach::Swing;
     let (c, reach) = (gait.config(), &gait.reach);
     let (n, tick, w) = (gait.ticks_per_step(), gait.tick(), gait.omega());
     let low = crate::start::swing_height(c.step_height);
-    let at = |k: u16| f64::from(k) / f64::from(n);
+    let at = |k: u16| Real::from(k) / Real::from(n);
     // The COM k ticks into a half cycle about `pivot` from `start`, or
     // k ticks before it reaches `start` when `back`.
     let pendulum = |start: &ComState, pivot: Vec2, k: u16, back: bool| {
-        let t = f64::from(k) * tick;
+        let t = Real::from(k) * tick;
         let t = if back { -t } else { t };
         crate::pendulum::propagate(*start, pivot, w, t).position
     };
@@ -289,8 +290,8 @@ fn swings(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; 3] {
             ..left_swing
         };
         let ticks = (0..2 * n).filter(|&j| 2 * j > 3 * n).map(|j| {
-            let (y, _, _) = gait.start().lateral(f64::from(j) * tick);
-            let s = f64::from(2 * j - 3 * n) / f64::from(n);
+            let (y, _, _) = gait.start().lateral(Real::from(j) * tick);
+            let s = Real::from(2 * j - 3 * n) / Real::from(n);
             (from.state.position + across * y, s)
         });
         reach.swing_margin(&swing, ticks)
@@ -327,15 +328,15 @@ fn swings(gait: &Gait, from: &CycleStart, plan: &Plan) -> [f64; 3] {
                 turn: 0.0,
             };
             let ticks = (1..n).filter(|&i| 2 * i < n).map(|i| {
-                let (y, _, _) = gait.start().lateral(c.cycle_time - f64::from(i) * tick);
+                let (y, _, _) = gait.start().lateral(c.cycle_time - Real::from(i) * tick);
                 (
                     plan.end.position + across * y,
-                    f64::from(2 * i) / f64::from(n),
+                    Real::from(2 * i) / Real::from(n),
                 )
             });
             reach.swing_margin(&swing, ticks)
         }
-        None => f64::INFINITY,
+        None => Real::INFINITY,
     };
     [left, right, stop]
 }
@@ -376,7 +377,7 @@ pub fn steady(gait: &Gait, command: Command) -> (Plan, Margins) {
 /// The smallest margin of the change from the steady walk whose plan is
 /// `base` ([`steady`]) to `wanted`: of the cycle that takes it and of the
 /// two after ([`pair`]), as the planner checks a new command.
-pub fn change(gait: &Gait, base: &Plan, wanted: Command) -> f64 {
+pub fn change(gait: &Gait, base: &Plan, wanted: Command) -> Real {
     let from = base.successor();
     let plan = crate::plan::plan_command(gait, &from, wanted, false, false, crate::Limits::NONE);
     pair(gait, &from, &plan).least()
@@ -418,8 +419,8 @@ pub fn unreachable_limit(gait: &Gait) -> Option<Field> {
     let in_place = steady(gait, Command::ZERO).0;
     let grid = 1.0 / 65536.0;
     axes.into_iter().find_map(|(field, unit, limit)| {
-        let at = |v: f64| Command::new(unit.forward * v, unit.side * v, unit.turn * v);
-        let fails = |s: f64| {
+        let at = |v: Real| Command::new(unit.forward * v, unit.side * v, unit.turn * v);
+        let fails = |s: Real| {
             let below = steady(gait, at(s * (limit - grid))).0;
             change(gait, &in_place, at(s * grid)) < keep
                 || change(gait, &below, at(s * limit)) < keep
@@ -477,7 +478,7 @@ impl Pair {
     /// The margins; a stop has no cycles after it, whose margins are
     /// infinite.
     pub fn new(now: Margins, later: Option<(Margins, Margins)>) -> Pair {
-        let none = Margins([f64::INFINITY; RULES]);
+        let none = Margins([Real::INFINITY; RULES]);
         let (next, steady) = later.unwrap_or((none, none));
         Pair { now, next, steady }
     }
@@ -494,16 +495,16 @@ impl Pair {
     }
 
     /// The plan's own smallest margin.
-    pub fn least_now(&self) -> f64 {
+    pub fn least_now(&self) -> Real {
         self.now.least()
     }
 
     /// The smallest margin of the three.
-    pub fn least(&self) -> f64 {
-        self.all().fold(f64::INFINITY, f64::min)
+    pub fn least(&self) -> Real {
+        self.all().fold(Real::INFINITY, Real::min)
     }
 
-    fn all(&self) -> impl Iterator<Item = f64> + '_ {
+    fn all(&self) -> impl Iterator<Item = Real> + '_ {
         self.now
             .0
             .iter()
@@ -542,13 +543,13 @@ pub const STEPS: u32 = 1 << 16;
 /// What a scaled change keeps of every margin, the slack: the fixed
 /// engine's margins of the scaled plan round a few LSB away from the
 /// linear ones.
-pub fn reserve() -> f64 {
+pub fn reserve() -> Real {
     slack()
 }
 
 /// [`gait_types::REACH_MARGIN`] in metres.
-pub fn reach_margin() -> f64 {
-    f64::from(gait_types::REACH_MARGIN) / 65536.0
+pub fn reach_margin() -> Real {
+    gait_types::REACH_MARGIN as Real / 65536.0
 }
 
 /// The largest power of two k in 1..=[`STEPS`] (or 0) for which every
@@ -563,7 +564,7 @@ pub fn reach_margin() -> f64 {
 /// allow two. A rule below the reserve at `held` allows no change.
 pub fn fraction(held: &Pair, wanted: &Pair) -> u32 {
     let r = reserve();
-    let mut worst: Option<(f64, f64)> = None;
+    let mut worst: Option<(Real, Real)> = None;
     for (b, a) in held.all().zip(wanted.all()) {
         if a >= 0.0 || !b.is_finite() {
             continue;
@@ -582,7 +583,7 @@ pub fn fraction(held: &Pair, wanted: &Pair) -> u32 {
     };
     // The rungs of the ladder, from the whole change down.
     let mut k = STEPS;
-    while k > 0 && f64::from(STEPS) * room < f64::from(k) * d {
+    while k > 0 && STEPS as Real * room < k as Real * d {
         k /= 2;
     }
     k
@@ -592,14 +593,14 @@ pub fn fraction(held: &Pair, wanted: &Pair) -> u32 {
 /// Q16.16 grid: bits p + (t - p) k / STEPS, truncated towards p (never
 /// past the fraction, whose margins are kept), as the fixed engine does.
 pub fn scale(from: crate::Command, to: crate::Command, k: u32) -> crate::Command {
-    let axis = |p: f64, t: f64| {
+    let axis = |p: Real, t: Real| {
         let (p, t) = (
             crate::config::grid_saturating(p),
             crate::config::grid_saturating(t),
         );
         let step = (i64::from(t) - i64::from(p)) * i64::from(k);
         let step = if step < 0 { -(-step >> 16) } else { step >> 16 };
-        (i64::from(p) + step) as f64 / 65536.0
+        (i64::from(p) + step) as Real / 65536.0
     };
     crate::Command::new(
         axis(from.forward, to.forward),

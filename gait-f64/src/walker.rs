@@ -9,6 +9,7 @@ use crate::config::on_grid;
 use crate::gait::Gait;
 use crate::pendulum::{propagate, ComState};
 use crate::plan::{plan_cycle, CycleStart, Plan, Pose};
+use crate::real::Real;
 use crate::swing::{self, Foot};
 use crate::vec2::Vec2;
 use crate::yaw;
@@ -27,7 +28,7 @@ pub struct Sample {
     /// COM position and velocity.
     pub com: ComState,
     /// COM yaw (2.3.15), wrapped (rad).
-    pub yaw: f64,
+    pub yaw: Real,
     /// ZMP of the model (1.3.4).
     pub zmp: Vec2,
     /// ZMP with the point-mass sqrt(g/H), without the omega factor.
@@ -96,11 +97,11 @@ impl<'g> Walker<'g> {
     /// Refused when a coordinate or the heading is not finite, or a
     /// coordinate is farther than [`WalkError::STANDING_LIMIT`] from the
     /// origin.
-    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: f64) -> Result<Self, WalkError> {
+    pub fn standing_at(gait: &'g Gait, position: Vec2, heading: Real) -> Result<Self, WalkError> {
         if !(position.x.is_finite() && position.y.is_finite() && heading.is_finite()) {
             return Err(WalkError::PositionNotFinite);
         }
-        let limit = f64::from(WalkError::STANDING_LIMIT);
+        let limit = WalkError::STANDING_LIMIT as Real;
         if position.x.abs() > limit || position.y.abs() > limit {
             return Err(WalkError::PositionOutOfRange);
         }
@@ -109,7 +110,7 @@ impl<'g> Walker<'g> {
     }
 
     /// Standing at a checked `position`.
-    fn placed(gait: &'g Gait, position: Vec2, heading: f64) -> Self {
+    fn placed(gait: &'g Gait, position: Vec2, heading: Real) -> Self {
         let heading = yaw::wrap(heading);
         let across = Vec2::left_of(heading) * (gait.config().foot_separation / 2.0);
         let left = Pose {
@@ -268,8 +269,8 @@ impl<'g> Walker<'g> {
             return Err(WalkError::MeasurementNotFinite);
         }
         let (place, speed) = (
-            f64::from(WalkError::STANDING_LIMIT),
-            f64::from(WalkError::MEASURED_SPEED_LIMIT),
+            WalkError::STANDING_LIMIT as Real,
+            WalkError::MEASURED_SPEED_LIMIT as Real,
         );
         if p.x.abs() > place || p.y.abs() > place || v.x.abs() > speed || v.y.abs() > speed {
             return Err(WalkError::MeasurementOutOfRange);
@@ -410,7 +411,7 @@ impl<'g> Walker<'g> {
 
     fn start_sample(&self, events: Events) -> Sample {
         let g = self.gait;
-        let t = f64::from(self.step) * g.tick();
+        let t = Real::from(self.step) * g.tick();
         let (y, v, acc) = g.start().lateral(t);
         let across = Vec2::left_of(self.stance.right.yaw);
         let com = ComState::new(self.stance.com + across * y, across * v);
@@ -439,7 +440,7 @@ impl<'g> Walker<'g> {
     fn stop_sample(&self, i: u16, final_left: &Pose, events: Events) -> Sample {
         let g = self.gait;
         let p = &self.current;
-        let t = g.config().cycle_time - f64::from(i) * g.tick();
+        let t = g.config().cycle_time - Real::from(i) * g.tick();
         let (y, v, acc) = g.start().lateral(t);
         let across = Vec2::left_of(p.right.yaw);
         let middle = p.end.position;
@@ -478,8 +479,8 @@ impl<'g> Walker<'g> {
         }
         let first_half = self.step < n;
         let i = if first_half { self.step } else { self.step - n };
-        let s = f64::from(i) / f64::from(n);
-        let t = f64::from(i) * g.tick();
+        let s = Real::from(i) / Real::from(n);
+        let t = Real::from(i) * g.tick();
         let h = g.config().step_height;
         let (stance, base, left, right) = if first_half {
             let swing = swing::foot(&self.previous_right, &p.right, s, h);
@@ -490,7 +491,7 @@ impl<'g> Walker<'g> {
         };
         let support = self.support;
         let com = propagate(base, stance.position, g.omega(), t);
-        let fraction = f64::from(self.step) / f64::from(g.ticks_per_cycle());
+        let fraction = Real::from(self.step) / Real::from(g.ticks_per_cycle());
         Sample {
             tick: self.tick,
             events,

@@ -7,14 +7,15 @@
 //! where the quotient loses digits. Error: a few ulp of f64.
 
 use crate::command::Command;
+use crate::real::{self, Real};
 use crate::vec2::Vec2;
 
 /// sin(x)/x, with its limit 1 at x = 0.
-pub fn sinc(x: f64) -> f64 {
-    if libm::fabs(x) < 1e-4 {
+pub fn sinc(x: Real) -> Real {
+    if real::fabs(x) < 1e-4 {
         1.0 - x * x / 6.0
     } else {
-        libm::sin(x) / x
+        real::sin(x) / x
     }
 }
 
@@ -30,14 +31,14 @@ pub fn sinc(x: f64) -> f64 {
 /// let p = waypoint::waypoint(Vec2::ZERO, 0.0, Command::new(0.14, 0.0, 0.0), 0.5);
 /// assert!((p.x - 0.07).abs() < 1e-15);
 /// ```
-pub fn waypoint(position: Vec2, yaw: f64, command: Command, cycle_time: f64) -> Vec2 {
+pub fn waypoint(position: Vec2, yaw: Real, command: Command, cycle_time: Real) -> Vec2 {
     let half_turn = command.turn * cycle_time / 2.0;
     let velocity_body = Vec2::new(command.forward, command.side);
     let chord = velocity_body.rotated(yaw + half_turn) * (cycle_time * sinc(half_turn));
     position + chord
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
 
@@ -54,14 +55,14 @@ mod tests {
         let p1 = waypoint(p0, yaw, cmd, t);
         assert!(((p1 - centre).norm() - radius).abs() < 1e-12);
         // The angle swept around the centre is theta = TS T.
-        let a0 = libm::atan2((p0 - centre).y, (p0 - centre).x);
-        let a1 = libm::atan2((p1 - centre).y, (p1 - centre).x);
+        let a0 = real::atan2((p0 - centre).y, (p0 - centre).x);
+        let a1 = real::atan2((p1 - centre).y, (p1 - centre).x);
         assert!((a1 - a0 - cmd.turn * t).abs() < 1e-12);
     }
 
     #[test]
     fn sinc_is_continuous_at_the_switch() {
         let x = 1e-4;
-        assert!((sinc(x * (1.0 - 1e-12)) - libm::sin(x) / x).abs() < 1e-15);
+        assert!((sinc(x * (1.0 - 1e-12)) - real::sin(x) / x).abs() < 1e-15);
     }
 }

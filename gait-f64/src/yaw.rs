@@ -6,11 +6,12 @@
 //! Method: direct evaluation. Error: a few ulp.
 
 use crate::config::YawSplit;
-use core::f64::consts::{PI, TAU};
+use crate::real::{self, Real};
+use real::consts::{PI, TAU};
 
 /// The angle wrapped to (-pi, pi].
-pub fn wrap(angle: f64) -> f64 {
-    let mut a = libm::remainder(angle, TAU);
+pub fn wrap(angle: Real) -> Real {
+    let mut a = real::remainder(angle, TAU);
     if a <= -PI {
         a += TAU;
     }
@@ -19,7 +20,7 @@ pub fn wrap(angle: f64) -> f64 {
 
 /// COM yaw at `fraction` = t/T of the cycle (2.3.15):
 /// a(t) = (a2 - a1) t/T + a1, with a2 - a1 = `turn`.
-pub fn com(yaw_start: f64, turn: f64, fraction: f64) -> f64 {
+pub fn com(yaw_start: Real, turn: Real, fraction: Real) -> Real {
     wrap(yaw_start + turn * fraction)
 }
 
@@ -30,7 +31,7 @@ pub fn com(yaw_start: f64, turn: f64, fraction: f64) -> f64 {
 /// let (l, r) = yaw::stance(0.0, 0.4, YawSplit::Quarter);
 /// assert!((l - 0.3).abs() < 1e-15 && (r - 0.1).abs() < 1e-15);
 /// ```
-pub fn stance(yaw_start: f64, turn: f64, split: YawSplit) -> (f64, f64) {
+pub fn stance(yaw_start: Real, turn: Real, split: YawSplit) -> (Real, Real) {
     let (left, right) = match split {
         YawSplit::Quarter => (0.75, 0.25),
         YawSplit::Half => (0.5, 0.5),
@@ -42,18 +43,18 @@ pub fn stance(yaw_start: f64, turn: f64, split: YawSplit) -> (f64, f64) {
 }
 
 /// The signed difference `to - from`, taken the short way round.
-pub fn difference(from: f64, to: f64) -> f64 {
+pub fn difference(from: Real, to: Real) -> Real {
     wrap(to - from)
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
 
     #[test]
     fn wrap_lands_in_half_open_interval() {
         for k in -20..=20 {
-            let a = 0.37 + f64::from(k) * TAU;
+            let a = 0.37 + Real::from(k) * TAU;
             assert!((wrap(a) - 0.37).abs() < 1e-12);
         }
         assert_eq!(wrap(PI), PI);

@@ -6,6 +6,7 @@
 //! would move inside the foot. Method: direct evaluation.
 
 use crate::gait::Gait;
+use crate::real::{self, Real};
 use crate::vec2::Vec2;
 
 /// The point-mass ZMP p + (1 - f^2)(x - p) of `gait` for the COM at `com`
@@ -17,21 +18,21 @@ pub fn point_mass(gait: &Gait, com: Vec2, stance: Vec2) -> Vec2 {
 /// How far inside its foot the point-mass ZMP of a COM at `offset` from
 /// the centre of a stance foot of `gait` with `yaw` is (m; negative
 /// outside): the smaller of the margins along and across the foot.
-pub fn margin(gait: &Gait, offset: Vec2, yaw: f64) -> f64 {
+pub fn margin(gait: &Gait, offset: Vec2, yaw: Real) -> Real {
     let c = gait.config();
     let d = offset * gait.point_mass_share();
-    let along = c.foot_length / 2.0 - libm::fabs(d.dot(Vec2::heading(yaw)));
-    let across = c.foot_width / 2.0 - libm::fabs(d.dot(Vec2::left_of(yaw)));
+    let along = c.foot_length / 2.0 - real::fabs(d.dot(Vec2::heading(yaw)));
+    let across = c.foot_width / 2.0 - real::fabs(d.dot(Vec2::left_of(yaw)));
     along.min(across)
 }
 
 /// ZMP of (1.3.4) for the COM at `position` with `acceleration`.
-pub fn zmp(position: Vec2, acceleration: Vec2, omega: f64) -> Vec2 {
+pub fn zmp(position: Vec2, acceleration: Vec2, omega: Real) -> Vec2 {
     position - acceleration * (1.0 / (omega * omega))
 }
 
 /// The corners of a foot of `length` x `width` centred at `centre` with `yaw`.
-pub fn foot_corners(centre: Vec2, yaw: f64, length: f64, width: f64) -> [Vec2; 4] {
+pub fn foot_corners(centre: Vec2, yaw: Real, length: Real, width: Real) -> [Vec2; 4] {
     let h = Vec2::heading(yaw) * (length / 2.0);
     let n = Vec2::left_of(yaw) * (width / 2.0);
     [
@@ -44,14 +45,21 @@ pub fn foot_corners(centre: Vec2, yaw: f64, length: f64, width: f64) -> [Vec2; 4
 
 /// Whether `point` lies on the foot (boundary included, `slack` metres of
 /// tolerance).
-pub fn on_foot(point: Vec2, centre: Vec2, yaw: f64, length: f64, width: f64, slack: f64) -> bool {
+pub fn on_foot(
+    point: Vec2,
+    centre: Vec2,
+    yaw: Real,
+    length: Real,
+    width: Real,
+    slack: Real,
+) -> bool {
     let d = point - centre;
-    libm::fabs(d.dot(Vec2::heading(yaw))) <= length / 2.0 + slack
-        && libm::fabs(d.dot(Vec2::left_of(yaw))) <= width / 2.0 + slack
+    real::fabs(d.dot(Vec2::heading(yaw))) <= length / 2.0 + slack
+        && real::fabs(d.dot(Vec2::left_of(yaw))) <= width / 2.0 + slack
 }
 
 /// Whether `point` lies in the convex hull of `points` (with `slack`).
-pub fn in_hull(point: Vec2, points: &[Vec2], slack: f64) -> bool {
+pub fn in_hull(point: Vec2, points: &[Vec2], slack: Real) -> bool {
     // Gift-wrap the hull edges: the point is inside iff it is on the inner
     // side of every edge of the hull. An edge (a, b) is a hull edge when all
     // points lie on its left; then the point must lie on its left too.
@@ -70,7 +78,7 @@ pub fn in_hull(point: Vec2, points: &[Vec2], slack: f64) -> bool {
     true
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(feature = "f32")))]
 mod tests {
     use super::*;
 
