@@ -13,10 +13,14 @@
 //! `vectors/<name>.txt` hold these lines; equal text means equal bits.
 #![no_std]
 
+#[cfg(any(feature = "f64", feature = "f32"))]
+mod peer;
 pub mod products;
 pub mod protocol;
 #[cfg(feature = "f64")]
 pub mod reference;
+#[cfg(feature = "f32")]
+pub mod reference32;
 pub mod stream;
 
 use core::fmt::{self, Write};

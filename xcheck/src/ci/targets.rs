@@ -107,6 +107,102 @@ pub struct Outcome {
     /// The bound on a plan's instructions for every input, and how the
     /// streams met it.
     pub plan_bound: crate::ci::bound::PlanBound,
+    /// The reference built in f32 on the same golden scenarios.
+    pub f32: F32Peer,
+}
+
+/// The reference in f32 (`gait-f32`, soft-float on these chips: C's
+/// `float`, what a user of the chip would write instead) on the golden
+/// scenarios, from the `f32` firmware.
+#[derive(Debug, Default)]
+pub struct F32Peer {
+    /// Its plan and sample lines are the host's f32 replay's, bit for bit.
+    pub matches_host: bool,
+    /// Instructions per plan (`plan_cycle` alone).
+    pub plan_instructions: Spread,
+    /// Instructions per tick that does not plan.
+    pub tick_instructions: Spread,
+}
+
+impl F32Peer {
+    /// Its worst case over gait-fixed's on the same chip: (plan, tick).
+    pub fn ratio(&self, fixed: &Outcome) -> (f64, f64) {
+        let r = |a: &Spread, b: &Spread| a.max as f64 / b.max.max(1) as f64;
+        (
+            r(&self.plan_instructions, &fixed.plan_instructions),
+            r(&self.tick_instructions, &fixed.tick_instructions),
+        )
+    }
+}
+
+/// A firmware's output taken apart: its other lines, and its counts (`C
+/// ...` lines) turned from SysTick ticks into instructions by its
+/// calibration line.
+#[derive(Debug, Default)]
+struct Run {
+    text: String,
+    plans: Vec<u64>,
+    ticks: Vec<u64>,
+    planning: Vec<u64>,
+    poses: Vec<u64>,
+    sizes: (u64, u64),
+    stack: (u64, u64),
+}
+
+impl Run {
+    fn of(output: &str) -> Run {
+        let mut r = Run::default();
+        let mut calibration = (0u64, 1u64);
+        for l in output.lines() {
+            let f: Vec<&str> = l.split(' ').collect();
+            let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
+            let counted = f
+                .first()
+                .is_some_and(|t| t.len() == 1 && t.starts_with(COUNTS));
+            match (counted, f.get(1).copied()) {
+                (true, Some(counts::CALIBRATE)) => calibration = (num(2), num(3).max(1)),
+                (true, Some(counts::SIZES)) => r.sizes = (num(2), num(3)),
+                (true, Some(counts::PLAN)) => r.plans.push(num(2)),
+                (true, Some(counts::TICK)) => r.ticks.push(num(2)),
+                (true, Some(counts::PLANNING_TICK)) => r.planning.push(num(2)),
+                (true, Some(counts::POSE)) => r.poses.push(num(2)),
+                (true, Some(counts::STACK)) => r.stack = (num(2), num(3)),
+                (true, _) => {}
+                _ => {
+                    r.text.push_str(l);
+                    r.text.push('\n');
+                }
+            }
+        }
+        // SysTick ticks to instructions: the calibration loop ran a known
+        // number of instructions.
+        let (ct, ci) = calibration;
+        let instructions = |v: &mut Vec<u64>| {
+            for n in v.iter_mut() {
+                *n = (*n * ci + ct / 2) / ct.max(1);
+            }
+        };
+        for v in [&mut r.plans, &mut r.ticks, &mut r.planning, &mut r.poses] {
+            instructions(v);
+        }
+        r
+    }
+}
+
+/// What the host's f32 reference writes for the golden scenarios, as the
+/// `f32` firmware prints it.
+fn f32_expected() -> Result<String, Error> {
+    use gait_golden::reference32 as reference;
+    let gait = reference::gait()
+        .map_err(|e| Error::Check(format!("gait-f32 refuses the golden configuration: {e}")))?;
+    let mut s = String::new();
+    for sc in &gait_golden::SCENARIOS {
+        gait_golden::protocol::scenario_line(&mut s, sc.name)
+            .map_err(|e| Error::Parse(e.to_string()))?;
+        reference::replay(&gait, sc, &mut s).map_err(|e| Error::Parse(e.to_string()))?;
+    }
+    s.push_str(gait_golden::protocol::END);
+    Ok(s)
 }
 
 /// (text, data, bss) of an ELF from a binutils `size` (`size` or
@@ -128,8 +224,8 @@ pub fn sizes(tool: &str, elf: &Path) -> Result<(i64, i64, i64), Error> {
     }
 }
 
-/// Builds the board's three firmwares (`src/bin/`: golden, embed,
-/// baseline).
+/// Builds the board's firmwares (`src/bin/`: golden, embed, stream,
+/// baseline, and f32 with its feature).
 fn build(dir: &Path, b: &Board) -> Result<(), Error> {
     let out = run(Command::new("cargo").current_dir(dir).args([
         "build",
@@ -138,7 +234,7 @@ fn build(dir: &Path, b: &Board) -> Result<(), Error> {
         "--target",
         b.target,
         "--features",
-        b.feature,
+        &format!("{},f32", b.feature),
     ]))?;
     if out.status.success() {
         Ok(())
@@ -302,62 +398,34 @@ pub fn board(
         .filter(|s| is_float_symbol(s))
         .map(String::from)
         .collect();
-    let text = qemu(b, &elf)?;
+    let run = Run::of(&qemu(b, &elf)?);
     let (want, vectors) = expected()?;
     let streams = stream_runs(b, &bin("stream"))?;
-    let mut got = String::new();
-    let (mut plans, mut ticks, mut planning) = (Vec::new(), Vec::new(), Vec::new());
-    let mut poses = Vec::new();
-    let (mut calibration, mut on_chip, mut stack) = ((0u64, 1u64), (0, 0), (0, 0));
-    for l in text.lines() {
-        let f: Vec<&str> = l.split(' ').collect();
-        let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
-        let counted = f
-            .first()
-            .is_some_and(|t| t.len() == 1 && t.starts_with(COUNTS));
-        match (counted, f.get(1).copied()) {
-            (true, Some(counts::CALIBRATE)) => calibration = (num(2), num(3).max(1)),
-            (true, Some(counts::SIZES)) => on_chip = (num(2), num(3)),
-            (true, Some(counts::PLAN)) => plans.push(num(2)),
-            (true, Some(counts::TICK)) => ticks.push(num(2)),
-            (true, Some(counts::PLANNING_TICK)) => planning.push(num(2)),
-            (true, Some(counts::POSE)) => poses.push(num(2)),
-            (true, Some(counts::STACK)) => stack = (num(2), num(3)),
-            (true, _) => {}
-            _ => {
-                got.push_str(l);
-                got.push('\n');
-            }
-        }
-    }
-    // SysTick ticks to instructions: the calibration loop ran a known
-    // number of instructions.
-    let (ct, ci) = calibration;
-    let instructions = |v: Vec<u64>| -> Vec<u64> {
-        v.into_iter()
-            .map(|n| (n * ci + ct / 2) / ct.max(1))
-            .collect()
+    let peer = Run::of(&qemu(b, &bin("f32"))?);
+    let f32 = F32Peer {
+        matches_host: peer.text == f32_expected()?,
+        plan_instructions: Spread::of(peer.plans),
+        tick_instructions: Spread::of(peer.ticks),
     };
-    let plans = instructions(plans);
-    let plan_bound = crate::ci::bound::of_chip(counts, &plans, &streams, max_products);
-    let to_instr = |v: Vec<u64>| Spread::of(instructions(v));
+    let plan_bound = crate::ci::bound::of_chip(counts, &run.plans, &streams, max_products);
     Ok(Outcome {
         key: b.key,
-        bit_exact: got == want,
+        bit_exact: run.text == want,
         vectors,
         float_symbols,
-        plan_instructions: Spread::of(plans),
-        tick_instructions: to_instr(ticks),
-        planning_tick_instructions: to_instr(planning),
-        pose_instructions: to_instr(poses),
+        plan_instructions: Spread::of(run.plans),
+        tick_instructions: Spread::of(run.ticks),
+        planning_tick_instructions: Spread::of(run.planning),
+        pose_instructions: Spread::of(run.poses),
         flash_bytes: (t + d) - (bt + bd),
         ram_bytes: (d + bss) - (bd + bb),
-        walker_bytes: on_chip.0,
-        gait_bytes: on_chip.1,
-        stack_bytes: stack.0,
-        stack_room: stack.1,
+        walker_bytes: run.sizes.0,
+        gait_bytes: run.sizes.1,
+        stack_bytes: run.stack.0,
+        stack_room: run.stack.1,
         streams,
         plan_bound,
+        f32,
     })
 }
 
@@ -370,7 +438,7 @@ pub fn cortex_m_all(
     for b in &BOARDS {
         let o = board(b, counts, max_products)?;
         println!(
-            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} pose {:?} instructions, engine flash {} B, RAM {} B, walker {} B, golden stack {} B",
+            "targets: {} bit_exact={} vectors={} float symbols={} plan {:?} tick {:?} planning tick {:?} pose {:?} instructions, engine flash {} B, RAM {} B, walker {} B, golden stack {} B; f32 reference matches host={} plan {:?} tick {:?}",
             o.key,
             o.bit_exact,
             o.vectors,
@@ -382,7 +450,10 @@ pub fn cortex_m_all(
             o.flash_bytes,
             o.ram_bytes,
             o.walker_bytes,
-            o.stack_bytes
+            o.stack_bytes,
+            o.f32.matches_host,
+            o.f32.plan_instructions,
+            o.f32.tick_instructions
         );
         all.push(o);
     }
@@ -394,12 +465,28 @@ pub fn cortex_m_all(
     }
     if all
         .iter()
-        .all(|o| o.bit_exact && o.float_symbols.is_empty())
+        .all(|o| o.bit_exact && o.float_symbols.is_empty() && o.f32.matches_host)
     {
         Ok(all)
     } else {
         Err(Error::Check(
-            "a Cortex-M firmware differs from the golden vectors or links float routines".into(),
+            "a Cortex-M firmware differs from the golden vectors or links float routines, or the f32 reference's from the host's".into(),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Counts become instructions by the calibration loop's ratio (here 2
+    /// SysTick ticks per 1,000 instructions, rounded to nearest), and the
+    /// other lines are kept as printed.
+    #[test]
+    fn a_runs_counts_are_calibrated_and_its_lines_kept() {
+        let r = Run::of("# demo\nC calibrate 2 1000\nC plan 7\nC tick 1\np 00\nC stack 40 80\n");
+        assert_eq!(r.text, "# demo\np 00\n");
+        assert_eq!((r.plans, r.ticks), (vec![3500], vec![500]));
+        assert_eq!(r.stack, (40, 80));
     }
 }

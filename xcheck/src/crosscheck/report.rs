@@ -333,6 +333,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
     let mut m = Map::new();
     let mut md = String::from("\n## On the chips\n\nCortex-M in QEMU (`-icount shift=7`, SysTick calibrated against a loop of known length, so the counts are instructions, not cycles); flash and RAM (here and for AVR) are those of a firmware that only walks, as a robot's would (`embed`: command, start, a tick per period, the body's pose, the twelve servo positions out), minus a baseline with the same I/O and no engine (`size`). With `-icount shift=0` (1 ns per instruction) QEMU's SysTick on the micro:bit counts 64 ticks over the 4,000-instruction calibration loop, one per 62.5 instructions, too coarse for a tick; so the runs use shift=7 (8,191 ticks for the same loop) and the calibration turns ticks back into instructions.\n\nA plan is `plan_cycle` alone; a tick is a `Walker::tick` that does not plan; a planning tick is a whole `Walker::tick` that plans (planning input, plan, sample, step on: the longest call a robot's control loop makes); a pose is `Gait::pose` of a tick's sample (both legs' inverse kinematics and the servo positions), which a firmware calls after each tick.\n\n| target | bit-exact | vectors | plan instructions min / median / max | tick instructions min / median / max | planning tick instructions min / median / max | pose instructions min / median / max | engine flash B | engine static RAM B | walker B | gait B | golden stack B |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for o in all {
+        let (f32_plan, f32_tick) = o.f32.ratio(o);
         m.insert(
             o.key.into(),
             json!({
@@ -350,6 +351,10 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
                 "float_symbols": o.float_symbols,
                 "stream": stream_json(&o.streams),
                 "plan_bound": plan_bound_json(&o.plan_bound),
+                "f32_matches_host": o.f32.matches_host,
+                "f32_plan_instructions": spread(&o.f32.plan_instructions),
+                "f32_tick_instructions": spread(&o.f32.tick_instructions),
+                "f32_ratio": { "plan": f32_plan, "tick": f32_tick },
             }),
         );
         let (p, t, pt) = (
@@ -380,6 +385,16 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
             o.walker_bytes,
             o.gait_bytes,
             o.stack_bytes
+        );
+    }
+    md.push_str("\nThe reference built in f32 (`gait-f32`: C's `float`, soft-float on these chips) on the same golden scenarios, its output checked against the host's bit for bit; the ratio is its worst case over gait-fixed's:\n\n| target | f32 output checked | f32 plan instructions min / median / max | f32 tick instructions min / median / max | f32 / fixed plan | f32 / fixed tick |\n| --- | --- | --- | --- | --- | --- |\n");
+    for o in all {
+        let (p, t) = (&o.f32.plan_instructions, &o.f32.tick_instructions);
+        let (rp, rt) = o.f32.ratio(o);
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} / {} / {} | {} / {} / {} | {rp:.1}x | {rt:.1}x |",
+            o.key, o.f32.matches_host, p.min, p.median, p.max, t.min, t.median, t.max
         );
     }
     for o in all {
