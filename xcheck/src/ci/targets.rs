@@ -1,5 +1,6 @@
 //! The firmware runs: build `xcheck/targets/cortex-m` for the Cortex-M0
-//! (QEMU `microbit`) and Cortex-M3 (QEMU `lm3s6965evb`), run them, and
+//! (QEMU `microbit`), Cortex-M3 (QEMU `lm3s6965evb`) and Cortex-M4F (QEMU
+//! `mps2-an386`, where the f32 reference runs on the FPU), run them, and
 //! compare what they print with the committed golden vectors, byte for
 //! byte; check the ELF for soft-float routines.
 
@@ -23,7 +24,7 @@ pub struct Board {
 }
 
 /// The boards.
-pub const BOARDS: [Board; 2] = [
+pub const BOARDS: [Board; 3] = [
     Board {
         key: "thumbv6m",
         target: "thumbv6m-none-eabi",
@@ -37,6 +38,13 @@ pub const BOARDS: [Board; 2] = [
         feature: "lm3s6965",
         machine: "lm3s6965evb",
         cpu: "cortex-m3",
+    },
+    Board {
+        key: "thumbv7em",
+        target: "thumbv7em-none-eabihf",
+        feature: "mps2-an386",
+        machine: "mps2-an386",
+        cpu: "cortex-m4",
     },
 ];
 
@@ -111,9 +119,9 @@ pub struct Outcome {
     pub f32: F32Peer,
 }
 
-/// The reference in f32 (`gait-f32`, soft-float on these chips: C's
-/// `float`, what a user of the chip would write instead) on the golden
-/// scenarios, from the `f32` firmware.
+/// The reference in f32 (`gait-f32`: C's `float`, what a user of the
+/// chip would write instead; soft-float on the M0 and M3, the FPU's on
+/// the M4F) on the golden scenarios, from the `f32` firmware.
 #[derive(Debug, Default)]
 pub struct F32Peer {
     /// Its plan and sample lines are the host's f32 replay's, bit for bit.

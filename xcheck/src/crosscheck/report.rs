@@ -387,7 +387,7 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
             o.stack_bytes
         );
     }
-    md.push_str("\nThe reference built in f32 (`gait-f32`: C's `float`, soft-float on these chips) on the same golden scenarios, its output checked against the host's bit for bit; the ratio is its worst case over gait-fixed's:\n\n| target | f32 output checked | f32 plan instructions min / median / max | f32 tick instructions min / median / max | f32 / fixed plan | f32 / fixed tick |\n| --- | --- | --- | --- | --- | --- |\n");
+    md.push_str("\nThe reference built in f32 (`gait-f32`: C's `float`, soft-float on the M0 and M3, on the M4F's FPU) on the same golden scenarios, its output checked against the host's bit for bit; the ratio is its worst case over gait-fixed's:\n\n| target | f32 output checked | f32 plan instructions min / median / max | f32 tick instructions min / median / max | f32 / fixed plan | f32 / fixed tick |\n| --- | --- | --- | --- | --- | --- |\n");
     for o in all {
         let (p, t) = (&o.f32.plan_instructions, &o.f32.tick_instructions);
         let (rp, rt) = o.f32.ratio(o);

@@ -4,6 +4,8 @@ use std::{env, fs, path::PathBuf};
 fn main() {
     let board = if env::var_os("CARGO_FEATURE_LM3S6965").is_some() {
         "lm3s6965"
+    } else if env::var_os("CARGO_FEATURE_MPS2_AN386").is_some() {
+        "mps2-an386"
     } else {
         "microbit"
     };
