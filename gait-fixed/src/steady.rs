@@ -18,8 +18,15 @@
 //! back.
 //!
 //! Method: direct evaluation; sine and cosine by their series
-//! ([`W::sin_cos`]). Error: a few hundred units of 2^-60, against a
-//! margin of 2^-12 m.
+//! ([`W::sin_cos`]); the pendulum's cosh and sinh at each tick stepped
+//! from the last by the addition theorems, the swing curves evaluated at
+//! each tick. Nothing is read from the gait's Q16.16 tables or rounded
+//! values, which the walker uses: validation's verdict is the
+//! reference's, and the walker's rounding is what
+//! [`gait_types::REACH_MARGIN`] keeps room for. Error: a few hundred
+//! units of 2^-60, against a margin of 2^-12 m (the change margins of the
+//! two configurations in xcheck/tests/regressions.rs agree with the
+//! reference's to 6e-16 m).
 
 use crate::config::{Config, ConfigError, Field, Reason, YawSplit};
 use crate::wide::{q, W};

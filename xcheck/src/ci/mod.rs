@@ -118,7 +118,10 @@ fn ensure_tools() -> Result<(), Error> {
         .output()
         .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
         .unwrap_or_default();
-    let mut targets: Vec<&str> = crate::ci::targets::BOARDS.iter().map(|b| b.target).collect();
+    let mut targets: Vec<&str> = crate::ci::targets::BOARDS
+        .iter()
+        .map(|b| b.target)
+        .collect();
     targets.extend(crate::ci::templates::TARGETS);
     targets.sort_unstable();
     targets.dedup();
