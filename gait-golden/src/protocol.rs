@@ -54,6 +54,9 @@ pub mod counts {
     /// the free RAM painted at its start, and the room between the
     /// statics and the stack's top (Cortex-M).
     pub const STACK: &str = "stack";
+    /// `C validate N ACCEPTED`: one `Config::validate` run on the chip
+    /// (Cortex-M, SysTick ticks), and whether it accepted.
+    pub const VALIDATE: &str = "validate";
     /// `C end`: the last count.
     pub const END: &str = "end";
 }

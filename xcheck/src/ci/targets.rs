@@ -21,6 +21,10 @@ pub struct Board {
     pub machine: &'static str,
     /// QEMU CPU.
     pub cpu: &'static str,
+    /// Whether the `validate` firmware runs there: `Config::validate` at
+    /// run time needs more stack than the micro:bit's 16 KB of RAM (it
+    /// locks up there; 16,344 B on the M3).
+    pub validates: bool,
 }
 
 /// The boards.
@@ -31,6 +35,7 @@ pub const BOARDS: [Board; 3] = [
         feature: "microbit",
         machine: "microbit",
         cpu: "cortex-m0",
+        validates: false,
     },
     Board {
         key: "thumbv7m",
@@ -38,6 +43,7 @@ pub const BOARDS: [Board; 3] = [
         feature: "lm3s6965",
         machine: "lm3s6965evb",
         cpu: "cortex-m3",
+        validates: true,
     },
     Board {
         key: "thumbv7em",
@@ -45,6 +51,7 @@ pub const BOARDS: [Board; 3] = [
         feature: "mps2-an386",
         machine: "mps2-an386",
         cpu: "cortex-m4",
+        validates: true,
     },
 ];
 
@@ -117,6 +124,20 @@ pub struct Outcome {
     pub plan_bound: crate::ci::bound::PlanBound,
     /// The reference built in f32 on the same golden scenarios.
     pub f32: F32Peer,
+    /// `Config::validate` run on the chip.
+    pub validate: Validation,
+}
+
+/// `Config::validate` linked and run on the chip (the `validate`
+/// firmware: Drake, hidden from the compiler, validated once), for a
+/// robot that reads its configuration at run time.
+#[derive(Debug, Default)]
+pub struct Validation {
+    /// Its flash: the firmware minus the baseline, text + data.
+    pub flash_bytes: i64,
+    /// Its instructions and the stack's high-water mark over the run,
+    /// where it runs ([`Board::validates`]).
+    pub run: Option<(u64, u64)>,
 }
 
 /// The reference in f32 (`gait-f32`: C's `float`, what a user of the
@@ -153,6 +174,8 @@ struct Run {
     ticks: Vec<u64>,
     planning: Vec<u64>,
     poses: Vec<u64>,
+    /// `C validate N ACCEPTED`: instructions, and whether it accepted.
+    validate: Option<(u64, bool)>,
     sizes: (u64, u64),
     stack: (u64, u64),
 }
@@ -175,6 +198,7 @@ impl Run {
                 (true, Some(counts::PLANNING_TICK)) => r.planning.push(num(2)),
                 (true, Some(counts::POSE)) => r.poses.push(num(2)),
                 (true, Some(counts::STACK)) => r.stack = (num(2), num(3)),
+                (true, Some(counts::VALIDATE)) => r.validate = Some((num(2), num(3) == 1)),
                 (true, _) => {}
                 _ => {
                     r.text.push_str(l);
@@ -192,6 +216,9 @@ impl Run {
         };
         for v in [&mut r.plans, &mut r.ticks, &mut r.planning, &mut r.poses] {
             instructions(v);
+        }
+        if let Some((n, _)) = &mut r.validate {
+            *n = (*n * ci + ct / 2) / ct.max(1);
         }
         r
     }
@@ -415,6 +442,25 @@ pub fn board(
         plan_instructions: Spread::of(peer.plans),
         tick_instructions: Spread::of(peer.ticks),
     };
+    let (vt, vd, _) = sizes("size", &bin("validate"))?;
+    let validate = Validation {
+        flash_bytes: (vt + vd) - (bt + bd),
+        run: match b.validates {
+            false => None,
+            true => {
+                let v = Run::of(&qemu(b, &bin("validate"))?);
+                match v.validate {
+                    Some((n, true)) => Some((n, v.stack.0)),
+                    _ => {
+                        return Err(Error::Check(format!(
+                            "{}: the validate firmware did not accept Drake",
+                            b.key
+                        )))
+                    }
+                }
+            }
+        },
+    };
     let plan_bound = crate::ci::bound::of_chip(counts, &run.plans, &streams, max_products);
     Ok(Outcome {
         key: b.key,
@@ -434,6 +480,7 @@ pub fn board(
         streams,
         plan_bound,
         f32,
+        validate,
     })
 }
 
@@ -492,9 +539,12 @@ mod tests {
     /// other lines are kept as printed.
     #[test]
     fn a_runs_counts_are_calibrated_and_its_lines_kept() {
-        let r = Run::of("# demo\nC calibrate 2 1000\nC plan 7\nC tick 1\np 00\nC stack 40 80\n");
+        let r = Run::of(
+            "# demo\nC calibrate 2 1000\nC plan 7\nC tick 1\np 00\nC stack 40 80\nC validate 4 1\n",
+        );
         assert_eq!(r.text, "# demo\np 00\n");
         assert_eq!((r.plans, r.ticks), (vec![3500], vec![500]));
         assert_eq!(r.stack, (40, 80));
+        assert_eq!(r.validate, Some((2000, true)));
     }
 }
