@@ -762,11 +762,24 @@ const RAM_START: i64 = 0x200;
 /// Their last SRAM address, where the stack starts.
 pub const RAM_END: i64 = 0x21FF;
 
+/// One function's share of the golden scenarios' runs on the ATmega2560.
+#[derive(Clone, Debug, Default)]
+pub struct Profiled {
+    /// The function, demangled (or the address outside every symbol).
+    pub name: String,
+    /// Its cycles inside plans, ticks and planning ticks.
+    pub cycles: [u64; 3],
+    /// How often it was entered inside plans: the runs of its first
+    /// instruction (a loop that jumps back to a function's first
+    /// instruction would count too; rustc's prologues make that rare).
+    pub plan_calls: u64,
+}
+
 /// Cycles per function inside plans, ticks and planning ticks of the
-/// ATmega2560 firmware, largest first: `(function, [plan, tick, planning
-/// tick] cycles)`, from runner.c's per-address counts and the ELF's
-/// symbols (`avr-nm`).
-pub fn profile() -> Result<Vec<(String, [u64; 3])>, Error> {
+/// ATmega2560 firmware, largest first, with each function's calls inside
+/// plans, from runner.c's per-address counts and the ELF's symbols
+/// (`avr-nm`).
+pub fn profile() -> Result<Vec<Profiled>, Error> {
     let elf = build(CHIP, "golden")?;
     let path = elf.with_extension("profile.txt");
     let out = run(Command::new(runner()?)
@@ -795,47 +808,61 @@ pub fn profile() -> Result<Vec<(String, [u64; 3])>, Error> {
         .collect();
     symbols.sort();
     let counts = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
-    let mut per: std::collections::BTreeMap<String, [u64; 3]> = Default::default();
+    let mut per: std::collections::BTreeMap<String, Profiled> = Default::default();
     for line in counts.lines() {
         let mut f = line.split(' ');
         let Some(a) = f.next().and_then(|a| u64::from_str_radix(a, 16).ok()) else {
             continue;
         };
-        let mut n = [0u64; 3];
+        let mut n = [0u64; 4];
         for slot in &mut n {
             *slot = f.next().and_then(|v| v.parse().ok()).unwrap_or(0);
         }
         let i = symbols.partition_point(|s| s.0 <= a);
-        let name = match i.checked_sub(1).map(|i| &symbols[i]) {
-            Some((start, size, n)) if a < start + size => n.clone(),
-            _ => format!("{a:#x}"),
+        let (name, entry) = match i.checked_sub(1).map(|i| &symbols[i]) {
+            Some((start, size, n)) if a < start + size => (n.clone(), a == *start),
+            _ => (format!("{a:#x}"), false),
         };
-        let e = per.entry(name).or_default();
-        for (e, n) in e.iter_mut().zip(n) {
+        let e = per.entry(name.clone()).or_default();
+        e.name = name;
+        for (e, n) in e.cycles.iter_mut().zip(n) {
             *e += n;
         }
+        if entry {
+            e.plan_calls += n[3];
+        }
     }
-    let mut v: Vec<(String, [u64; 3])> = per.into_iter().collect();
-    v.sort_by_key(|r| std::cmp::Reverse(r.1.iter().sum::<u64>()));
+    let mut v: Vec<Profiled> = per.into_values().collect();
+    v.sort_by_key(|r| std::cmp::Reverse(r.cycles.iter().sum::<u64>()));
     Ok(v)
 }
 
 /// The `profile` command: prints the functions that take the most cycles
 /// in plans (`plan_cycle` alone), ticks that do not plan and whole ticks
-/// that plan, with their share.
+/// that plan, with their share; for plans also each function's calls
+/// and its cycles per call (its own, not its callees').
 pub fn profile_command(rows: usize) -> Result<(), Error> {
     let v = profile()?;
     for (k, label) in ["plans", "ticks", "planning ticks"].iter().enumerate() {
-        let total: u64 = v.iter().map(|r| r.1[k]).sum();
+        let total: u64 = v.iter().map(|r| r.cycles[k]).sum();
         println!("{label}: {total} cycles over the golden scenarios' timed {label} on the {CHIP}");
-        let mut sorted: Vec<&(String, [u64; 3])> = v.iter().collect();
-        sorted.sort_by_key(|r| std::cmp::Reverse(r.1[k]));
+        if k == 0 {
+            println!("  share   calls      cycles/call  function");
+        }
+        let mut sorted: Vec<&Profiled> = v.iter().collect();
+        sorted.sort_by_key(|r| std::cmp::Reverse(r.cycles[k]));
         for r in sorted.iter().take(rows) {
-            println!(
-                "  {:5.1}%  {}",
-                100.0 * r.1[k] as f64 / total.max(1) as f64,
-                r.0
-            );
+            let share = 100.0 * r.cycles[k] as f64 / total.max(1) as f64;
+            if k == 0 {
+                let per_call = r.cycles[0].checked_div(r.plan_calls);
+                let per_call = per_call.map_or("-".to_string(), |c| c.to_string());
+                println!(
+                    "  {share:5.1}%  {:9}  {per_call:>11}  {}",
+                    r.plan_calls, r.name
+                );
+            } else {
+                println!("  {share:5.1}%  {}", r.name);
+            }
         }
     }
     Ok(())

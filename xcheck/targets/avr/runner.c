@@ -20,8 +20,11 @@
  * With AVR_PROFILE=FILE in the environment it also counts, for each
  * program address, the cycles spent there inside plan spans (markers 1..2),
  * tick spans (3..4) and planning-tick spans (9..10), and writes
- * "<address> <plan> <tick> <planning tick>" lines to FILE at the end:
- * `cargo xcheck profile` sums them per function.
+ * and how many times each address's instruction ran inside plan spans,
+ * and writes "<address> <plan> <tick> <planning tick> <plan runs>"
+ * lines to FILE at the end: `cargo xcheck profile` sums the cycles per
+ * function and reads a function's calls as the runs of its first
+ * instruction.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,9 +36,11 @@ static FILE *markers;
 static int span; /* 1 in a plan, 2 in a tick, 3 in a planning tick, 0 elsewhere */
 #define WORDS (1u << 17) /* 256 KiB of flash in 16-bit words */
 #define SPANS 3
+/* The slot of the runs counted inside plan spans. */
+#define RUNS SPANS
 /* The paint the stack is measured by. */
 #define PAINT 0xA5
-static unsigned long long *profile[SPANS];
+static unsigned long long *profile[SPANS + 1];
 
 static void uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
 {
@@ -88,7 +93,7 @@ int main(int argc, char **argv)
 	avr_register_io_write(avr, 0x3E, marker, NULL);
 	const char *profile_path = getenv("AVR_PROFILE");
 	if (profile_path) {
-		for (int k = 0; k < SPANS; k++) {
+		for (int k = 0; k <= SPANS; k++) {
 			profile[k] = calloc(WORDS, sizeof **profile);
 			if (!profile[k]) {
 				fprintf(stderr, "out of memory\n");
@@ -111,6 +116,8 @@ int main(int argc, char **argv)
 			state = avr_run(avr);
 			if (in)
 				profile[in - 1][(pc >> 1) % WORDS] += avr->cycle - before;
+			if (in == 1)
+				profile[RUNS][(pc >> 1) % WORDS]++;
 		} while (state != cpu_Done && state != cpu_Crashed);
 	} else {
 		do
@@ -128,8 +135,8 @@ int main(int argc, char **argv)
 		}
 		for (uint32_t w = 0; w < WORDS; w++)
 			if (profile[0][w] || profile[1][w] || profile[2][w])
-				fprintf(out, "%x %llu %llu %llu\n", w * 2, profile[0][w],
-					profile[1][w], profile[2][w]);
+				fprintf(out, "%x %llu %llu %llu %llu\n", w * 2, profile[0][w],
+					profile[1][w], profile[2][w], profile[RUNS][w]);
 		fclose(out);
 	}
 	fprintf(markers, "sp %lu\n", lowest - 1);
