@@ -102,7 +102,15 @@ impl W {
 
     /// `self * o`, floored to 2^-60; `None` past the range. Both factors
     /// are split into their integer and fractional parts, so every partial
-    /// product fits whenever the result does.
+    /// product fits whenever the result does. Out of line on AVR (which
+    /// changes nothing at compile time): inlined at validation's call
+    /// sites, the AVR build of run-time validation failed, LLVM's AVR
+    /// backend reporting 6,170 fixups it could not encode ("value
+    /// evaluated as 72104 is out of range"; docs/AVR-TOOLCHAIN.md).
+    /// Elsewhere inlining is faster: out of line, run-time validation
+    /// took 5 % more instructions on the Cortex-M3 and 38 % more on the
+    /// M4F.
+    #[cfg_attr(target_arch = "avr", inline(never))]
     pub const fn mul(self, o: W) -> Option<W> {
         // The whole product when it fits (factors below 2^63 in bits,
         // most of validation's): the same floor, in one product.
@@ -122,7 +130,9 @@ impl W {
         }
     }
 
-    /// `self / o`, `None` for division by zero or overflow.
+    /// `self / o`, `None` for division by zero or overflow. Out of line,
+    /// on AVR, as [`W::mul`].
+    #[cfg_attr(target_arch = "avr", inline(never))]
     pub const fn div(self, o: W) -> Option<W> {
         let (a, b) = (self.0, o.0);
         if b == 0 {

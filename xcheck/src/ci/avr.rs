@@ -482,6 +482,9 @@ pub struct UnoFit {
     /// The engine's code by module of gait-fixed (`avr-nm` sizes of its
     /// functions), largest first.
     pub modules: Vec<(String, i64)>,
+    /// Flash of `Config::validate` linked for run-time use (the
+    /// `validate` firmware minus baseline, text + data), bytes.
+    pub validate_flash_bytes: i64,
 }
 
 impl UnoFit {
@@ -596,8 +599,10 @@ fn uno_fit() -> Result<UnoFit, Error> {
     ];
     let embed = build_linked(UNO_CHIP, "embed", &wide)?;
     let baseline = build_linked(UNO_CHIP, "baseline", &wide)?;
+    let validate = build_linked(UNO_CHIP, "validate", &wide)?;
     let (t, d, b) = crate::ci::targets::sizes("avr-size", &embed)?;
     let (bt, bd, bb) = crate::ci::targets::sizes("avr-size", &baseline)?;
+    let (vt, vd, _) = crate::ci::targets::sizes("avr-size", &validate)?;
     let nm = run(Command::new("avr-nm")
         .args(["--size-sort", "-S", "--radix=d"])
         .arg(&embed))?;
@@ -607,6 +612,7 @@ fn uno_fit() -> Result<UnoFit, Error> {
         firmware_flash_bytes: t + d,
         firmware_ram_bytes: d + b,
         modules: code_by_module(&String::from_utf8_lossy(&nm.stdout)),
+        validate_flash_bytes: (vt + vd) - (bt + bd),
     })
 }
 

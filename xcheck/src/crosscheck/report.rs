@@ -488,12 +488,13 @@ fn uno_section(u: &crate::ci::avr::UnoFit) -> (Value, String) {
         "ram_bytes": u.ram_bytes,
         "firmware_flash_bytes": u.firmware_flash_bytes,
         "firmware_ram_bytes": u.firmware_ram_bytes,
+        "validate_flash_bytes": u.validate_flash_bytes,
         "flash_available": UNO_FLASH,
         "ram_available": UNO_RAM,
         "code_by_module": u.modules.iter().map(|(m, b)| (m.clone(), json!(b))).collect::<serde_json::Map<String, Value>>(),
     });
     let mut md = format!(
-        "\nThe {UNO_CHIP} (Arduino Uno, Nano): the `embed` firmware linked for it with its flash and SRAM regions widened, so that it links whatever its size: engine flash {} B and static RAM {} B; the whole firmware {} B of the {UNO_FLASH} B a sketch may fill and {} B of statics in its {UNO_RAM} B of SRAM: {}.\n",
+        "\nThe {UNO_CHIP} (Arduino Uno, Nano): the `embed` firmware linked for it with its flash and SRAM regions widened, so that it links whatever its size: engine flash {} B and static RAM {} B; the whole firmware {} B of the {UNO_FLASH} B a sketch may fill and {} B of statics in its {UNO_RAM} B of SRAM: {}. `Config::validate` linked for run time (the `validate` firmware, the same way): {} B of flash.\n",
         u.flash_bytes,
         u.ram_bytes,
         u.firmware_flash_bytes,
@@ -502,7 +503,8 @@ fn uno_section(u: &crate::ci::avr::UnoFit) -> (Value, String) {
             "it fits (before any stack)"
         } else {
             "it does not fit, and is not run"
-        }
+        },
+        u.validate_flash_bytes
     );
     let group = |names: &[&str]| -> i64 {
         u.modules
