@@ -108,6 +108,7 @@ pub mod math;
 pub mod pendulum;
 #[doc(hidden)]
 pub mod plan;
+mod progmem;
 pub mod reach;
 #[doc(hidden)]
 pub mod stance;

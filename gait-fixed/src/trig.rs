@@ -68,8 +68,13 @@ const fn series_q60(x: i128, cosine: bool) -> i128 {
     sum
 }
 
-/// sin(k pi/128) for k = 0..=64 in Q2.30, rounded to nearest.
-const SINES: [i32; 65] = {
+/// sin(k pi/128) for k = 0..=64 in Q2.30, rounded to nearest; read only
+/// through [`crate::progmem::read`] (in program memory on AVR).
+// Placing it is the unsafe part: no reference to it is made, so nothing
+// loads it from the data address space (`crate::progmem`).
+#[allow(unsafe_code)]
+#[cfg_attr(target_arch = "avr", link_section = ".progmem.data")]
+static SINES: [i32; 65] = {
     let mut t = [0i32; 65];
     let mut k = 0;
     while k <= 64 {
@@ -87,7 +92,11 @@ const SINES: [i32; 65] = {
 /// (sin, cos) of a fraction `f` < 2^30 of a quarter turn, Q2.30.
 fn sin_cos_quarter(f: u32) -> (i32, i32) {
     let k = (f >> 24) as usize; // 0..=63: the table interval
-    let (sa, ca) = (SINES[k], SINES[64 - k]);
+    let sines = core::ptr::addr_of!(SINES);
+    let (sa, ca) = (
+        crate::progmem::read(sines, k),
+        crate::progmem::read(sines, 64 - k),
+    );
     // d = r (pi/2) / 2^30 for the remainder r < 2^24: below pi/128.
     let d = m30((f & 0xFF_FFFF) as i32, HALF_PI_Q30);
     let d2 = m30(d, d);
