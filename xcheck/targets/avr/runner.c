@@ -19,12 +19,11 @@
  *
  * With AVR_PROFILE=FILE in the environment it also counts, for each
  * program address, the cycles spent there inside plan spans (markers 1..2),
- * tick spans (3..4) and planning-tick spans (9..10), and writes
- * and how many times each address's instruction ran inside plan spans,
- * and writes "<address> <plan> <tick> <planning tick> <plan runs>"
- * lines to FILE at the end: `cargo xcheck profile` sums the cycles per
- * function and reads a function's calls as the runs of its first
- * instruction.
+ * tick spans (3..4) and planning-tick spans (9..10), and how many times
+ * its instruction ran inside plan spans, and writes "<address> <plan>
+ * <tick> <planning tick> <plan runs>" lines to FILE at the end: `cargo
+ * xcheck profile` sums the cycles per function and reads a function's
+ * calls as the runs of its first instruction.
  */
 #include <stdio.h>
 #include <stdlib.h>
