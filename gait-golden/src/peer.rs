@@ -119,6 +119,17 @@ macro_rules! float_replay {
             }
             Ok(())
         }
+
+        /// Replays every golden scenario ([`crate::SCENARIOS`]), each
+        /// after its scenario line, then the end line: the reference's
+        /// whole output, as a chip prints it and the host checks it.
+        pub fn replay_all(gait: &Gait, out: &mut impl Write) -> fmt::Result {
+            for s in &crate::SCENARIOS {
+                crate::protocol::scenario_line(out, s.name)?;
+                replay(gait, s, out)?;
+            }
+            out.write_str(crate::protocol::END)
+        }
     };
 }
 pub(crate) use float_replay;

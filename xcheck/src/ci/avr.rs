@@ -899,26 +899,14 @@ fn split(text: &str, tags: &[char]) -> (String, (u64, u64)) {
 
 /// The reference's lines as the host computes them.
 fn reference_expected() -> Result<String, Error> {
-    struct S(String);
-    impl core::fmt::Write for S {
-        fn write_str(&mut self, s: &str) -> core::fmt::Result {
-            self.0.push_str(s);
-            Ok(())
-        }
-    }
     let gait = gait_golden::reference::gait().map_err(|e| {
         Error::Check(format!(
             "the reference refuses the golden configuration: {e}"
         ))
     })?;
-    let mut out = S(String::new());
-    for s in &gait_golden::SCENARIOS {
-        gait_golden::protocol::scenario_line(&mut out, s.name)
-            .and_then(|()| gait_golden::reference::replay(&gait, s, &mut out))
-            .map_err(|e| Error::Parse(e.to_string()))?;
-    }
-    out.0.push_str(gait_golden::protocol::END);
-    Ok(out.0)
+    let mut out = String::new();
+    gait_golden::reference::replay_all(&gait, &mut out).map_err(|e| Error::Parse(e.to_string()))?;
+    Ok(out)
 }
 
 /// The `avr-lint` command: disassembles a user's AVR firmware (`elf`,

@@ -206,22 +206,23 @@ impl Run {
                 }
             }
         }
-        // SysTick ticks to instructions: the calibration loop ran a known
-        // number of instructions.
-        let (ct, ci) = calibration;
-        let instructions = |v: &mut Vec<u64>| {
-            for n in v.iter_mut() {
-                *n = (*n * ci + ct / 2) / ct.max(1);
-            }
-        };
         for v in [&mut r.plans, &mut r.ticks, &mut r.planning, &mut r.poses] {
-            instructions(v);
+            for n in v.iter_mut() {
+                *n = instructions(*n, calibration);
+            }
         }
         if let Some((n, _)) = &mut r.validate {
-            *n = (*n * ci + ct / 2) / ct.max(1);
+            *n = instructions(*n, calibration);
         }
         r
     }
+}
+
+/// SysTick ticks to instructions, rounded: the calibration line says
+/// how many ticks (`ct`) a loop of a known number of instructions (`ci`)
+/// took.
+fn instructions(ticks: u64, (ct, ci): (u64, u64)) -> u64 {
+    (ticks * ci + ct / 2) / ct.max(1)
 }
 
 /// What the host's f32 reference writes for the golden scenarios, as the
@@ -231,12 +232,7 @@ fn f32_expected() -> Result<String, Error> {
     let gait = reference::gait()
         .map_err(|e| Error::Check(format!("gait-f32 refuses the golden configuration: {e}")))?;
     let mut s = String::new();
-    for sc in &gait_golden::SCENARIOS {
-        gait_golden::protocol::scenario_line(&mut s, sc.name)
-            .map_err(|e| Error::Parse(e.to_string()))?;
-        reference::replay(&gait, sc, &mut s).map_err(|e| Error::Parse(e.to_string()))?;
-    }
-    s.push_str(gait_golden::protocol::END);
+    reference::replay_all(&gait, &mut s).map_err(|e| Error::Parse(e.to_string()))?;
     Ok(s)
 }
 
@@ -388,18 +384,13 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
             s[k].push(num(2));
         }
     }
-    let (ct, ci) = calibration;
-    let instructions =
-        |v: &[u64]| -> Vec<u64> { v.iter().map(|n| (n * ci + ct / 2) / ct.max(1)).collect() };
+    let counted =
+        |v: &[u64]| -> Vec<u64> { v.iter().map(|n| instructions(*n, calibration)).collect() };
     let mut out = Vec::new();
     for (k, s) in sections.iter().enumerate() {
         let name = gait_golden::stream::CONFIGS.get(k).map_or("?", |c| c.0);
         let labels = crate::ci::avr::stream_schedule(k, gait_golden::stream::PLANS[k]);
-        let (plans, ticks, planning) = (
-            instructions(&s[0]),
-            instructions(&s[1]),
-            instructions(&s[2]),
-        );
+        let (plans, ticks, planning) = (counted(&s[0]), counted(&s[1]), counted(&s[2]));
         out.push(StreamRun {
             name,
             worst_plan: crate::ci::avr::worst(&plans, &labels.plans),

@@ -20,11 +20,7 @@ fn run(host: &mut Host) -> fmt::Result {
     let Ok(gait) = reference::gait() else {
         return host.write_str("# invalid\n");
     };
-    for s in &gait_golden::SCENARIOS {
-        gait_golden::protocol::scenario_line(host, s.name)?;
-        reference::replay(&gait, s, host)?;
-    }
-    host.write_str(gait_golden::protocol::END)?;
+    reference::replay_all(&gait, host)?;
     gait_target_cortex_m::calibrate(host)?;
     for s in &gait_golden::SCENARIOS {
         timed(&gait, s, host)?;
