@@ -9,7 +9,8 @@
 //! register at the same number. `lpm` reads the first 64 KiB of flash,
 //! where the linker script puts `.progmem.data` (below all code);
 //! `cargo xcheck report --targets` replays the golden vectors on the
-//! ATmega2560, whose firmware is 182 KB, through these reads.
+//! ATmega2560, whose golden firmware is 198 KB of code, through these
+//! reads.
 
 /// Entry `k` of the `N`-entry table at `table` (the last entry for a
 /// `k` past the end, which no caller passes: never a panic).
