@@ -4,7 +4,7 @@
 
 use arbitrary::{Arbitrary, Unstructured};
 use fixed::types::I16F16;
-use gait_fixed::{Command, Gait, Limits, Walker};
+use gait_fixed::{Command, Gait, Limits, SpreadWalker, Walker};
 
 /// One thing that can happen to a walker.
 #[derive(Arbitrary, Clone, Copy, Debug)]
@@ -63,31 +63,43 @@ fn walkable(gait: &Gait, sample: &gait_fixed::Sample) {
 }
 
 /// Drives a walker through `events`, checking after every step what the
-/// configuration promises (walkable samples among them); panics (a fuzz
-/// finding) when a promise breaks.
+/// configuration promises (walkable samples among them), and a
+/// [`SpreadWalker`] beside it given the same calls: the same answers and
+/// samples; panics (a fuzz finding) when a promise breaks.
 pub fn drive(gait: &Gait, events: &[Event]) {
     let mut w = Walker::new(gait);
+    let mut spread = SpreadWalker::new(gait);
     let c = gait.config();
     let slack = I16F16::from_bits(4);
     for e in events {
         match *e {
-            Event::Command(f, s, t) => w
-                .command(Command::new(f, s, t))
-                .expect("Q16.16 commands are accepted"),
+            Event::Command(f, s, t) => {
+                let command = Command::new(f, s, t);
+                w.command(command).expect("Q16.16 commands are accepted");
+                spread
+                    .command(command)
+                    .expect("Q16.16 commands are accepted");
+            }
             Event::Start | Event::Stop => {
-                let before = w.clone();
-                let r = if matches!(e, Event::Start) {
-                    w.start()
+                let (before, spread_before) = (w.clone(), spread.clone());
+                let (r, rs) = if matches!(e, Event::Start) {
+                    (w.start(), spread.start())
                 } else {
-                    w.stop()
+                    (w.stop(), spread.stop())
                 };
+                assert_eq!(r, rs, "the spread walker answered otherwise");
                 if r.is_err() {
                     assert_eq!(w, before, "a refused request changed the walker");
+                    assert_eq!(
+                        spread, spread_before,
+                        "a refused request changed the spread walker"
+                    );
                 }
             }
             Event::Ticks(n) => {
                 for _ in 0..n {
                     let t = w.tick();
+                    assert_eq!(t.sample, spread.tick().sample, "the spread walker's sample");
                     if let Some(p) = t.plan {
                         assert!(p.command.forward.abs() <= c.max_forward);
                         assert!(p.command.side.abs() <= c.max_side);

@@ -19,12 +19,15 @@
 //!    tick grid, the start curve (sec. 2.5). The result is a [`Gait`],
 //!    which cannot be invalid; a refusal is a [`ConfigError`] naming the
 //!    [`Field`] and the [`Reason`].
-//! 2. **[`plan_cycle`]**, once a cycle (inside [`Walker::tick`]): the
-//!    command within its speed and change limits, the waypoint on the arc
-//!    (sec. 2.1), the end velocity (sec. 2.2), the stances from the foot
-//!    solve (2.3.14), their yaws (2.3.16)-(2.3.17), the foot gap and the
-//!    ZMP check. The result is a [`Plan`], with the [`Limits`] that acted.
-//!    Four sine/cosine pairs and no division.
+//! 2. **[`plan_cycle`]**, once a cycle (inside [`Walker::tick`]; or as
+//!    [`Planning`]'s steps, a few walkability margins a tick, inside
+//!    [`SpreadWalker::tick`], for a control period too short for a whole
+//!    plan): the command within its speed and change limits, the waypoint
+//!    on the arc (sec. 2.1), the end velocity (sec. 2.2), the stances from
+//!    the foot solve (2.3.14), their yaws (2.3.16)-(2.3.17), the foot gap
+//!    and the walkability rules. The result is a [`Plan`], with the
+//!    [`Limits`] that acted. Four sine/cosine pairs and no division for
+//!    each candidate plan.
 //! 3. **[`Walker::tick`]**, once a control period: the COM on the pendulum
 //!    of its stance (2.3.1)-(2.3.4), the swing foot (sec. 2.4), the start
 //!    and stop steps (sec. 2.5), from the tables. The result is a
@@ -108,6 +111,7 @@ pub mod math;
 pub mod pendulum;
 #[doc(hidden)]
 pub mod plan;
+pub mod planning;
 mod progmem;
 pub mod reach;
 #[doc(hidden)]
@@ -141,7 +145,8 @@ pub use gait::Gait;
 pub use limits::Limits;
 pub use pendulum::ComState;
 pub use plan::{plan_cycle, CycleKind, CycleStart, Plan, Pose};
+pub use planning::Planning;
 pub use swing::Foot;
 pub use trig::Angle;
 pub use vec2::Vec2;
-pub use walker::{Events, Phase, Sample, Side, Support, Tick, WalkError, Walker};
+pub use walker::{Events, Phase, Sample, Side, SpreadWalker, Support, Tick, WalkError, Walker};

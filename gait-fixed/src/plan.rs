@@ -10,11 +10,12 @@
 
 use crate::command::Command;
 use crate::gait::Gait;
-use crate::limits::{self, Limits};
+use crate::limits::Limits;
 use crate::pendulum::{self, ComState};
+use crate::planning::Planning;
 use crate::trig::{turn_units, Angle};
 use crate::vec2::{Fine, Unit, Vec2};
-use crate::{end_velocity, foot_solve, walkability, waypoint, yaw};
+use crate::{end_velocity, foot_solve, waypoint, yaw};
 use fixed::types::I16F16;
 pub use gait_types::CycleKind;
 
@@ -129,146 +130,20 @@ fn keep_gap(foot: &mut Vec2, other: Vec2, across: Unit, spacing: I16F16, clamp: 
 
 /// Plans the cycle that starts at `from`, heading for `target` (or for a
 /// stop when `stopping`), as the reference engine's `plan_cycle` does:
-/// only a plan that can be walked, and kept walking ([`walkability`]).
+/// only a plan that can be walked, and kept walking ([`crate::walkability`]).
+/// [`Planning`]'s steps, all in this call.
 pub fn plan_cycle(gait: &Gait, from: &CycleStart, target: Command, stopping: bool) -> Plan {
-    let mut acted = Limits::NONE;
-    let wanted = if stopping { Command::ZERO } else { target };
-    let command = limits::command(gait, wanted, from.command, &mut acted);
-    let stop = stopping && command == Command::ZERO;
-    // A command kept was checked when it was taken, with the two cycles
-    // after it, from the states those plans predicted; a walker that
-    // starts elsewhere (a measured state, or after a cycle flagged
-    // unwalkable) finds out here, and plans as for a new command.
-    if command == from.command && !stop {
-        let kept = plan_command(gait, from, command, false, true, acted);
-        if walkability::margins(gait, from, &kept).keeps() {
-            return kept;
-        }
-    }
-    // At most two candidates and their margins live here at once (the
-    // wanted command's and the held one's), each where `candidate` makes
-    // it (taken apart into locals, it would be a copy: 536 B of this
-    // frame); the trials keep theirs in their own frame ([`taken`]): on
-    // the ATmega2560 the planner's stack and the firmware's statics
-    // share 8 KB.
-    let mut wanted = candidate(gait, from, command, stop, false, acted);
-    if wanted.margins.takes() {
-        return wanted.plan;
-    }
-    acted.insert(Limits::WALKABILITY);
-    if stop {
-        wanted = candidate(gait, from, Command::ZERO, false, false, acted);
-        if wanted.margins.takes() {
-            return wanted.plan;
-        }
-    }
-    let held = candidate(gait, from, from.command, false, true, acted);
-    if held.margins.keeps() {
-        let k = walkability::fraction(&held.margins, &wanted.margins);
-        if k > 0 {
-            let scaled = walkability::scale(from.command, wanted.plan.command, k);
-            if let Some(p) = taken(gait, from, scaled, acted, Some(&held.margins)) {
-                return p;
-            }
-        }
-        let slower = limits::slowing_only(from.command, wanted.plan.command);
-        if slower != from.command {
-            if let Some(p) = taken(gait, from, slower, acted, None) {
-                return p;
-            }
-        }
-        return held.plan;
-    }
-    // Not reached while the walker starts each cycle where the last plan
-    // ended (see the reference engine's `plan_cycle`).
-    acted.insert(Limits::UNWALKABLE);
-    let (closest, m) = if wanted.margins.least_now() >= held.margins.least_now() {
-        (&wanted.plan, &wanted.margins)
-    } else {
-        (&held.plan, &held.margins)
-    };
-    acted.flag(Limits::ZMP, !m.now.zmp_keeps());
-    acted.flag(Limits::REACH, !m.now.reach_keeps());
-    acted.flag(Limits::JOINT_SPEED, !m.now.joint_speed_keeps());
-    // The candidates were planned without the foot-gap clamp.
-    let stop = closest.final_left.is_some();
-    plan_command(
-        gait,
-        from,
-        closest.command,
-        stop,
-        true,
-        closest.limits.union(acted),
-    )
-}
-
-/// A command tried by [`plan_cycle`]: its plan and the margins of it, of
-/// the next cycle keeping the command and of the one after.
-struct Candidate {
-    plan: Plan,
-    margins: walkability::Pair,
-}
-
-/// The plan of `command` from `from`, and the margins of it, of the next
-/// cycle keeping the command and of the one after, the command's steady
-/// walk (none for a stop).
-#[inline(never)]
-fn candidate(
-    gait: &Gait,
-    from: &CycleStart,
-    command: Command,
-    stop: bool,
-    clamp: bool,
-    acted: Limits,
-) -> Candidate {
-    let plan = plan_command(gait, from, command, stop, clamp, acted);
-    let margins = walkability::pair(gait, from, &plan);
-    Candidate { plan, margins }
-}
-
-/// The walking plan of `command` from `from` if it may be taken: a
-/// [`candidate`] whose margins stay in this frame. With the margins of
-/// the command `held` from the cycle before, a change scaled back by the
-/// share of it whose own plan keeps its margins: when the two cycles after
-/// it do not (its margins did not say, as it was not walkable as wanted),
-/// and the change keeps the turn, once more with the share of this change
-/// that keeps all three (the reference engine's `plan_cycle`, step 3,
-/// says why).
-#[inline(never)]
-fn taken(
-    gait: &Gait,
-    from: &CycleStart,
-    command: Command,
-    acted: Limits,
-    held: Option<&walkability::Pair>,
-) -> Option<Plan> {
-    // A loop, so that one plan and its margins are alive at a time: on the
-    // ATmega2560 this frame is in the deepest the planner's stack goes.
-    let same_turn = command.turn == from.command.turn;
-    let mut trying = command;
-    let mut scaled = false;
+    let mut planning = Planning::new(gait, from, target, stopping);
     loop {
-        let plan = plan_command(gait, from, trying, false, false, acted);
-        let margins = walkability::pair(gait, from, &plan);
-        if margins.takes() {
-            return Some(plan);
+        if let Some(plan) = planning.step(gait) {
+            return plan;
         }
-        let held = match held {
-            Some(held) if same_turn && !scaled => held,
-            _ => return None,
-        };
-        let k = walkability::fraction(held, &margins);
-        if k == 0 {
-            return None;
-        }
-        trying = walkability::scale(from.command, command, k);
-        scaled = true;
     }
 }
 
 /// The plan of `command` (already within its limits; a stop when `stop`)
 /// from `from`, with the limits `acted` so far: one candidate of
-/// [`plan_cycle`], which makes up to fifteen (public for the cost tests);
+/// [`plan_cycle`] (public for the cost tests);
 /// `clamp` as in the reference engine's `plan_command`: whether the
 /// foot-gap clamp moves a stance or only measures the gaps.
 #[inline(never)]

@@ -11,8 +11,9 @@
 //! yaw in the middle of the stance and widened by its sway |offset|
 //! theta / 2; over a swing, at every tick between lift-off and
 //! touch-down, the foot raised by z adding z (2 dz - z) to the room. The
-//! joint ranges' rooms ([`crate::joint_room`]) cap the room of a foot on
-//! the ground and each swing tick's, with a comparison and no product.
+//! joint ranges' rooms (the private `joint_room` module) cap the room of
+//! a foot on the ground and each swing tick's, with a comparison and no
+//! product.
 //!
 //! The methods taking vectors are inlined, as their vectors would not fit
 //! AVR's argument registers (docs/AVR-TOOLCHAIN.md); a stance comes by

@@ -991,7 +991,7 @@ const fn steady(p: &Pendulum, t: &Terms, c: &Config, speeds: Speeds) -> Option<C
 /// The smallest margin of the change from the steady walk whose cycle is
 /// `base` ([`steady`]) to `wanted`: of the cycle that takes it and of the
 /// two after, as the planner checks a new command
-/// ([`crate::walkability::pair`]).
+/// ([`crate::planning::pair`]).
 const fn change(
     p: &Pendulum,
     t: &Terms,

@@ -304,32 +304,6 @@ impl Pair {
     }
 }
 
-/// The margins of `plan`, planned from `from`, and of the two cycles after
-/// it keeping its command; only the plan's own when it is not walkable or
-/// a stop (as the reference engine's).
-pub fn pair(gait: &Gait, from: &CycleStart, plan: &Plan) -> Pair {
-    let now = margins(gait, from, plan);
-    if plan.final_left.is_some() || !now.keeps() {
-        return Pair {
-            now,
-            next: Margins::NONE,
-            steady: Margins::NONE,
-        };
-    }
-    let keep = |from: &CycleStart| {
-        crate::plan::plan_command(gait, from, plan.command, false, false, crate::Limits::NONE)
-    };
-    // Each cycle's plan and start die before the next's are made: on the
-    // ATmega2560 this frame is in the deepest the planner's stack goes.
-    let (next, after) = {
-        let then = plan.successor();
-        let kept = keep(&then);
-        (margins(gait, &then, &kept), kept.successor())
-    };
-    let steady = margins(gait, &after, &keep(&after));
-    Pair { now, next, steady }
-}
-
 /// The steps of a change of command [`fraction`] counts in (the
 /// reference engine's `STEPS`).
 pub const STEPS: u32 = 1 << 16;

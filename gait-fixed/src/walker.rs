@@ -14,6 +14,9 @@ use crate::{start, yaw, zmp};
 use fixed::types::I16F16;
 use gait_types::{Activity, Mode};
 pub use gait_types::{Events, Phase, Side, Support, WalkError};
+pub use spread::SpreadWalker;
+
+mod spread;
 
 /// Everything the robot needs at one control tick.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -259,7 +262,12 @@ impl<'g> Walker<'g> {
     /// Starts walking from standing, or cancels a stop that is not yet
     /// committed to its stop cycle.
     pub fn start(&mut self) -> Result<(), WalkError> {
-        let committed = self.stop_committed();
+        let committed = self.stop_committed(self.next().final_left.is_some());
+        self.start_committed(committed)
+    }
+
+    /// [`Walker::start`], the stop `committed` or not.
+    fn start_committed(&mut self, committed: bool) -> Result<(), WalkError> {
         if self.activity.start(committed)? {
             self.step = 0;
             self.across = Unit::of(self.stance.right.yaw).left();
@@ -272,15 +280,15 @@ impl<'g> Walker<'g> {
         self.activity.stop()
     }
 
-    fn stop_committed(&self) -> bool {
+    /// Whether the walk is committed to a stop cycle, when the cycle
+    /// planned next is a stop or not (`next_is_stop`, read only once this
+    /// cycle has planned it).
+    fn stop_committed(&self, next_is_stop: bool) -> bool {
         let next_fresh = self.step > 0;
         match self.activity.mode() {
             Mode::Standing => false,
-            Mode::Starting => next_fresh && self.next().final_left.is_some(),
-            Mode::Cycling => {
-                self.current().final_left.is_some()
-                    || (next_fresh && self.next().final_left.is_some())
-            }
+            Mode::Starting => next_fresh && next_is_stop,
+            Mode::Cycling => self.current().final_left.is_some() || (next_fresh && next_is_stop),
         }
     }
 
@@ -383,7 +391,13 @@ impl<'g> Walker<'g> {
     #[inline(never)]
     fn plan_next(&mut self, from: &CycleStart) -> Plan {
         let plan = plan_cycle(self.gait, from, self.target, self.activity.stopping());
-        let next = Cycle::of(&plan);
+        self.install(&plan);
+        plan
+    }
+
+    /// Keeps `plan` as the cycle after the current one.
+    fn install(&mut self, plan: &Plan) {
+        let next = Cycle::of(plan);
         self.end = plan.end;
         if plan.final_left.is_some() {
             // A stop plan does not turn: the same heading as a start from
@@ -391,7 +405,6 @@ impl<'g> Walker<'g> {
             self.across = Unit::of(plan.right.yaw).left();
         }
         self.cycles[usize::from(!self.now)] = next;
-        plan
     }
 
     fn advance(&mut self) {
