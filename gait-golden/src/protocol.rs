@@ -37,7 +37,8 @@ pub const END: &str = "# end\n";
 
 /// What a [`COUNTS`] line counts: its second word.
 pub mod counts {
-    /// `C sizes WALKER GAIT`: the bytes of a `Walker` and a `Gait`.
+    /// `C sizes WALKER GAIT [SPREAD]`: the bytes of a `Walker`, a `Gait`
+    /// and (Cortex-M) a `SpreadWalker`.
     pub const SIZES: &str = "sizes";
     /// `C calibrate TICKS INSTRUCTIONS`: SysTick ticks of a loop of known
     /// length (Cortex-M).
@@ -48,6 +49,10 @@ pub mod counts {
     pub const TICK: &str = "tick";
     /// `C planning-tick N`: one whole tick that plans.
     pub const PLANNING_TICK: &str = "planning-tick";
+    /// `C spread-tick N SAME`: one `SpreadWalker::tick` (Cortex-M,
+    /// SysTick ticks), and whether its sample is the `Walker`'s (1) or
+    /// not (0).
+    pub const SPREAD_TICK: &str = "spread-tick";
     /// `C pose N`: one `Gait::pose`, both legs and the servos.
     pub const POSE: &str = "pose";
     /// `C stack BYTES ROOM`: the golden firmware's stack high-water mark,

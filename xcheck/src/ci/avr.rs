@@ -310,6 +310,11 @@ pub struct StreamRun {
     pub tick_cycles: Percentiles,
     /// Cycles per whole tick that plans.
     pub planning_tick_cycles: Percentiles,
+    /// Cycles per `SpreadWalker::tick`, every tick (Cortex-M only: empty
+    /// on the ATmega2560).
+    pub spread_tick_cycles: Percentiles,
+    /// Whether every spread tick's sample was the walker's (Cortex-M).
+    pub spread_same: bool,
     /// The slowest plan's input.
     pub worst_plan: String,
     /// The slowest tick's input.
@@ -356,6 +361,8 @@ pub fn streams() -> Result<Vec<StreamRun>, Error> {
             plan_cycles: Percentiles::of(&cycles.plans),
             tick_cycles: Percentiles::of(&cycles.ticks),
             planning_tick_cycles: Percentiles::of(&cycles.planning_ticks),
+            spread_tick_cycles: Percentiles::default(),
+            spread_same: false,
             plans: cycles.plans,
             planned: labels.plans.len(),
         });

@@ -101,6 +101,14 @@ pub struct Outcome {
     pub planning_tick_instructions: Spread,
     /// Instructions per `Gait::pose` of a golden tick's sample.
     pub pose_instructions: Spread,
+    /// Instructions per `SpreadWalker::tick`, every tick of the golden
+    /// scenarios (its plans made over the ticks before they are needed).
+    pub spread_tick_instructions: Spread,
+    /// Whether every spread tick's sample, golden and stream, was the
+    /// walker's.
+    pub spread_matches: bool,
+    /// size_of a `SpreadWalker` on the chip.
+    pub spread_walker_bytes: u64,
     /// Flash of the engine: the `embed` firmware (walks as a robot's
     /// would) minus the baseline (the same I/O, no engine), text + data.
     pub flash_bytes: i64,
@@ -174,15 +182,22 @@ struct Run {
     ticks: Vec<u64>,
     planning: Vec<u64>,
     poses: Vec<u64>,
+    /// Each `SpreadWalker::tick`.
+    spread: Vec<u64>,
+    /// Whether every spread tick's sample was the walker's.
+    spread_same: bool,
     /// `C validate N ACCEPTED`: instructions, and whether it accepted.
     validate: Option<(u64, bool)>,
-    sizes: (u64, u64),
+    sizes: (u64, u64, u64),
     stack: (u64, u64),
 }
 
 impl Run {
     fn of(output: &str) -> Run {
-        let mut r = Run::default();
+        let mut r = Run {
+            spread_same: true,
+            ..Run::default()
+        };
         let mut calibration = (0u64, 1u64);
         for l in output.lines() {
             let f: Vec<&str> = l.split(' ').collect();
@@ -192,7 +207,11 @@ impl Run {
                 .is_some_and(|t| t.len() == 1 && t.starts_with(COUNTS));
             match (counted, f.get(1).copied()) {
                 (true, Some(counts::CALIBRATE)) => calibration = (num(2), num(3).max(1)),
-                (true, Some(counts::SIZES)) => r.sizes = (num(2), num(3)),
+                (true, Some(counts::SIZES)) => r.sizes = (num(2), num(3), num(4)),
+                (true, Some(counts::SPREAD_TICK)) => {
+                    r.spread.push(num(2));
+                    r.spread_same &= num(3) == 1;
+                }
                 (true, Some(counts::PLAN)) => r.plans.push(num(2)),
                 (true, Some(counts::TICK)) => r.ticks.push(num(2)),
                 (true, Some(counts::PLANNING_TICK)) => r.planning.push(num(2)),
@@ -206,7 +225,13 @@ impl Run {
                 }
             }
         }
-        for v in [&mut r.plans, &mut r.ticks, &mut r.planning, &mut r.poses] {
+        for v in [
+            &mut r.plans,
+            &mut r.ticks,
+            &mut r.planning,
+            &mut r.poses,
+            &mut r.spread,
+        ] {
             for n in v.iter_mut() {
                 *n = instructions(*n, calibration);
             }
@@ -359,12 +384,14 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
         )));
     }
     let mut calibration = (0u64, 1u64);
-    let mut sections: Vec<[Vec<u64>; 3]> = Vec::new();
+    let mut sections: Vec<[Vec<u64>; 4]> = Vec::new();
+    let mut same = Vec::new();
     for l in text.lines() {
         let f: Vec<&str> = l.split(' ').collect();
         let num = |i: usize| f.get(i).and_then(|v| v.parse::<u64>().ok()).unwrap_or(0);
         if l.starts_with("# stream ") {
             sections.push(Default::default());
+            same.push(true);
             continue;
         }
         let counted = f
@@ -378,6 +405,12 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
             (true, Some(counts::PLAN)) => Some(0),
             (true, Some(counts::TICK)) => Some(1),
             (true, Some(counts::PLANNING_TICK)) => Some(2),
+            (true, Some(counts::SPREAD_TICK)) => {
+                if let Some(s) = same.last_mut() {
+                    *s &= num(3) == 1;
+                }
+                Some(3)
+            }
             _ => None,
         };
         if let (Some(k), Some(s)) = (slot, sections.last_mut()) {
@@ -399,6 +432,8 @@ fn stream_runs(b: &Board, elf: &Path) -> Result<Vec<crate::ci::avr::StreamRun>, 
             plans: plans.clone(),
             tick_cycles: Percentiles::of(&ticks),
             planning_tick_cycles: Percentiles::of(&planning),
+            spread_tick_cycles: Percentiles::of(&counted(&s[3])),
+            spread_same: same[k] && !s[3].is_empty(),
             planned: labels.plans.len(),
         });
     }
@@ -462,6 +497,11 @@ pub fn board(
         tick_instructions: Spread::of(run.ticks),
         planning_tick_instructions: Spread::of(run.planning),
         pose_instructions: Spread::of(run.poses),
+        spread_matches: run.spread_same
+            && !run.spread.is_empty()
+            && streams.iter().all(|s| s.spread_same),
+        spread_tick_instructions: Spread::of(run.spread),
+        spread_walker_bytes: run.sizes.2,
         flash_bytes: (t + d) - (bt + bd),
         ram_bytes: (d + bss) - (bd + bb),
         walker_bytes: run.sizes.0,
@@ -509,10 +549,9 @@ pub fn cortex_m_all(
             o.key, o.stack_bytes, o.stack_room
         )));
     }
-    if all
-        .iter()
-        .all(|o| o.bit_exact && o.float_symbols.is_empty() && o.f32.matches_host)
-    {
+    if all.iter().all(|o| {
+        o.bit_exact && o.spread_matches && o.float_symbols.is_empty() && o.f32.matches_host
+    }) {
         Ok(all)
     } else {
         Err(Error::Check(

@@ -343,6 +343,9 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
                 "tick_instructions": spread(&o.tick_instructions),
                 "planning_tick_instructions": spread(&o.planning_tick_instructions),
                 "pose_instructions": spread(&o.pose_instructions),
+                "spread_tick_instructions": spread(&o.spread_tick_instructions),
+                "spread_matches": o.spread_matches,
+                "spread_walker_bytes": o.spread_walker_bytes,
                 "flash_bytes": o.flash_bytes,
                 "ram_bytes": o.ram_bytes,
                 "walker_bytes": o.walker_bytes,
@@ -388,6 +391,15 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
             o.walker_bytes,
             o.gait_bytes,
             o.stack_bytes
+        );
+    }
+    md.push_str("\nThe same golden scenarios walked by a `SpreadWalker` given the same calls (each plan made a few margins a tick over the ticks before its swing needs it; its samples checked against the walker's on the chip, golden and stream):\n\n| target | samples the walker's | spread tick instructions min / median / max | spread walker B |\n| --- | --- | --- | --- |\n");
+    for o in all {
+        let s = &o.spread_tick_instructions;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} / {} / {} | {} |",
+            o.key, o.spread_matches, s.min, s.median, s.max, o.spread_walker_bytes
         );
     }
     md.push_str("\nThe reference built in f32 (`gait-f32`: C's `float`, soft-float on the M0 and M3, on the M4F's FPU) on the same golden scenarios, its output checked against the host's bit for bit; the ratio is its worst case over gait-fixed's:\n\n| target | f32 output checked | f32 plan instructions min / median / max | f32 tick instructions min / median / max | f32 / fixed plan | f32 / fixed tick |\n| --- | --- | --- | --- | --- | --- |\n");
@@ -445,6 +457,14 @@ fn stream_json(runs: &[crate::ci::avr::StreamRun]) -> Value {
                 "worst_tick": r.worst_tick,
             }),
         );
+        if r.spread_tick_cycles.count > 0 {
+            if let Some(Value::Object(o)) = m.get_mut(r.name) {
+                o.insert(
+                    "stream_spread_tick_cycles".into(),
+                    percentiles(&r.spread_tick_cycles),
+                );
+            }
+        }
     }
     Value::Object(m)
 }
@@ -452,13 +472,17 @@ fn stream_json(runs: &[crate::ci::avr::StreamRun]) -> Value {
 /// The Markdown table of the random streams.
 fn stream_markdown(chip: &str, unit: &str, runs: &[crate::ci::avr::StreamRun]) -> String {
     let mut md = format!(
-        "\nThe random command stream (`gait_golden::stream`, commands up to ten times the limits, random starts and stops) on the {chip}, per configuration of `gait_golden::stream::CONFIGS` ({unit}):\n\n| configuration | plans | plan min / median / p99 / max | ticks | tick min / median / p99 / max | planning tick max | slowest plan | slowest tick |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n"
+        "\nThe random command stream (`gait_golden::stream`, commands up to ten times the limits, random starts and stops) on the {chip}, per configuration of `gait_golden::stream::CONFIGS` ({unit}; a spread tick is a `SpreadWalker::tick` given the same calls, its plans made over the ticks before they are needed, not run on AVR):\n\n| configuration | plans | plan min / median / p99 / max | ticks | tick min / median / p99 / max | planning tick max | spread tick median / p99 / max | slowest plan | slowest tick |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
     );
     for r in runs {
-        let (p, t) = (&r.plan_cycles, &r.tick_cycles);
+        let (p, t, sp) = (&r.plan_cycles, &r.tick_cycles, &r.spread_tick_cycles);
+        let spread = match sp.count {
+            0 => "not run".to_string(),
+            _ => format!("{} / {} / {}", sp.spread.median, sp.p99, sp.spread.max),
+        };
         let _ = writeln!(
             md,
-            "| {} | {} | {} / {} / {} / {} | {} | {} / {} / {} / {} | {} | {} | {} |",
+            "| {} | {} | {} / {} / {} / {} | {} | {} / {} / {} / {} | {} | {spread} | {} | {} |",
             r.name,
             p.count,
             p.spread.min,
@@ -705,9 +729,9 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
             (cortex_m, avr)
         });
         let all = all.map_err(Error::Chips)?;
-        chips_ok = all
-            .iter()
-            .all(|o| o.bit_exact && o.float_symbols.is_empty() && o.plan_bound.holds());
+        chips_ok = all.iter().all(|o| {
+            o.bit_exact && o.spread_matches && o.float_symbols.is_empty() && o.plan_bound.holds()
+        });
         let (v, table) = targets_section(&all);
         doc["targets"] = v;
         md.push_str(&table);

@@ -90,14 +90,12 @@ fn free_ram() -> (usize, usize, usize) {
         static __sheap: u32;
         static _stack_start: u32;
     }
-    // SAFETY: only the symbols' addresses are taken; cortex-m-rt's link.x
-    // defines both.
-    let (statics_end, top) = unsafe {
-        (
-            core::ptr::addr_of!(__sheap) as usize,
-            core::ptr::addr_of!(_stack_start) as usize,
-        )
-    };
+    // Only the symbols' addresses are taken (no read, so no unsafe);
+    // cortex-m-rt's link.x defines both.
+    let (statics_end, top) = (
+        core::ptr::addr_of!(__sheap) as usize,
+        core::ptr::addr_of!(_stack_start) as usize,
+    );
     let below_sp = (cortex_m::register::msp::read() as usize).saturating_sub(256);
     ((statics_end + 3) & !3, below_sp & !3, top)
 }
@@ -173,9 +171,10 @@ pub fn calibrate(host: &mut Host) -> fmt::Result {
 
 /// Walks `segments` on `gait` until `plans` plans are made (or the
 /// segments end), writing the SysTick ticks of each plan (`plan_cycle`
-/// alone), each tick, each whole tick that plans and each tick's
-/// `Gait::pose` as `C plan N`, `C tick N`, `C planning-tick N` and `C pose
-/// N`.
+/// alone), each tick, each whole tick that plans, each tick of a
+/// `SpreadWalker` given the same calls (and whether its sample is the
+/// walker's) and each tick's `Gait::pose` as `C plan N`, `C tick N`, `C
+/// planning-tick N`, `C spread-tick N SAME` and `C pose N`.
 pub fn timed(
     gait: &gait_fixed::Gait,
     segments: impl Iterator<Item = gait_golden::Segment>,
@@ -183,12 +182,19 @@ pub fn timed(
     host: &mut Host,
 ) -> fmt::Result {
     let mut w = gait_fixed::Walker::new(gait);
+    let mut spread = gait_fixed::SpreadWalker::new(gait);
     let mut made = 0;
     for seg in segments {
         if made >= plans {
             break;
         }
         gait_golden::begin(&mut w, &seg);
+        let _ = spread.command(seg.command());
+        let _ = match seg.action {
+            gait_golden::Action::Walk => Ok(()),
+            gait_golden::Action::Start => spread.start(),
+            gait_golden::Action::Stop => spread.stop(),
+        };
         for _ in 0..seg.ticks {
             let planning = w.planning_input();
             if let Some(from) = planning {
@@ -209,6 +215,12 @@ pub fn timed(
             } else {
                 line(host, counts::PLANNING_TICK, &[n])?;
             }
+            let t = cortex_m::peripheral::SYST::get_current();
+            let spread_out = spread.tick();
+            let n = elapsed(t);
+            core::hint::black_box(&spread_out);
+            let same = spread_out.sample == out.sample;
+            line(host, counts::SPREAD_TICK, &[n, u32::from(same)])?;
             let t = cortex_m::peripheral::SYST::get_current();
             let pose = gait.pose(&out.sample);
             let n = elapsed(t);

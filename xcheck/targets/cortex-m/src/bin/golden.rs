@@ -35,7 +35,8 @@ fn measure(gait: &gait_fixed::Gait, host: &mut Host) -> fmt::Result {
     gait_target_cortex_m::calibrate(host)?;
     let walker = core::mem::size_of::<gait_fixed::Walker>() as u32;
     let gait_bytes = core::mem::size_of::<gait_fixed::Gait>() as u32;
-    line(host, counts::SIZES, &[walker, gait_bytes])?;
+    let spread = core::mem::size_of::<gait_fixed::SpreadWalker>() as u32;
+    line(host, counts::SIZES, &[walker, gait_bytes, spread])?;
     for s in &gait_golden::SCENARIOS {
         gait_target_cortex_m::timed(gait, s.segments.iter().copied(), u32::MAX, host)?;
     }
