@@ -115,8 +115,9 @@ impl<'g> SpreadWalker<'g> {
     }
 
     /// The sample at the clock, then one tick on: the same sample as
-    /// [`Walker::tick`]'s; the plan it made at the cycle's first tick
-    /// comes out at the tick that finishes it, no later than the n-th.
+    /// [`Walker::tick`]'s (its `events.planned` too, at the cycle's first
+    /// tick, where the plan is begun); the plan comes out in the `Tick`
+    /// that finishes it, before the n-th of its cycle.
     pub fn tick(&mut self) -> Tick {
         let w = &mut self.walker;
         let planned = match w.planning_input() {
