@@ -159,7 +159,11 @@ impl<'g> SpreadWalker<'g> {
 
 impl<'g> From<Walker<'g>> for SpreadWalker<'g> {
     /// The walker, its plans spread from its next cycle on: a [`Walker`]
-    /// between ticks has no plan in progress.
+    /// between ticks has no plan in progress. A call: inlined, the
+    /// planning it begins and moves would be copies in the caller's
+    /// frame, which holds the walker while it ticks (on the ATmega2560
+    /// they took the stack into the statics).
+    #[inline(never)]
     fn from(walker: Walker<'g>) -> Self {
         let gait = walker.gait;
         let n = gait.ticks_per_step.max(1);
