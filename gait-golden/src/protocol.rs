@@ -119,6 +119,10 @@ pub mod marker {
     pub const POSE_START: u8 = 19;
     /// After it.
     pub const POSE_END: u8 = 20;
+    /// Before a `SpreadWalker::tick` (the AVR `spread` firmware).
+    pub const SPREAD_TICK_START: u8 = 21;
+    /// After it.
+    pub const SPREAD_TICK_END: u8 = 22;
     /// The building blocks' spans, in report order.
     pub const BLOCKS: [(u8, u8); 4] = [FIXED_MUL, FIXED_SATURATING_MUL, CORDIC_SIN_COS, SIN_COS];
     /// Sines and cosines per building-block span.

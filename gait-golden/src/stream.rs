@@ -31,6 +31,12 @@ pub const PLANS: [u32; 4] = [4000, 2000, 2000, 2000];
 /// of [`PLANS`].
 pub const AVR_PLANS: [u32; 4] = [1000, 500, 500, 600];
 
+/// The segments of the Drake stream the ATmega2560's `spread` firmware
+/// walks with a `SpreadWalker` (about a hundred plans): the golden
+/// scenarios' table does not fit its SRAM beside a `SpreadWalker`'s
+/// stack.
+pub const SPREAD_SEGMENTS: usize = 120;
+
 /// The seed of the stream the chips run.
 pub const SEED: u32 = 0x5EED_2026;
 

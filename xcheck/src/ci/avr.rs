@@ -18,7 +18,7 @@
 
 use crate::ci::targets::Spread;
 use crate::ci::Error;
-use gait_golden::protocol::{COUNTS, FIXED_LINES, PRODUCT, REFERENCE_LINES};
+use gait_golden::protocol::{COUNTS, FIXED_LINES, PLAN, PRODUCT, REFERENCE_LINES, SAMPLE};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -51,6 +51,8 @@ mod marker {
     pub const PLANNING_TICK_END: u64 = m::PLANNING_TICK_END as u64;
     pub const POSE_START: u64 = m::POSE_START as u64;
     pub const POSE_END: u64 = m::POSE_END as u64;
+    pub const SPREAD_TICK_START: u64 = m::SPREAD_TICK_START as u64;
+    pub const SPREAD_TICK_END: u64 = m::SPREAD_TICK_END as u64;
     /// Start markers of the building blocks, each ended by its value + 1:
     /// the `fixed` crate's wrapping and saturating multiplies,
     /// `cordic::sin_cos`, the engine's `Angle::sin_cos`.
@@ -98,6 +100,8 @@ pub struct Cycles {
     pub planning_ticks: Vec<u64>,
     /// Per `Gait::pose` (the golden firmware), in order.
     pub poses: Vec<u64>,
+    /// Per `SpreadWalker::tick` (the spread firmware), in order.
+    pub spread_ticks: Vec<u64>,
     /// The span of `PRODUCTS` Q16.16 multiplies, if timed.
     pub products: Option<u64>,
     /// The building-block spans, by start marker (`marker::BLOCKS`).
@@ -133,7 +137,8 @@ impl Cycles {
                     | marker::EMPTY_START
                     | marker::MUL_START
                     | marker::PLANNING_TICK_START
-                    | marker::POSE_START,
+                    | marker::POSE_START
+                    | marker::SPREAD_TICK_START,
                     None,
                 ) => {
                     open = Some((v, at));
@@ -148,6 +153,7 @@ impl Cycles {
                 | (marker::MUL_END, Some((marker::MUL_START, t0)))
                 | (marker::PLANNING_TICK_END, Some((marker::PLANNING_TICK_START, t0)))
                 | (marker::POSE_END, Some((marker::POSE_START, t0)))
+                | (marker::SPREAD_TICK_END, Some((marker::SPREAD_TICK_START, t0)))
                 | (marker::EMPTY_END, Some((marker::EMPTY_START, t0))) => {
                     if v == marker::EMPTY_END {
                         empty = Some(at - t0);
@@ -171,6 +177,7 @@ impl Cycles {
                 marker::MUL_END => c.products = Some(n),
                 marker::PLANNING_TICK_END => c.planning_ticks.push(n),
                 marker::POSE_END => c.poses.push(n),
+                marker::SPREAD_TICK_END => c.spread_ticks.push(n),
                 v if marker::BLOCKS.contains(&(v - 1)) => c.blocks.push((v - 1, n)),
                 _ => c.ticks.push(n),
             }
@@ -460,6 +467,10 @@ pub struct Outcome {
     pub gait_bytes: u64,
     /// Functions of the ATmega2560 firmware that read stack arguments.
     pub stack_args: Vec<String>,
+    /// The `spread` firmware: a `SpreadWalker` on the first
+    /// `gait_golden::stream::SPREAD_SEGMENTS` segments of the Drake
+    /// stream.
+    pub spread: SpreadRun,
     /// The peer comparison on the ATmega1280.
     pub peer: Peer,
     /// The random stream on each of `gait_golden::stream::CONFIGS`.
@@ -1074,6 +1085,76 @@ fn reads_stack_args(body: &[(String, String)]) -> bool {
     false
 }
 
+/// The `spread` firmware's run (see [`Outcome::spread`]).
+#[derive(Debug, Default)]
+pub struct SpreadRun {
+    /// Its lines are the host walker's: the plan lines in order, and every
+    /// other line in order (a spread plan comes out later than the
+    /// walker's).
+    pub matches: bool,
+    /// Cycles per `SpreadWalker::tick`, every tick.
+    pub tick_cycles: Spread,
+    /// The plans of the walk.
+    pub plans: usize,
+    /// size_of a `SpreadWalker` on the chip.
+    pub walker_bytes: u64,
+    /// The firmware's stack at its deepest (bytes below the top of SRAM).
+    pub stack_bytes: i64,
+}
+
+/// The lines the `spread` firmware must write, from the host's `Walker`
+/// on the same segments: (plan lines, every other line).
+fn spread_expected() -> Result<(Vec<String>, Vec<String>), Error> {
+    use gait_golden::stream::{Stream, CONFIGS, SEED, SPREAD_SEGMENTS};
+    let config = CONFIGS[0].1;
+    let gait = config
+        .validate()
+        .map_err(|e| Error::Check(format!("the Drake stream's configuration: {e:?}")))?;
+    let mut w = gait_fixed::Walker::new(&gait);
+    let mut text = String::new();
+    let io = |e: std::fmt::Error| Error::Parse(e.to_string());
+    for seg in Stream::new(&config, SEED, 10).take(SPREAD_SEGMENTS) {
+        if gait_golden::begin(&mut w, &seg) {
+            gait_golden::write_line(&mut text, gait_golden::protocol::REFUSED, &[w.clock()])
+                .map_err(io)?;
+        }
+        for _ in 0..seg.ticks {
+            let t = w.tick();
+            if let Some(p) = &t.plan {
+                gait_golden::write_line(&mut text, PLAN, &gait_golden::plan_words(p))
+                    .map_err(io)?;
+            }
+            gait_golden::write_line(&mut text, SAMPLE, &gait_golden::sample_words(&t.sample))
+                .map_err(io)?;
+        }
+    }
+    text.push_str(gait_golden::protocol::END);
+    Ok(plans_apart(&text))
+}
+
+/// (plan lines, every other line) of `text`.
+fn plans_apart(text: &str) -> (Vec<String>, Vec<String>) {
+    let (plans, rest): (Vec<&str>, Vec<&str>) = text.lines().partition(|l| l.starts_with(PLAN));
+    let own = |v: Vec<&str>| v.into_iter().map(String::from).collect();
+    (own(plans), own(rest))
+}
+
+/// Builds and runs the `spread` firmware and checks its lines.
+fn spread_run() -> Result<SpreadRun, Error> {
+    let elf = build(CHIP, "spread")?;
+    let (text, cycles) = simulate(&elf, CHIP)?;
+    let (got, (walker_bytes, _)) = split(&text, &FIXED_LINES);
+    let got = plans_apart(&got);
+    let want = spread_expected()?;
+    Ok(SpreadRun {
+        matches: got == want && !cycles.spread_ticks.is_empty(),
+        plans: want.0.len(),
+        tick_cycles: Spread::of(cycles.spread_ticks),
+        walker_bytes,
+        stack_bytes: RAM_END - cycles.lowest_sp,
+    })
+}
+
 /// Builds and runs everything: the golden run on the ATmega2560 (with its
 /// baseline for sizes) and both engines on the ATmega1280.
 pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<Outcome, Error> {
@@ -1126,6 +1207,7 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
     let (ref_got, (f64_walker_bytes, _)) = split(&ref_text, &REFERENCE_LINES);
     let uno = uno_fit()?;
     let streams = streams()?;
+    let spread = spread_run()?;
     let plan_bound = crate::ci::bound::of_chip(counts, &cycles.plans, &streams, max_products);
     let f64_matches_host = match f64_does_not_fit {
         None => ref_got == reference_expected()?,
@@ -1148,6 +1230,7 @@ pub fn all(counts: &crate::ci::bound::PlanCounts, max_products: u32) -> Result<O
         walker_bytes,
         gait_bytes,
         stack_args,
+        spread,
         peer: Peer {
             fixed_bit_exact: split(&peer_text, &FIXED_LINES).0 == without_poses,
             f64_matches_host,
@@ -1232,7 +1315,7 @@ mod tests {
         };
         let (fixed, _) = crate::ci::targets::expected().unwrap();
         let reference = reference_expected().unwrap();
-        use gait_golden::protocol::{PLAN, REFERENCE_PLAN, REFERENCE_SAMPLE, SAMPLE};
+        use gait_golden::protocol::{REFERENCE_PLAN, REFERENCE_SAMPLE};
         let a = plan_ticks(&fixed, PLAN, SAMPLE);
         assert!(a.len() > 100);
         assert_eq!(a, plan_ticks(&reference, REFERENCE_PLAN, REFERENCE_SAMPLE));
@@ -1250,6 +1333,10 @@ mod tests {
         );
         assert!(Cycles::parse("5 1\n6 3\n2 9\n").is_err());
         assert!(Cycles::parse("1 1\n2 3\n").is_err());
+        // A spread tick's span.
+        let c = Cycles::parse("5 0\n6 2\n21 10\n22 412\n").unwrap();
+        assert_eq!((c.spread_ticks, c.ticks), (vec![400], vec![]));
+        assert!(Cycles::parse("5 0\n6 2\n21 10\n4 412\n").is_err());
         // Building blocks: each start marker closed by the next value.
         let c = Cycles::parse("5 0\n6 2\n11 10\n12 652\n17 700\n18 1342\n").unwrap();
         assert_eq!(c.blocks, vec![(11, 640), (17, 640)]);
@@ -1259,6 +1346,19 @@ mod tests {
         assert_eq!(b.sin_cos, 640.0 / SINES as f64);
         assert_eq!(b.cordic_sin_cos, 0.0);
         assert!(Cycles::parse("5 0\n6 2\n11 10\n14 20\n").is_err());
+    }
+
+    /// The spread firmware's lines are compared as the host walker's with
+    /// each plan line anywhere later among the others, in the same order.
+    #[test]
+    fn plans_are_taken_apart_in_order() {
+        let (plans, rest) = plans_apart("# a\nP 1\nS 1\nS 2\nP 2\nE 3\nS 3\n");
+        assert_eq!(plans, vec!["P 1", "P 2"]);
+        assert_eq!(rest, vec!["# a", "S 1", "S 2", "E 3", "S 3"]);
+        assert_eq!(
+            plans_apart("# a\nS 1\nP 1\nS 2\nE 3\nP 2\nS 3\n"),
+            (plans, rest)
+        );
     }
 
     #[test]

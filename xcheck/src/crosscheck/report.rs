@@ -472,7 +472,7 @@ fn stream_json(runs: &[crate::ci::avr::StreamRun]) -> Value {
 /// The Markdown table of the random streams.
 fn stream_markdown(chip: &str, unit: &str, runs: &[crate::ci::avr::StreamRun]) -> String {
     let mut md = format!(
-        "\nThe random command stream (`gait_golden::stream`, commands up to ten times the limits, random starts and stops) on the {chip}, per configuration of `gait_golden::stream::CONFIGS` ({unit}; a spread tick is a `SpreadWalker::tick` given the same calls, its plans made over the ticks before they are needed, not run on AVR):\n\n| configuration | plans | plan min / median / p99 / max | ticks | tick min / median / p99 / max | planning tick max | spread tick median / p99 / max | slowest plan | slowest tick |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
+        "\nThe random command stream (`gait_golden::stream`, commands up to ten times the limits, random starts and stops) on the {chip}, per configuration of `gait_golden::stream::CONFIGS` ({unit}; a spread tick is a `SpreadWalker::tick` given the same calls, its plans made over the ticks before they are needed; on AVR its own firmware runs it, above):\n\n| configuration | plans | plan min / median / p99 / max | ticks | tick min / median / p99 / max | planning tick max | spread tick median / p99 / max | slowest plan | slowest tick |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
     );
     for r in runs {
         let (p, t, sp) = (&r.plan_cycles, &r.tick_cycles, &r.spread_tick_cycles);
@@ -595,6 +595,11 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         },
         "stream": stream_json(&o.streams),
         "plan_bound": plan_bound_json(&o.plan_bound),
+        "spread_matches": o.spread.matches,
+        "spread_plans": o.spread.plans,
+        "spread_tick_cycles": spread(&o.spread.tick_cycles),
+        "spread_walker_bytes": o.spread.walker_bytes,
+        "spread_stack_bytes": o.spread.stack_bytes,
     });
     let row = |chip: &str,
                engine: &str,
@@ -684,6 +689,20 @@ fn avr_section(o: &crate::ci::avr::Outcome) -> (Value, String) {
         b.sin_cos,
         crate::ci::avr::SINES,
     );
+    let sp = &o.spread;
+    let _ = write!(
+        md,
+        "\nA `SpreadWalker` on the {} (the `spread` firmware: the first {} segments of the Drake stream, {} plans, its lines checked against the host walker's: {}): {} / {} / {} cycles a tick (min / median / max, every tick), {} B of walker, a {} B stack at its deepest.\n",
+        crate::ci::avr::CHIP,
+        gait_golden::stream::SPREAD_SEGMENTS,
+        sp.plans,
+        sp.matches,
+        sp.tick_cycles.min,
+        sp.tick_cycles.median,
+        sp.tick_cycles.max,
+        sp.walker_bytes,
+        sp.stack_bytes,
+    );
     md.push_str(&stream_markdown(crate::ci::avr::CHIP, "cycles", &o.streams));
     md.push_str(&plan_bound_markdown(
         crate::ci::avr::CHIP,
@@ -751,6 +770,7 @@ pub fn command(dir: &Path, targets: bool, update_baseline: bool) -> Result<(), E
             avr.stack_args
         );
         chips_ok &= avr.bit_exact
+            && avr.spread.matches
             && avr.plan_bound.holds()
             && avr.stack_args.is_empty()
             && (avr.peer.fixed_bit_exact || avr.peer.fixed_does_not_fit.is_some())

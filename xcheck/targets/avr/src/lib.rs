@@ -240,6 +240,67 @@ pub fn stream(gait: &gait_fixed::Gait, seed: u32, plans: u32, out: &mut Uart) ->
     out.write_str(gait_golden::protocol::END)
 }
 
+/// `segments` walked by a `SpreadWalker`, each tick between markers after
+/// an empty span, with the lines a golden replay writes but the poses
+/// (each plan's where the tick that finishes it hands it out), then the
+/// end line and the sizes line (the spread walker's bytes, the gait's).
+/// No `Walker` beside it: the ATmega2560's stack and statics share 8 KB,
+/// and the host compares the lines with its own walker's.
+pub fn spread(
+    gait: &gait_fixed::Gait,
+    segments: impl Iterator<Item = gait_golden::Segment>,
+    out: &mut Uart,
+) -> fmt::Result {
+    mark(marker::EMPTY_START);
+    mark(marker::EMPTY_END);
+    spread_walk(gait, segments, out)?;
+    out.write_str(gait_golden::protocol::END)?;
+    sizes(
+        out,
+        core::mem::size_of::<gait_fixed::SpreadWalker>(),
+        core::mem::size_of::<gait_fixed::Gait>(),
+    )
+}
+
+/// The walk of [`spread`]. Not inlined, for the reason of [`timed`].
+#[inline(never)]
+fn spread_walk(
+    gait: &gait_fixed::Gait,
+    segments: impl Iterator<Item = gait_golden::Segment>,
+    out: &mut Uart,
+) -> fmt::Result {
+    let mut w = gait_fixed::SpreadWalker::new(gait);
+    for seg in segments {
+        let _ = w.command(seg.command());
+        let refused = match seg.action {
+            gait_golden::Action::Walk => false,
+            gait_golden::Action::Start => w.start().is_err(),
+            gait_golden::Action::Stop => w.stop().is_err(),
+        };
+        if refused {
+            gait_golden::write_line(out, gait_golden::protocol::REFUSED, &[w.clock()])?;
+        }
+        for _ in 0..seg.ticks {
+            spread_tick(&mut w, out)?;
+        }
+    }
+    Ok(())
+}
+
+/// One spread tick between markers, and its lines: the tick stays out of
+/// the frame that holds the walker. Not inlined.
+#[inline(never)]
+fn spread_tick(w: &mut gait_fixed::SpreadWalker<'_>, out: &mut Uart) -> fmt::Result {
+    mark(marker::SPREAD_TICK_START);
+    let t = w.tick();
+    mark(marker::SPREAD_TICK_END);
+    if let Some(p) = &t.plan {
+        gait_golden::write_line(out, gait_golden::protocol::PLAN, &gait_golden::plan_words(p))?;
+    }
+    let words = gait_golden::sample_words(&t.sample);
+    gait_golden::write_line(out, gait_golden::protocol::SAMPLE, &words)
+}
+
 /// `plan_cycle`, kept a call so that its span is the plan alone.
 #[inline(never)]
 pub fn plan(
