@@ -11,26 +11,15 @@
 //! at cycle boundaries) on the chips' stream configurations (Drake, omega
 //! T/2 near 3 and near 0.1 with 2 ticks a step, 32 ticks a step) and on
 //! configurations from all that validation accepts. `GAIT_PROPTEST_CASES`
-//! cases (default 48) of each property.
+//! cases (default 48) of each property, from `GAIT_PROPTEST_SEED`.
+
+mod common;
 
 use gait_fixed::planning::MAX_MARGINS;
 use gait_fixed::{ComState, Config, Gait, Planning, SpreadWalker, Vec2, Walker};
 use gait_golden::Action;
 use proptest::prelude::*;
-use proptest::test_runner::{Config as Runner, RngSeed};
 use xcheck::crosscheck::cases::{self, Rng};
-
-fn runner() -> Runner {
-    let cases = std::env::var("GAIT_PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(48);
-    Runner {
-        cases,
-        rng_seed: RngSeed::Fixed(20_261_224),
-        ..Runner::default()
-    }
-}
 
 /// What one walk of both walkers saw.
 #[derive(Default)]
@@ -236,7 +225,7 @@ fn a_start_while_a_stop_is_planned_is_answered_alike() {
 }
 
 proptest! {
-    #![proptest_config(runner())]
+    #![proptest_config(common::proptest_config(20_261_224))]
 
     #[test]
     fn drake_spreads_alike(seed in any::<u32>(), far in 1u32..=10) {
