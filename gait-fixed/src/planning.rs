@@ -224,8 +224,9 @@ struct Wanted {
     limits: Limits,
 }
 
-/// The first candidate's: its stage, command, whether a stop, the
-/// foot-gap clamp, the limits that acted.
+/// The first candidate: its stage (the kept command's plan is made with
+/// the foot-gap clamp), its command, whether it is a stop, the limits
+/// that acted.
 struct First {
     stage: Stage,
     command: Command,
