@@ -25,7 +25,10 @@ pub mod stream;
 
 use core::fmt::{self, Write};
 use fixed::types::I16F16;
-use gait_fixed::{BodyPose, Command, Config, LegPose, Phase, Plan, Sample, Support, Walker};
+use gait_fixed::{
+    BodyPose, Command, Config, LegPose, Phase, Plan, Sample, SpreadWalker, Support, WalkError,
+    Walker,
+};
 
 /// What a segment does before its ticks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -57,9 +60,44 @@ impl Segment {
     }
 }
 
+/// What a segment asks of a walker: the calls `Walker` and `SpreadWalker`
+/// both answer.
+pub trait Steer {
+    /// `command`.
+    fn command(&mut self, command: Command) -> Result<(), WalkError>;
+    /// `start`.
+    fn start(&mut self) -> Result<(), WalkError>;
+    /// `stop`.
+    fn stop(&mut self) -> Result<(), WalkError>;
+}
+
+impl Steer for Walker<'_> {
+    fn command(&mut self, command: Command) -> Result<(), WalkError> {
+        Walker::command(self, command)
+    }
+    fn start(&mut self) -> Result<(), WalkError> {
+        Walker::start(self)
+    }
+    fn stop(&mut self) -> Result<(), WalkError> {
+        Walker::stop(self)
+    }
+}
+
+impl Steer for SpreadWalker<'_> {
+    fn command(&mut self, command: Command) -> Result<(), WalkError> {
+        SpreadWalker::command(self, command)
+    }
+    fn start(&mut self) -> Result<(), WalkError> {
+        SpreadWalker::start(self)
+    }
+    fn stop(&mut self) -> Result<(), WalkError> {
+        SpreadWalker::stop(self)
+    }
+}
+
 /// Applies a segment's command and action to `w`; `true` when the walker
 /// refused the action (a refusal changes nothing).
-pub fn begin(w: &mut Walker, seg: &Segment) -> bool {
+pub fn begin(w: &mut impl Steer, seg: &Segment) -> bool {
     let _ = w.command(seg.command());
     match seg.action {
         Action::Walk => false,

@@ -271,13 +271,7 @@ fn spread_walk(
 ) -> fmt::Result {
     let mut w = gait_fixed::SpreadWalker::new(gait);
     for seg in segments {
-        let _ = w.command(seg.command());
-        let refused = match seg.action {
-            gait_golden::Action::Walk => false,
-            gait_golden::Action::Start => w.start().is_err(),
-            gait_golden::Action::Stop => w.stop().is_err(),
-        };
-        if refused {
+        if gait_golden::begin(&mut w, &seg) {
             gait_golden::write_line(out, gait_golden::protocol::REFUSED, &[w.clock()])?;
         }
         for _ in 0..seg.ticks {

@@ -189,12 +189,7 @@ pub fn timed(
             break;
         }
         gait_golden::begin(&mut w, &seg);
-        let _ = spread.command(seg.command());
-        let _ = match seg.action {
-            gait_golden::Action::Walk => Ok(()),
-            gait_golden::Action::Start => spread.start(),
-            gait_golden::Action::Stop => spread.stop(),
-        };
+        gait_golden::begin(&mut spread, &seg);
         for _ in 0..seg.ticks {
             let planning = w.planning_input();
             if let Some(from) = planning {
