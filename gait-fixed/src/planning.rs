@@ -78,21 +78,11 @@ impl PairWork {
         }
     }
 
-    /// Begins the candidate `command` (see [`plan_command`]) in place: on
-    /// the ATmega2560 a work built and moved here is a copy on a stack
-    /// shared with the statics in 8 KB.
-    #[allow(clippy::too_many_arguments)]
-    fn restart(
-        &mut self,
-        gait: &Gait,
-        from: &CycleStart,
-        command: Command,
-        stop: bool,
-        clamp: bool,
-        acted: Limits,
-        only_now: bool,
-    ) {
-        self.plan = plan_command(gait, from, command, stop, clamp, acted);
+    /// Begins the candidate `tried` in place: on the ATmega2560 a work
+    /// built and moved here is a copy on a stack shared with the statics
+    /// in 8 KB.
+    fn restart(&mut self, gait: &Gait, from: &CycleStart, tried: Tried, only_now: bool) {
+        self.plan = tried.plan(gait, from);
         clear(&mut self.pair);
         self.then = *from;
         self.made = 0;
@@ -224,6 +214,23 @@ struct Wanted {
     limits: Limits,
 }
 
+/// What a candidate's plan is made of ([`plan_command`]'s arguments):
+/// its command, whether a stop, whether the foot-gap clamp moves a
+/// stance, the limits that acted so far.
+#[derive(Clone, Copy)]
+struct Tried {
+    command: Command,
+    stop: bool,
+    clamp: bool,
+    acted: Limits,
+}
+
+impl Tried {
+    fn plan(&self, gait: &Gait, from: &CycleStart) -> Plan {
+        plan_command(gait, from, self.command, self.stop, self.clamp, self.acted)
+    }
+}
+
 /// The first candidate: its stage (the kept command's plan is made with
 /// the foot-gap clamp), its command, whether it is a stop, the limits
 /// that acted.
@@ -258,11 +265,15 @@ impl First {
         }
     }
 
-    /// Its plan: the kept command's with the foot-gap clamp, the wanted
-    /// one's without.
-    fn plan(&self, gait: &Gait, from: &CycleStart) -> Plan {
-        let kept = self.stage == Stage::Kept;
-        plan_command(gait, from, self.command, self.stop, kept, self.acted)
+    /// Its plan's arguments: the kept command's with the foot-gap clamp,
+    /// the wanted one's without.
+    fn tried(&self) -> Tried {
+        Tried {
+            command: self.command,
+            stop: self.stop,
+            clamp: self.stage == Stage::Kept,
+            acted: self.acted,
+        }
     }
 }
 
@@ -272,7 +283,7 @@ impl Planning {
     /// limits and the first candidate's plan, no margins yet.
     pub fn new(gait: &Gait, from: &CycleStart, target: Command, stopping: bool) -> Planning {
         let first = First::of(gait, from, target, stopping);
-        let plan = first.plan(gait, from);
+        let plan = first.tried().plan(gait, from);
         Planning {
             from: *from,
             command: first.command,
@@ -299,9 +310,7 @@ impl Planning {
         self.acted = first.acted;
         self.stage = first.stage;
         let kept = first.stage == Stage::Kept;
-        let (command, stop, acted) = (first.command, first.stop, first.acted);
-        self.work
-            .restart(gait, from, command, stop, kept, acted, kept);
+        self.work.restart(gait, from, first.tried(), kept);
     }
 
     /// One margins more; the plan once it is made (and at every call
@@ -337,9 +346,14 @@ impl Planning {
 
     /// Tries `command` next, without the foot-gap clamp unless `clamp`.
     fn begin(&mut self, gait: &Gait, stage: Stage, command: Command, stop: bool, clamp: bool) {
-        let (from, acted) = (self.from, self.acted);
-        self.work
-            .restart(gait, &from, command, stop, clamp, acted, false);
+        let from = self.from;
+        let tried = Tried {
+            command,
+            stop,
+            clamp,
+            acted: self.acted,
+        };
+        self.work.restart(gait, &from, tried, false);
         self.stage = stage;
     }
 
