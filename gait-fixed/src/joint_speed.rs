@@ -284,6 +284,9 @@ pub struct Rule {
     knee_sq: [i32; 3],
     /// sin F in each split, Q2.30 (0: no split).
     sin_lean: [i32; 3],
+    /// (sin F)^2 in each split, Q2.30: the lean's budget of a foot that
+    /// does not turn, rounded as [`Rule::tests`] rounds it.
+    sin_lean_sq: [i32; 3],
     /// sin R, Q2.30.
     sin_roll: i32,
     /// rho / L, Q2.30.
@@ -308,12 +311,18 @@ impl Rule {
         let two_ts = q!(wide.two_ts.div(l2));
         let mut knee_sq = [0; 3];
         let mut sin_lean = [0; 3];
+        let mut sin_lean_sq = [0; 3];
         let mut k = 0;
         while k < 3 {
             if W::ZERO.lt(wide.lean[k]) {
                 let kk = wide.knee[k];
                 knee_sq[k] = q!(q30(q!(kk.mul(kk))));
-                sin_lean[k] = q!(q30(wide.sin_lean[k]));
+                let sin = q!(q30(wide.sin_lean[k]));
+                sin_lean[k] = sin;
+                // n30 of sin |sin| (sin F in (0, 1]: below 2^60, so the
+                // shift is n30's rounding without its saturation).
+                let s = sin as i64;
+                sin_lean_sq[k] = ((s * s.abs() + (1 << 29)) >> 30) as i32;
             }
             k += 1;
         }
@@ -330,6 +339,7 @@ impl Rule {
             two_ts_sq: two_ts_sq.0 as i64,
             knee_sq,
             sin_lean,
+            sin_lean_sq,
             sin_roll: q!(q30(wide.sin_roll)),
             rho: q!(q30(q!(wide.rho.div(l)))),
             yaw_units: q!(int(units)),
@@ -357,6 +367,16 @@ fn n30(x: i64) -> i32 {
 #[inline(always)]
 fn sq(x: i32) -> i64 {
     mac(0, x, x)
+}
+
+/// The horizontal part of the normalised gap `g` along `left`, Q2.30.
+#[inline(always)]
+fn along(g: [i32; 3], left: Unit) -> i32 {
+    n30(mac(
+        mac(0, g[0], left.cos.to_bits()),
+        g[1],
+        left.sin.to_bits(),
+    ))
 }
 
 /// One leg at one tick, normalised.
@@ -435,19 +455,29 @@ impl Rule {
                 continue;
             }
             let knee = mac(0, self.knee_sq[k], bent).saturating_sub(stretch) >> 2;
-            let s = sin.saturating_sub(df);
-            let s2 = n30(mac(0, s, s.saturating_abs()));
+            let s2 = if df == 0 {
+                self.sin_lean_sq[k]
+            } else {
+                let s = sin.saturating_sub(df);
+                n30(mac(0, s, s.saturating_abs()))
+            };
             let lean = mac(0, s2, lengths).saturating_sub(turned_sq);
             pitch = pitch.max(knee.min(lean));
         }
-        // The roll: (gap . left, height) at both ticks, across b's left.
-        let (lx, ly) = (b.left.cos.to_bits(), b.left.sin.to_bits());
-        let ua = n30(mac(mac(0, ax, lx), ay, ly));
-        let ub = n30(mac(mac(0, bx, lx), by, ly));
+        // The roll: (gap . left, height) at both ticks, across b's left
+        // (a's own when the foot did not turn).
+        let ua = along(a.g, b.left);
+        let ub = along(b.g, b.left);
         let turned = n30(mac(0, ua, bz).saturating_sub(mac(0, az, ub)));
         let (za, zb) = (az.saturating_abs(), bz.saturating_abs());
         let both = n30(mac(0, za, zb));
-        let swing = n30(mac(0, self.rho, n30(mac(0, df, za.max(zb)))));
+        // n30 of a zero product is zero: a foot that does not turn
+        // swings nothing.
+        let swing = if df == 0 {
+            0
+        } else {
+            n30(mac(0, self.rho, n30(mac(0, df, za.max(zb)))))
+        };
         let s_roll = n30(mac(0, self.sin_roll, both)).saturating_sub(swing);
         let roll = mac(0, s_roll, s_roll.saturating_abs()).saturating_sub(sq(turned));
         // Either angle past a quarter turn fails.
