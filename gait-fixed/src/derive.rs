@@ -234,8 +234,45 @@ impl Config {
     }
 }
 
-/// Derives the gait of a configuration whose fields are in range.
+/// Derives the gait of a configuration whose fields are in range: the
+/// checks, then the tables and the gait, each a call of its own so that
+/// the checks' deep steady walks ([`steady`]) run on a stack that holds
+/// neither the tables nor the gait (at run time on a Cortex-M0 with 16 KB
+/// of RAM they did not fit beside them).
 const fn derive(c: Config) -> Result<Gait, ConfigError> {
+    match checked(&c) {
+        Ok(d) => gait(&c, &d),
+        Err(e) => Err(e),
+    }
+}
+
+/// What the checks derive that the gait is made of.
+#[derive(Clone, Copy)]
+struct Checked {
+    omega: W,
+    ch: W,
+    sh: W,
+    /// Ticks per step.
+    n: i64,
+    forward_gain: W,
+    lateral_speed: W,
+    feet: FootConstants,
+    start: Start,
+    /// f^2.
+    f2: W,
+    share: I16F16,
+    half_diagonal: I16F16,
+    body: crate::stance::BodyConstants,
+    reach: crate::reach::Reach,
+    joint_speed: crate::joint_speed::Rule,
+    /// foot_width + min_foot_gap, Q16.16 bits.
+    spacing: i32,
+}
+
+/// Every check of a configuration whose fields are in range, in the
+/// reference engine's order, and what they derive.
+#[inline(never)]
+const fn checked(c: &Config) -> Result<Checked, ConfigError> {
     use Field::*;
     let omega0 = t!(
         t!(w(c.gravity).div(w(c.com_height)), ComHeight).sqrt(),
@@ -294,21 +331,6 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     let row = t!(walk_row(omega, ch, sh), CycleTime);
     let feet = t!(foot_constants(omega, ch, sh, row, lateral_speed), CycleTime);
 
-    let mut tables = Tables {
-        cosh: ZERO_TABLE,
-        sinh_over_omega: ZERO_TABLE,
-        omega_sinh: ZERO_TABLE,
-        blend: ZERO_STEP_TABLE,
-        height: ZERO_STEP_TABLE,
-        start_y: ZERO_TABLE,
-        start_v: ZERO_TABLE,
-        start_zmp: ZERO_TABLE,
-    };
-    t!(
-        fill_tables(&mut tables, omega, period, n, w(c.step_height)),
-        StepHeight
-    );
-
     let mut start = Start {
         omega,
         period,
@@ -338,8 +360,6 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     if hull.lt(t!(zmp(y0, a0, w2), CycleTime)) || hull.lt(t!(zmp(ym, am, w2), CycleTime)) {
         return Err(ConfigError::new(FootWidth, Reason::StartZmpOutside));
     }
-    t!(fill_start(&mut tables, &start, n), CycleTime);
-
     let f = w(c.omega_factor);
     let f2 = t!(f.mul(f), OmegaFactor);
     let share = t!(q16(t!(one.sub(f2), OmegaFactor)), OmegaFactor);
@@ -355,7 +375,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     )
     .half();
     let half_diagonal = t!(q16(half_diagonal_wide), FootWidth);
-    let body = match crate::stance::body_constants(&c) {
+    let body = match crate::stance::body_constants(c) {
         Ok(b) => b,
         Err(e) => return Err(e),
     };
@@ -370,7 +390,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         forward_gain,
         share: t!(one.sub(f2), OmegaFactor),
     };
-    let reach_wide = match crate::reach::Wide::of(&c, omega) {
+    let reach_wide = match crate::reach::Wide::of(c, omega) {
         Some(Ok(wide)) => wide,
         Some(Err(e)) => return Err(e),
         None => return Err(ConfigError::new(Thigh, Reason::Unrepresentable)),
@@ -380,7 +400,7 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     };
     let rho = t!(max_w(reach_wide.ground, reach_wide.swing).sqrt(), Thigh);
     let tick = t!(time(period, 1, 2 * n), Tick);
-    let speed_wide = match crate::joint_speed::Wide::of(&c, rho, tick, reach_wide.drop) {
+    let speed_wide = match crate::joint_speed::Wide::of(c, rho, tick, reach_wide.drop) {
         Some(Ok(wide)) => wide,
         Some(Err(e)) => return Err(e),
         None => return Err(ConfigError::new(KneeSpeed, Reason::Unrepresentable)),
@@ -399,23 +419,66 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
     ) else {
         return Err(ConfigError::new(Tick, Reason::Unrepresentable));
     };
-    match steady::unwalkable_in_place(&pendulum, &c, &rules) {
+    match steady::unwalkable_in_place(&pendulum, c, &rules) {
         Ok(None) => {}
         Ok(Some(field)) => return Err(ConfigError::new(field, Reason::InPlaceNotWalkable)),
         Err(()) => return Err(ConfigError::new(MaxForward, Reason::Unrepresentable)),
     }
-    if let Err(e) = steady::swing_peak(&pendulum, &c) {
+    if let Err(e) = steady::swing_peak(&pendulum, c) {
         return Err(e);
     }
-    match steady::unreachable_limit(&pendulum, &c, &rules) {
+    match steady::unreachable_limit(&pendulum, c, &rules) {
         Ok(None) => {}
         Ok(Some(field)) => return Err(ConfigError::new(field, Reason::SpeedNotWalkable)),
         Err(()) => return Err(ConfigError::new(MaxForward, Reason::Unrepresentable)),
     }
+    Ok(Checked {
+        omega,
+        ch,
+        sh,
+        n,
+        forward_gain,
+        lateral_speed,
+        feet,
+        start,
+        f2,
+        share,
+        half_diagonal,
+        body,
+        reach,
+        joint_speed,
+        spacing,
+    })
+}
+
+/// The gait of a configuration that passed the checks: its tables filled
+/// and its constants rounded. The tables' representability is checked
+/// here, after the checks (the field ranges rule it out, see [`t`]).
+#[inline(never)]
+const fn gait(c: &Config, d: &Checked) -> Result<Gait, ConfigError> {
+    use Field::*;
+    let (omega, ch, sh, n, start) = (d.omega, d.ch, d.sh, d.n, d.start);
+    let (forward_gain, lateral_speed, f2) = (d.forward_gain, d.lateral_speed, d.f2);
+    let period = w(c.cycle_time);
+    let mut tables = Tables {
+        cosh: ZERO_TABLE,
+        sinh_over_omega: ZERO_TABLE,
+        omega_sinh: ZERO_TABLE,
+        blend: ZERO_STEP_TABLE,
+        height: ZERO_STEP_TABLE,
+        start_y: ZERO_TABLE,
+        start_v: ZERO_TABLE,
+        start_zmp: ZERO_TABLE,
+    };
+    t!(
+        fill_tables(&mut tables, omega, period, n, w(c.step_height)),
+        StepHeight
+    );
+    t!(fill_start(&mut tables, &start, n), CycleTime);
     let units_per_rate =
         (c.cycle_time.to_bits() as i128 * crate::trig::UNITS_PER_RAD_Q32 as i128 + (1 << 31)) >> 32;
     Ok(Gait {
-        config: c,
+        config: *c,
         omega: t!(q16(omega), ComHeight),
         cosh: t!(q16(ch), CycleTime),
         sinh: t!(q16(sh), CycleTime),
@@ -426,9 +489,9 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
         forward_gain: t!(forward_gain.to_q24(), CycleTime),
         lateral_speed: t!(q16(lateral_speed), FootSeparation),
         lateral_speed_fine: t!(lateral_speed.to_q24(), FootSeparation),
-        point_mass_share: share,
+        point_mass_share: d.share,
         factor_sq: t!(q16(f2), OmegaFactor),
-        spacing: I16F16::from_bits(spacing),
+        spacing: I16F16::from_bits(d.spacing),
         zmp_room: [
             t!(
                 q16(t!(w(c.foot_length).half().sub(w(c.zmp_margin)), ZmpMargin)),
@@ -439,14 +502,14 @@ const fn derive(c: Config) -> Result<Gait, ConfigError> {
                 ZmpMargin
             ),
         ],
-        half_diagonal,
+        half_diagonal: d.half_diagonal,
         start_lift: ((3 * n + 1) / 2) as u16,
         start_merge: t!(q16(start.merge), CycleTime),
-        feet,
+        feet: d.feet,
         tables,
-        body,
-        reach,
-        joint_speed,
+        body: d.body,
+        reach: d.reach,
+        joint_speed: d.joint_speed,
     })
 }
 

@@ -236,14 +236,16 @@ const fn stance_reach(
     q!(r.ground.sub(q!(ax.add(ay)))).mul(r.scale)
 }
 
-/// What the rules read beyond the configuration and the pendulum.
-pub(crate) struct Rules {
+/// What the rules read beyond the configuration and the pendulum. The
+/// reach and the speed rule by reference: validation's stack holds them
+/// once (at run time on a Cortex-M0 it is most of the RAM).
+pub(crate) struct Rules<'a> {
     /// Half the foot's diagonal (the clearance's farthest reach).
     half_diagonal: W,
     /// The legs' reach.
-    reach: crate::reach::Wide,
+    reach: &'a crate::reach::Wide,
     /// The joints' speed rule.
-    speed: crate::joint_speed::Wide,
+    speed: &'a crate::joint_speed::Wide,
     /// The pendulum's terms one tick on ([`CoshSinh::later`]).
     tick: TickStep,
     /// The swing's peak height.
@@ -297,26 +299,26 @@ impl CoshSinh {
     }
 }
 
-impl Rules {
+impl<'a> Rules<'a> {
     /// The rules of a gait whose feet reach `half_diagonal`, whose legs
     /// reach as `reach`, whose joints' speed rule is `speed`, with
     /// `omega`, a cycle of `period` in `2 n` ticks and swings
     /// `step_height` high; `None` past the Q67.60 range.
     pub(crate) const fn new(
         half_diagonal: W,
-        reach: &crate::reach::Wide,
-        speed: &crate::joint_speed::Wide,
+        reach: &'a crate::reach::Wide,
+        speed: &'a crate::joint_speed::Wide,
         omega: W,
         period: W,
         n: usize,
         step_height: W,
-    ) -> Option<Rules> {
+    ) -> Option<Rules<'a>> {
         let tick = q!(period.div(W::int(2 * n as i64)));
         let (c, s) = q!(q!(omega.mul(tick)).cosh_sinh());
         Some(Rules {
             half_diagonal,
-            reach: *reach,
-            speed: *speed,
+            reach,
+            speed,
             tick: TickStep {
                 cosh: c,
                 omega_sinh: q!(omega.mul(s)),
@@ -368,8 +370,8 @@ struct Swing {
 /// The reach margin of a leg over its swinging foot at every tick
 /// between lift-off and touch-down, as [`crate::reach::Reach::swing_margin`]
 /// bounds it.
-const fn swing_reach(rules: &Rules, s: &Swing) -> Option<W> {
-    let (r, n) = (&rules.reach, rules.n);
+const fn swing_reach(rules: &Rules<'_>, s: &Swing) -> Option<W> {
+    let (r, n) = (rules.reach, rules.n);
     let h = q!(hip_offset(r, s.yaw, s.side));
     let sway = q!(r.offset.mul(s.turn.abs())).half();
     let step = q!(s.to.sub(s.from));
@@ -437,7 +439,7 @@ const fn turned_by(base: (W, W), x: W) -> Option<(W, W)> {
 /// `foot_yaw` with (sin, cos) `turn`, raised by `z`).
 #[allow(clippy::too_many_arguments)]
 const fn leg(
-    rules: &Rules,
+    rules: &Rules<'_>,
     com: P,
     yaw: W,
     heading: (W, W),
@@ -447,7 +449,7 @@ const fn leg(
     turn: (W, W),
     z: W,
 ) -> Option<Leg> {
-    let r = &rules.reach;
+    let r = rules.reach;
     let offset = P {
         x: r.forward,
         y: W(r.half_width.0 * side),
@@ -466,8 +468,8 @@ const fn leg(
 /// The joint speed tests from `a` to `b` a tick later (the reference
 /// engine's `JointSpeed::tests`): the pitch joints' and the roll's S^2 -
 /// X^2 in lengths over L, the yaw's margin (m).
-const fn speed_pair(rules: &Rules, a: &Leg, b: &Leg) -> Option<[W; 3]> {
-    let s = &rules.speed;
+const fn speed_pair(rules: &Rules<'_>, a: &Leg, b: &Leg) -> Option<[W; 3]> {
+    let s = rules.speed;
     let il = s.inv_length;
     let [ax, ay, az] = [
         q!(a.gap[0].mul(il)),
@@ -565,8 +567,10 @@ const fn rotate((s, c): (W, W), (bs, bc): (W, W)) -> Option<(W, W)> {
 /// leg's swing to the new left stance in the cycle before's second half,
 /// both legs over the first half, the right leg over the second. The
 /// COM's heading turns tick by tick by a rotation, and a swinging foot's
-/// from its lift-off yaw by the small angle of its blend.
-const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
+/// from its lift-off yaw by the small angle of its blend. A call of its
+/// own, beside [`placement_groups`].
+#[inline(never)]
+const fn speed_margins(rules: &Rules<'_>, cycle: &Cycle) -> Option<[W; 3]> {
     let n = rules.n;
     let f = &cycle.from;
     let per_tick = q!(W::ONE.div(W::int(2 * n as i64)));
@@ -680,7 +684,7 @@ const fn speed_margins(rules: &Rules, cycle: &Cycle) -> Option<[W; 3]> {
         terms = q!(from.later(&rules.tick));
         j += 1;
     }
-    let sp = &rules.speed;
+    let sp = rules.speed;
     let keep = W::from_q16(I16F16::from_bits(gait_types::REACH_MARGIN));
     Some([
         q!(q!(linear(sp.length, least[0], sp.reference[0])).sub(keep)),
@@ -823,7 +827,7 @@ const fn plan(p: &Pendulum, t: &Terms, c: &Config, from: &From, speeds: Speeds) 
 
 /// The smallest margin of `cycle`, the planner's rules
 /// ([`crate::walkability::margins`]) of a walking cycle.
-const fn least(p: &Pendulum, t: &Terms, c: &Config, cycle: &Cycle, rules: &Rules) -> Option<W> {
+const fn least(p: &Pendulum, t: &Terms, c: &Config, cycle: &Cycle, rules: &Rules<'_>) -> Option<W> {
     let m = q!(groups(p, t, c, cycle, rules));
     let mut least = m[0];
     let mut g = 1;
@@ -849,8 +853,25 @@ const fn groups(
     t: &Terms,
     c: &Config,
     cycle: &Cycle,
-    rules: &Rules,
+    rules: &Rules<'_>,
 ) -> Option<[W; GROUPS]> {
+    let [zmp, apart, reach] = q!(placement_groups(p, t, c, cycle, rules));
+    let speeds = q!(speed_margins(rules, cycle));
+    Some([zmp, apart, reach, speeds[0], speeds[1], speeds[2]])
+}
+
+/// The groups of the rules on where the feet and the COM are: the ZMP's,
+/// the clearances and gaps, the legs' reach. A call of its own, so that
+/// its margins are off the stack when the joints' speeds are tested (the
+/// deepest the stack goes at run time).
+#[inline(never)]
+const fn placement_groups(
+    p: &Pendulum,
+    t: &Terms,
+    c: &Config,
+    cycle: &Cycle,
+    rules: &Rules<'_>,
+) -> Option<[W; 3]> {
     let half_diagonal = rules.half_diagonal;
     let f = &cycle.from;
     let (left, right, yl, yr) = (cycle.left, cycle.right, cycle.yl, cycle.yr);
@@ -882,7 +903,7 @@ const fn groups(
         q!(apart(left, right, on_right, spacing)),
         // The legs' reach over each stance and where the right foot lifts.
         q!(stance_reach(
-            &rules.reach,
+            rules.reach,
             [f.x, cycle.mid],
             [f.v, cycle.mid_v],
             q!(f.yaw.add(quarter)),
@@ -890,9 +911,9 @@ const fn groups(
             1,
             left
         )),
-        q!(reach(&rules.reach, f.x, f.yaw, -1, f.right)),
+        q!(reach(rules.reach, f.x, f.yaw, -1, f.right)),
         q!(stance_reach(
-            &rules.reach,
+            rules.reach,
             [cycle.mid, cycle.end],
             [cycle.mid_v, cycle.end_v],
             q!(end_yaw.sub(quarter)),
@@ -934,7 +955,7 @@ const fn groups(
     ];
     // The ZMP's four, the clearances' seven, the reach's five.
     let ends = [4, 11, 16];
-    let mut out = [W::ZERO; GROUPS];
+    let mut out = [W::ZERO; 3];
     let (mut i, mut g) = (0, 0);
     while g < 3 {
         let mut m = margins[i];
@@ -947,10 +968,6 @@ const fn groups(
         out[g] = m;
         g += 1;
     }
-    let speeds = q!(speed_margins(rules, cycle));
-    out[3] = speeds[0];
-    out[4] = speeds[1];
-    out[5] = speeds[2];
     Some(out)
 }
 
@@ -998,16 +1015,22 @@ const fn change(
     c: &Config,
     base: &Cycle,
     wanted: Speeds,
-    rules: &Rules,
+    rules: &Rules<'_>,
 ) -> Option<W> {
-    let now = q!(plan(p, t, c, &q!(base.successor()), wanted));
-    let next = q!(plan(p, t, c, &q!(now.successor()), wanted));
-    let after = q!(plan(p, t, c, &q!(next.successor()), wanted));
-    let a = q!(least(p, t, c, &now, rules));
-    let b = q!(least(p, t, c, &next, rules));
-    let d = q!(least(p, t, c, &after, rules));
-    let m = if a.lt(b) { a } else { b };
-    Some(if m.lt(d) { m } else { d })
+    // One cycle at a time: at run time on a Cortex-M0 validation's
+    // stack is most of the RAM.
+    let mut cycle = q!(plan(p, t, c, &q!(base.successor()), wanted));
+    let mut m = q!(least(p, t, c, &cycle, rules));
+    let mut k = 1;
+    while k < 3 {
+        cycle = q!(plan(p, t, c, &q!(cycle.successor()), wanted));
+        let l = q!(least(p, t, c, &cycle, rules));
+        if l.lt(m) {
+            m = l;
+        }
+        k += 1;
+    }
+    Some(m)
 }
 
 /// The field naming the first group of rules that stepping in place
@@ -1017,7 +1040,7 @@ const fn change(
 pub(crate) const fn unwalkable_in_place(
     p: &Pendulum,
     c: &Config,
-    rules: &Rules,
+    rules: &Rules<'_>,
 ) -> Result<Option<Field>, ()> {
     let Some((t, cycle)) = in_place(p, c) else {
         return Err(());
@@ -1083,7 +1106,7 @@ const fn along(i: usize, v: W) -> Speeds {
 pub(crate) const fn unreachable_limit(
     p: &Pendulum,
     c: &Config,
-    rules: &Rules,
+    rules: &Rules<'_>,
 ) -> Result<Option<Field>, ()> {
     let keep = W::from_q16(I16F16::from_bits(gait_types::REACH_MARGIN));
     let Some((t, in_place)) = in_place(p, c) else {

@@ -24,7 +24,7 @@ fn run(host: &mut Host) -> fmt::Result {
     let t = cortex_m::peripheral::SYST::get_current();
     let gait = config.validate();
     let n = elapsed(t);
-    let accepted = core::hint::black_box(gait).is_ok();
+    let accepted = core::hint::black_box(&gait).is_ok();
     line(host, counts::VALIDATE, &[n, u32::from(accepted)])?;
     let (stack, room) = gait_target_cortex_m::stack_bytes();
     line(host, counts::STACK, &[stack, room])?;
