@@ -21,10 +21,6 @@ pub struct Board {
     pub machine: &'static str,
     /// QEMU CPU.
     pub cpu: &'static str,
-    /// Whether the `validate` firmware runs there: `Config::validate` at
-    /// run time needs more stack than the micro:bit's 16 KB of RAM (it
-    /// locks up there; 16,344 B on the M3).
-    pub validates: bool,
 }
 
 /// The boards.
@@ -35,7 +31,6 @@ pub const BOARDS: [Board; 3] = [
         feature: "microbit",
         machine: "microbit",
         cpu: "cortex-m0",
-        validates: false,
     },
     Board {
         key: "thumbv7m",
@@ -43,7 +38,6 @@ pub const BOARDS: [Board; 3] = [
         feature: "lm3s6965",
         machine: "lm3s6965evb",
         cpu: "cortex-m3",
-        validates: true,
     },
     Board {
         key: "thumbv7em",
@@ -51,7 +45,6 @@ pub const BOARDS: [Board; 3] = [
         feature: "mps2-an386",
         machine: "mps2-an386",
         cpu: "cortex-m4",
-        validates: true,
     },
 ];
 
@@ -143,9 +136,8 @@ pub struct Outcome {
 pub struct Validation {
     /// Its flash: the firmware minus the baseline, text + data.
     pub flash_bytes: i64,
-    /// Its instructions and the stack's high-water mark over the run,
-    /// where it runs ([`Board::validates`]).
-    pub run: Option<(u64, u64)>,
+    /// Its instructions and the stack's high-water mark over the run.
+    pub run: (u64, u64),
 }
 
 /// The reference in f32 (`gait-f32`: C's `float`, what a user of the
@@ -471,18 +463,15 @@ pub fn board(
     let (vt, vd, _) = sizes("size", &bin("validate"))?;
     let validate = Validation {
         flash_bytes: (vt + vd) - (bt + bd),
-        run: match b.validates {
-            false => None,
-            true => {
-                let v = Run::of(&qemu(b, &bin("validate"))?);
-                match v.validate {
-                    Some((n, true)) => Some((n, v.stack.0)),
-                    _ => {
-                        return Err(Error::Check(format!(
-                            "{}: the validate firmware did not accept Drake",
-                            b.key
-                        )))
-                    }
+        run: {
+            let v = Run::of(&qemu(b, &bin("validate"))?);
+            match v.validate {
+                Some((n, true)) => (n, v.stack.0),
+                _ => {
+                    return Err(Error::Check(format!(
+                        "{}: the validate firmware did not accept Drake",
+                        b.key
+                    )))
                 }
             }
         },

@@ -359,8 +359,8 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
                 "f32_tick_instructions": spread(&o.f32.tick_instructions),
                 "f32_ratio": { "plan": f32_plan, "tick": f32_tick },
                 "validate_flash_bytes": o.validate.flash_bytes,
-                "validate_stack_bytes": o.validate.run.map(|(_, s)| s),
-                "validate_instructions": o.validate.run.map(|(n, _)| json!({ "min": n, "median": n, "max": n })),
+                "validate_stack_bytes": o.validate.run.1,
+                "validate_instructions": json!({ "min": o.validate.run.0, "median": o.validate.run.0, "max": o.validate.run.0 }),
             }),
         );
         let (p, t, pt) = (
@@ -414,22 +414,12 @@ fn targets_section(all: &[crate::ci::targets::Outcome]) -> (Value, String) {
     }
     md.push_str("\n`Config::validate` linked and run on the chip (the `validate` firmware: Drake hidden from the compiler, validated once; flash minus the baseline):\n\n| target | validation flash B | instructions | stack B |\n| --- | --- | --- | --- |\n");
     for o in all {
-        match o.validate.run {
-            Some((n, stack)) => {
-                let _ = writeln!(
-                    md,
-                    "| {} | {} | {n} | {stack} |",
-                    o.key, o.validate.flash_bytes
-                );
-            }
-            None => {
-                let _ = writeln!(
-                    md,
-                    "| {} | {} | not run: its stack does not fit the board's RAM | |",
-                    o.key, o.validate.flash_bytes
-                );
-            }
-        }
+        let (n, stack) = o.validate.run;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {n} | {stack} |",
+            o.key, o.validate.flash_bytes
+        );
     }
     for o in all {
         md.push_str(&stream_markdown(o.key, "instructions", &o.streams));
