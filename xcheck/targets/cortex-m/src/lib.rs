@@ -16,6 +16,7 @@
 #![no_std]
 
 use core::fmt::{self, Write};
+use core::sync::atomic::{AtomicU32, Ordering};
 use cortex_m_semihosting::{debug, hio};
 use gait_golden::protocol::counts;
 
@@ -130,20 +131,59 @@ pub fn stack_bytes() -> (u32, u32) {
     ((top - p) as u32, (top - low) as u32)
 }
 
-/// SysTick, free-running down-counter over its full 24 bits.
+/// SysTick, free-running down-counter over its full 24 bits, its
+/// exception counting the wraps ([`now`]).
 pub fn systick() -> cortex_m::peripheral::SYST {
     let mut p = cortex_m::Peripherals::take().unwrap_or_else(|| exit(false));
     p.SYST
         .set_clock_source(cortex_m::peripheral::syst::SystClkSource::Core);
     p.SYST.set_reload(0x00FF_FFFF);
     p.SYST.clear_current();
+    p.SYST.enable_interrupt();
     p.SYST.enable_counter();
     p.SYST
 }
 
-/// SysTick ticks since `start`.
-pub fn elapsed(start: u32) -> u32 {
-    start.wrapping_sub(cortex_m::peripheral::SYST::get_current()) & 0x00FF_FFFF
+/// SysTick's wraps, each 2^24 ticks: a span longer than that (about 8
+/// million instructions on the micro:bit, 5 on the M4F board, as QEMU
+/// clocks them) would otherwise read as its remainder. Written only by
+/// the exception; a load and a store, which the M0 has.
+static WRAPS: AtomicU32 = AtomicU32::new(0);
+
+#[cortex_m_rt::exception]
+fn SysTick() {
+    WRAPS.store(WRAPS.load(Ordering::Relaxed).wrapping_add(1), Ordering::Relaxed);
+}
+
+/// A moment on SysTick: its wraps and its down-counter.
+#[derive(Clone, Copy)]
+pub struct Stamp {
+    wraps: u32,
+    current: u32,
+}
+
+/// Now. A wrap between the two reads shows as a changed count or as the
+/// exception still pending, and the reads are taken again.
+#[inline(always)]
+pub fn now() -> Stamp {
+    loop {
+        let wraps = WRAPS.load(Ordering::Relaxed);
+        let current = cortex_m::peripheral::SYST::get_current();
+        if !cortex_m::peripheral::SCB::is_pendst_pending()
+            && WRAPS.load(Ordering::Relaxed) == wraps
+        {
+            return Stamp { wraps, current };
+        }
+    }
+}
+
+/// SysTick ticks since `start` (exact below 2^32).
+#[inline(always)]
+pub fn since(start: Stamp) -> u32 {
+    let end = now();
+    (end.wraps.wrapping_sub(start.wraps) << 24)
+        .wrapping_add(start.current)
+        .wrapping_sub(end.current)
 }
 
 /// `n` iterations of a two-instruction loop (subs, bne).
@@ -160,12 +200,12 @@ fn spin(n: u32) {
 /// a fixed ratio).
 pub fn calibrate(host: &mut Host) -> fmt::Result {
     let _syst = systick();
-    let t = cortex_m::peripheral::SYST::get_current();
+    let t = now();
     spin(2000);
-    let a = elapsed(t);
-    let t = cortex_m::peripheral::SYST::get_current();
+    let a = since(t);
+    let t = now();
     spin(4000);
-    let b = elapsed(t);
+    let b = since(t);
     line(host, counts::CALIBRATE, &[b.wrapping_sub(a), 4000])
 }
 
@@ -194,31 +234,31 @@ pub fn timed(
             let planning = w.planning_input();
             if let Some(from) = planning {
                 let (target, stopping) = (w.target(), w.is_stopping());
-                let t = cortex_m::peripheral::SYST::get_current();
+                let t = now();
                 let p = gait_fixed::plan_cycle(gait, &from, target, stopping);
-                let n = elapsed(t);
+                let n = since(t);
                 core::hint::black_box(p);
                 line(host, counts::PLAN, &[n])?;
                 made += 1;
             }
-            let t = cortex_m::peripheral::SYST::get_current();
+            let t = now();
             let out = w.tick();
-            let n = elapsed(t);
+            let n = since(t);
             core::hint::black_box(&out);
             if planning.is_none() {
                 line(host, counts::TICK, &[n])?;
             } else {
                 line(host, counts::PLANNING_TICK, &[n])?;
             }
-            let t = cortex_m::peripheral::SYST::get_current();
+            let t = now();
             let spread_out = spread.tick();
-            let n = elapsed(t);
+            let n = since(t);
             core::hint::black_box(&spread_out);
             let same = spread_out.sample == out.sample;
             line(host, counts::SPREAD_TICK, &[n, u32::from(same)])?;
-            let t = cortex_m::peripheral::SYST::get_current();
+            let t = now();
             let pose = gait.pose(&out.sample);
-            let n = elapsed(t);
+            let n = since(t);
             core::hint::black_box(pose);
             line(host, counts::POSE, &[n])?;
         }

@@ -9,7 +9,7 @@ use core::fmt::{self, Write};
 use cortex_m_rt::entry;
 use gait_golden::protocol::counts;
 use gait_golden::reference32 as reference;
-use gait_target_cortex_m::{elapsed, line, Host};
+use gait_target_cortex_m::{line, now, since, Host};
 
 #[entry]
 fn main() -> ! {
@@ -38,17 +38,17 @@ fn timed(gait: &gait_f32::Gait, s: &gait_golden::Scenario, host: &mut Host) -> f
             match w.planning_input() {
                 Some(from) => {
                     let (target, stopping) = (w.target(), w.is_stopping());
-                    let t = cortex_m::peripheral::SYST::get_current();
+                    let t = now();
                     let p = gait_f32::plan_cycle(gait, &from, target, stopping);
-                    let n = elapsed(t);
+                    let n = since(t);
                     core::hint::black_box(p);
                     line(host, counts::PLAN, &[n])?;
                     core::hint::black_box(w.tick());
                 }
                 None => {
-                    let t = cortex_m::peripheral::SYST::get_current();
+                    let t = now();
                     let out = w.tick();
-                    let n = elapsed(t);
+                    let n = since(t);
                     core::hint::black_box(out);
                     line(host, counts::TICK, &[n])?;
                 }

@@ -10,7 +10,7 @@
 use core::fmt;
 use cortex_m_rt::entry;
 use gait_golden::protocol::counts;
-use gait_target_cortex_m::{elapsed, line, Host};
+use gait_target_cortex_m::{line, now, since, Host};
 
 #[entry]
 fn main() -> ! {
@@ -21,9 +21,9 @@ fn run(host: &mut Host) -> fmt::Result {
     gait_target_cortex_m::paint_stack();
     gait_target_cortex_m::calibrate(host)?;
     let config = core::hint::black_box(gait_fixed::Config::drake());
-    let t = cortex_m::peripheral::SYST::get_current();
+    let t = now();
     let gait = config.validate();
-    let n = elapsed(t);
+    let n = since(t);
     let accepted = core::hint::black_box(&gait).is_ok();
     line(host, counts::VALIDATE, &[n, u32::from(accepted)])?;
     let (stack, room) = gait_target_cortex_m::stack_bytes();
