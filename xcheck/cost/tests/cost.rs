@@ -95,7 +95,7 @@ fn the_chips_streams_within_the_cost_maxima() {
 /// above happen to draw. The margins' maximum is an upper bound derived
 /// piece by piece (budget.toml; the joints' speeds' longest plan, a stop
 /// right after the start step turning at 32 ticks a step, is not one the
-/// streams draw): the chips' fine stream (32 ticks a step) reaches 65 %
+/// streams draw): the chips' fine stream (32 ticks a step) reaches 66 %
 /// of its products (70 % when the bound was written). A plan's maximum is eighteen of each piece,
 /// checked below.
 #[test]
