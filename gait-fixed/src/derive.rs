@@ -453,7 +453,7 @@ const fn checked(c: &Config) -> Result<Checked, ConfigError> {
 
 /// The gait of a configuration that passed the checks: its tables filled
 /// and its constants rounded. The tables' representability is checked
-/// here, after the checks (the field ranges rule it out, see [`t`]).
+/// here, after the checks (the field ranges rule it out, see `t!`).
 #[inline(never)]
 const fn gait(c: &Config, d: &Checked) -> Result<Gait, ConfigError> {
     use Field::*;
