@@ -12,7 +12,9 @@
 //!
 //! Method: exp by range reduction x = k ln 2 + r, |r| <= ln 2 / 2, and the
 //! Taylor series of e^r to 25 terms (below 2^-60); square root by Newton
-//! iteration on integers; division by long division in 15-bit chunks.
+//! iteration on integers; division by one 128-bit division when the
+//! dividend shifted by 60 bits fits, else by long division in 15-bit
+//! chunks (the same quotient, truncated toward zero).
 //! Error: the tests hold exp, cosh^2 - sinh^2, sqrt and division to
 //! 4,096 units of 2^-60 or better; the tables built from them are within
 //! 1/2 LSB of the reference engine's (`gait-fixed/tests/reference.rs`).
@@ -38,6 +40,34 @@ macro_rules! q {
     };
 }
 pub(crate) use q;
+
+/// `x` as an `i64`, when it is one.
+const fn half_width(x: i128) -> Option<i64> {
+    if x >= i64::MIN as i128 && x <= i64::MAX as i128 {
+        Some(x as i64)
+    } else {
+        None
+    }
+}
+
+/// a 2^60 / b (b not zero) by long division, the remainder's 60
+/// fractional bits in four 15-bit chunks; `None` past the range.
+const fn by_chunks(a: i128, b: i128) -> Option<W> {
+    let hi = q!((a / b).checked_mul(1 << F));
+    let mut r = a % b;
+    let mut lo: i128 = 0;
+    let mut k = 0;
+    while k < 4 {
+        r = q!(r.checked_mul(1 << (F / 4)));
+        lo = (lo << (F / 4)) + r / b;
+        r %= b;
+        k += 1;
+    }
+    match hi.checked_add(lo) {
+        Some(v) => Some(W(v)),
+        None => None,
+    }
+}
 
 /// A Q67.60 number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -102,18 +132,21 @@ impl W {
 
     /// `self * o`, floored to 2^-60; `None` past the range. Both factors
     /// are split into their integer and fractional parts, so every partial
-    /// product fits whenever the result does. Out of line on AVR (which
-    /// changes nothing at compile time): inlined at validation's call
-    /// sites, the AVR build of run-time validation failed, LLVM's AVR
-    /// backend reporting 6,170 fixups it could not encode ("value
-    /// evaluated as 72104 is out of range"; docs/AVR-TOOLCHAIN.md).
-    /// Elsewhere inlining is faster: out of line, run-time validation
-    /// took 5 % more instructions on the Cortex-M3 and 38 % more on the
-    /// M4F.
-    #[cfg_attr(target_arch = "avr", inline(never))]
+    /// product fits whenever the result does. Out of line (which changes
+    /// nothing at compile time): inlined at validation's call sites, the
+    /// AVR build of run-time validation failed, LLVM's AVR backend
+    /// reporting 6,170 fixups it could not encode ("value evaluated as
+    /// 72104 is out of range"; docs/AVR-TOOLCHAIN.md), and on Cortex-M it
+    /// is 2 to 6 KB smaller within 2 % of the instructions.
+    #[inline(never)]
     pub const fn mul(self, o: W) -> Option<W> {
-        // The whole product when it fits (factors below 2^63 in bits,
-        // most of validation's): the same floor, in one product.
+        // Factors below 2^63 in bits (most of validation's): the whole
+        // product cannot overflow (|a b| <= 2^126), the same floor
+        // without the overflow check of a 128-bit multiply (a long
+        // library call on 32-bit chips).
+        if let (Some(a), Some(b)) = (half_width(self.0), half_width(o.0)) {
+            return Some(W((a as i128 * b as i128) >> F));
+        }
         if let Some(p) = self.0.checked_mul(o.0) {
             return Some(W(p >> F));
         }
@@ -131,28 +164,21 @@ impl W {
     }
 
     /// `self / o`, `None` for division by zero or overflow. Out of line,
-    /// on AVR, as [`W::mul`].
-    #[cfg_attr(target_arch = "avr", inline(never))]
+    /// as [`W::mul`].
+    #[inline(never)]
     pub const fn div(self, o: W) -> Option<W> {
         let (a, b) = (self.0, o.0);
         if b == 0 {
             return None;
         }
-        let hi = q!((a / b).checked_mul(1 << F));
-        // The remainder's 60 fractional bits in four 15-bit chunks.
-        let mut r = a % b;
-        let mut lo: i128 = 0;
-        let mut k = 0;
-        while k < 4 {
-            r = q!(r.checked_mul(1 << (F / 4)));
-            lo = (lo << (F / 4)) + r / b;
-            r %= b;
-            k += 1;
+        // |a| < 2^67: a 2^60 fits, and one division gives what the chunks
+        // below give, a 2^60 / b truncated toward zero (each chunk's
+        // quotient and remainder truncate the same way), in a ninth of
+        // the 128-bit divisions. It cannot overflow: |a 2^60 / b| < 2^127.
+        if a.unsigned_abs() < 1 << 67 {
+            return Some(W((a << F) / b));
         }
-        match hi.checked_add(lo) {
-            Some(v) => Some(W(v)),
-            None => None,
-        }
+        by_chunks(a, b)
     }
 
     /// `-self`.
@@ -291,6 +317,47 @@ mod tests {
 
     fn close(a: W, b: W, ulps: i128) -> bool {
         (a.0 - b.0).abs() <= ulps
+    }
+
+    /// Random i128 bits of about `bits` magnitude, either sign (an LCG,
+    /// no dependency).
+    fn draws(n: usize, seed: u64) -> impl Iterator<Item = (i128, i128)> {
+        let mut z = seed;
+        let mut next = move || {
+            z = z
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            z
+        };
+        (0..n).map(move |_| {
+            let mut one = || {
+                let bits = next() % 128;
+                let v = ((u128::from(next()) << 64 | u128::from(next())) >> (127 - bits)) as i128;
+                if next() & 1 == 0 {
+                    v
+                } else {
+                    -v
+                }
+            };
+            (one(), one())
+        })
+    }
+
+    /// The long division in chunks is a 2^60 / b truncated toward zero,
+    /// which the one division for |a| < 2^67 gives natively.
+    #[test]
+    fn the_chunks_divide_as_one_division() {
+        let mut tried = 0;
+        for (a, b) in draws(100_000, 2) {
+            let a = a >> 60;
+            if b == 0 || a.unsigned_abs() >= 1 << 67 {
+                continue;
+            }
+            tried += 1;
+            assert_eq!(by_chunks(a, b), Some(W((a << F) / b)), "{a} {b}");
+            assert_eq!(W(a).div(W(b)), Some(W((a << F) / b)), "{a} {b}");
+        }
+        assert!(tried > 50_000, "{tried}");
     }
 
     #[test]
