@@ -137,7 +137,7 @@ impl W {
     /// AVR build of run-time validation failed, LLVM's AVR backend
     /// reporting 6,170 fixups it could not encode ("value evaluated as
     /// 72104 is out of range"; docs/AVR-TOOLCHAIN.md), and on Cortex-M it
-    /// is 2 to 6 KB smaller within 2 % of the instructions.
+    /// is about 6 KB smaller within 2 % of the instructions.
     #[inline(never)]
     pub const fn mul(self, o: W) -> Option<W> {
         // Factors below 2^63 in bits (most of validation's): the whole
